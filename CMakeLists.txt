@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(svogi LANGUAGES CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(SVOGI_SANITIZE "Build the CPU-side tests with ASan and UBSan" OFF)
+option(SVOGI_BUILD_TESTS "Build the tests" ON)
+
+# ---- third-party (Debian packages only; their headers are SYSTEM so our -Werror does not apply) ----
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(glm REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+find_library(IMGUI_LIBRARY NAMES imgui REQUIRED)
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+
+add_library(svogi_imgui INTERFACE)
+target_include_directories(svogi_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_compile_definitions(svogi_imgui INTERFACE GLFW_INCLUDE_NONE)
+target_link_libraries(svogi_imgui INTERFACE ${IMGUI_LIBRARY} PkgConfig::STB PkgConfig::GLFW ${CMAKE_DL_LIBS})
+
+# tinygltf's implementation, compiled once without our warning flags (stb's comes from libstb).
+add_library(svogi_thirdparty STATIC engine/scene/ThirdPartyImpl.cpp)
+target_include_directories(svogi_thirdparty SYSTEM PUBLIC ${STB_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
+target_link_libraries(svogi_thirdparty PUBLIC nlohmann_json::nlohmann_json PkgConfig::STB)
+set_target_properties(svogi_thirdparty PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- our code ----
+set(SVOGI_WARNINGS -Wall -Wextra -Werror)
+set(SVOGI_SAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+
+function(svogi_target_defaults target)
+  target_compile_options(${target} PRIVATE ${SVOGI_WARNINGS})
+  if(SVOGI_SANITIZE)
+    target_compile_options(${target} PRIVATE ${SVOGI_SAN_FLAGS})
+    target_link_options(${target} PRIVATE ${SVOGI_SAN_FLAGS})
+  endif()
+endfunction()
+
+# CPU-only core: scene import, CPU references, reports. The sanitizer build covers exactly this.
+file(GLOB_RECURSE SVOGI_CORE_SOURCES CONFIGURE_DEPENDS engine/scene/*.cpp engine/cpu/*.cpp)
+list(REMOVE_ITEM SVOGI_CORE_SOURCES ${CMAKE_SOURCE_DIR}/engine/scene/ThirdPartyImpl.cpp)
+add_library(svogi_core STATIC ${SVOGI_CORE_SOURCES})
+target_include_directories(svogi_core PUBLIC engine shaders)
+target_compile_definitions(svogi_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
+  SVOGI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(svogi_core PUBLIC glm::glm spdlog::spdlog svogi_thirdparty Threads::Threads)
+svogi_target_defaults(svogi_core)
+
+if(NOT SVOGI_SANITIZE)
+  file(GLOB_RECURSE SVOGI_ENGINE_SOURCES CONFIGURE_DEPENDS
+    engine/platform/*.cpp engine/gl/*.cpp engine/render/*.cpp engine/voxel/*.cpp engine/gi/*.cpp engine/ui/*.cpp)
+  add_library(svogi_engine STATIC ${SVOGI_ENGINE_SOURCES})
+  target_include_directories(svogi_engine PUBLIC engine shaders)
+  target_compile_definitions(svogi_engine PUBLIC SVOGI_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+  target_link_libraries(svogi_engine PUBLIC svogi_core PkgConfig::EPOXY svogi_imgui nlohmann_json::nlohmann_json)
+  svogi_target_defaults(svogi_engine)
+
+  file(GLOB SVOGI_APP_SOURCES CONFIGURE_DEPENDS engine/app/*.cpp)
+  add_executable(svogi ${SVOGI_APP_SOURCES})
+  target_link_libraries(svogi PRIVATE svogi_engine CLI11::CLI11)
+  svogi_target_defaults(svogi)
+endif()
+
+if(SVOGI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,266 @@
+#include "app/Commands.h"
+
+#include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/FlyCamera.h"
+#include "app/Panel.h"
+#include "platform/HeadlessContext.h"
+#include "platform/Window.h"
+#include "render/Readback.h"
+#include "render/Renderer.h"
+#include "scene/Scene.h"
+#include "ui/ImGuiLayer.h"
+
+namespace svogi::app {
+
+void parseSize(const std::string& s, int& width, int& height) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    std::istringstream in(s);
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
+        throw std::invalid_argument("--size '" + s + "' is not WxH with 1..16384 pixels per side");
+    width = w;
+    height = h;
+}
+
+glm::vec3 parseVec3(const std::string& s, const char* what) {
+    glm::vec3 v;
+    char c1 = 0, c2 = 0, extra = 0;
+    std::istringstream in(s);
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> extra) || !std::isfinite(v.x) ||
+        !std::isfinite(v.y) || !std::isfinite(v.z))
+        throw std::invalid_argument(std::string(what) + " '" + s + "' is not X,Y,Z");
+    return v;
+}
+
+namespace {
+
+scene::Scene loadReported(const std::string& file) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene::Scene s = scene::loadScene(file);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    spdlog::info("{}: {} triangles, {} materials, {} images, {} lights, {} cameras ({:.0f} ms)", file,
+                 s.triangleCount(), s.materials.size(), s.images.size(), s.lights.size(), s.cameras.size(), ms);
+    if (!s.sun() && s.lights.empty()) spdlog::info("{}: no light in the scene, a default sun is used", file);
+    return s;
+}
+
+// The glTF camera asked for, the scene's first, or a default one for scenes without cameras.
+scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
+    scene::Camera cam;
+    if (!o.camera.empty()) {
+        const scene::Camera* c = s.findCamera(o.camera);
+        if (!c) {
+            std::string names;
+            for (const auto& sc : s.cameras) names += (names.empty() ? "" : ", ") + sc.name;
+            throw std::invalid_argument(o.scene + ": no camera named '" + o.camera + "' (cameras: " +
+                                        (names.empty() ? "none" : names) + ")");
+        }
+        cam = *c;
+    } else if (!s.cameras.empty()) {
+        cam = s.cameras.front();
+    } else {
+        cam = scene::defaultCamera(s.bounds);
+    }
+    if (o.eye) {
+        cam.position = *o.eye;
+        const glm::mat4 view = glm::lookAt(*o.eye, *o.target, std::abs(glm::normalize(*o.target - *o.eye).y) > 0.999f
+                                                                 ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0));
+        cam.orientation = glm::quat_cast(glm::mat3(glm::inverse(view)));
+        cam.zfar = 0.0f;
+    }
+    if (o.fovDeg > 0.0f) cam.yfov = glm::radians(o.fovDeg);
+    return cam;
+}
+
+void applySunOverride(const CommonOptions& o, render::Renderer& r) {
+    if (o.sunOverride.empty()) return;
+    const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
+    r.sun.azimuthDeg = v.x;
+    r.sun.elevationDeg = v.y;
+    r.sun.illuminance = v.z;
+}
+
+void writeOutput(const std::string& out, render::Renderer& r) {
+    const std::filesystem::path p(out);
+    const std::string ext = p.extension().string();
+    if (ext == ".png") {
+        cpu::writePng(p, render::readRgba8(r.output()));
+    } else if (ext == ".hdr") {
+        cpu::writeHdr(p, render::readRgbaFloat(r.hdr()));
+    } else {
+        throw std::invalid_argument(out + ": output must end in .png or .hdr");
+    }
+}
+
+void checkGlErrors(platform::DebugOutput& debug) {
+    if (debug.errorCount() > 0)
+        throw std::runtime_error("OpenGL reported " + std::to_string(debug.errorCount()) +
+                                 " error(s); last: " + debug.lastError());
+}
+
+}  // namespace
+
+int runRender(const RenderOptions& o) {
+    const std::string ext = std::filesystem::path(o.out).extension().string();
+    if (ext != ".png" && ext != ".hdr") throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
+    const render::View view = *render::parseView(o.view);
+    scene::Scene s = loadReported(o.common.scene);
+    platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
+    render::Renderer renderer(ctx.info(), s);
+    applySunOverride(o.common, renderer);
+    const scene::Camera cam = pickCamera(o.common, s);
+    std::unique_ptr<ui::ImGuiLayer> ui;
+    PanelState panel;
+    panel.view = view;
+    panel.cameraPosition = cam.position;
+    for (const auto& c : s.cameras) panel.cameraNames.push_back(c.name);
+    if (o.ui) ui = std::make_unique<ui::ImGuiLayer>(nullptr);
+    render::FrameInput in;
+    in.camera = render::makeCameraView(cam, o.common.width, o.common.height);
+    in.width = o.common.width;
+    in.height = o.common.height;
+    in.view = view;
+    // With the panel, one more frame so that its timing table has a finished frame to show.
+    const int frames = ui ? std::max(o.frames, 2) : o.frames;
+    for (int f = 0; f < frames; ++f) {
+        render::Renderer::Overlay overlay;
+        if (ui)
+            overlay = [&](GLuint fbo, int w, int h) {
+                ui->beginFrame(w, h, 1.0f / 60.0f);
+                drawPanel(renderer, panel);
+                ui->render(fbo, w, h);
+            };
+        renderer.render(in, overlay);
+    }
+    checkGlErrors(ctx.debug());
+    writeOutput(o.out, renderer);
+    std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
+    return 0;
+}
+
+int runView(const ViewOptions& o) {
+    scene::Scene s = loadReported(o.common.scene);
+    platform::Window window(o.common.width, o.common.height, "svogi - " + std::filesystem::path(o.common.scene).filename().string());
+    render::Renderer renderer(window.info(), s);
+    applySunOverride(o.common, renderer);
+    ui::ImGuiLayer ui(window.handle());
+
+    PanelState panel;
+    for (const auto& c : s.cameras) panel.cameraNames.push_back(c.name);
+    panel.cameraNames.push_back("free");
+    FlyCamera fly;
+    const scene::Camera start = pickCamera(o.common, s);
+    fly.setFrom(start);
+    fly.speed = std::max(0.5f, 0.08f * glm::length(s.bounds.size()));
+    panel.cameraIndex = static_cast<int>(panel.cameraNames.size()) - 1;
+    for (size_t i = 0; i < s.cameras.size(); ++i)
+        if (s.cameras[i].name == start.name && !o.common.eye) panel.cameraIndex = static_cast<int>(i);
+
+    bool f5Down = false;
+    auto last = std::chrono::steady_clock::now();
+    for (int frame = 0; !window.shouldClose() && (o.frames == 0 || frame < o.frames); ++frame) {
+        window.pollEvents();
+        const auto now = std::chrono::steady_clock::now();
+        const float dt = std::chrono::duration<float>(now - last).count();
+        last = now;
+
+        if (panel.cameraChanged && panel.cameraIndex < static_cast<int>(s.cameras.size()))
+            fly.setFrom(s.cameras[static_cast<size_t>(panel.cameraIndex)]);
+        panel.cameraChanged = false;
+        if (fly.update(window.handle(), dt, !ui.wantsMouse(), !ui.wantsKeyboard()))
+            panel.cameraIndex = static_cast<int>(panel.cameraNames.size()) - 1;  // free
+        const bool f5 = glfwGetKey(window.handle(), GLFW_KEY_F5) == GLFW_PRESS;
+        if ((f5 && !f5Down) || panel.reloadRequested) {
+            const int failed = renderer.programs().reloadAll();
+            panel.lastShaderMessage = failed ? std::to_string(failed) + " program(s) failed; kept the last good ones (see log)"
+                                             : "shaders reloaded";
+            panel.reloadRequested = false;
+        }
+        f5Down = f5;
+
+        int w = 0, h = 0;
+        window.framebufferSize(w, h);
+        if (w <= 0 || h <= 0) continue;  // minimised
+        render::FrameInput in;
+        in.camera = render::lookAtView(fly.position, fly.position + fly.forward(), fly.yfov, w, h, start.znear);
+        in.width = w;
+        in.height = h;
+        in.view = panel.view;
+        panel.cameraPosition = fly.position;
+        renderer.render(in, [&](GLuint fbo, int fw, int fh) {
+            ui.beginFrame(fw, fh, dt);
+            drawPanel(renderer, panel);
+            ui.render(fbo, fw, fh);
+        });
+        glBlitNamedFramebuffer(renderer.outputFramebuffer(), 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (!o.screenshot.empty() && o.frames > 0 && frame + 1 == o.frames)
+            cpu::writePng(o.screenshot, render::readRgba8(renderer.output()));
+        window.swapBuffers();
+    }
+    checkGlErrors(window.debug());
+    return 0;
+}
+
+int runBench(const BenchOptions& o) {
+    scene::Scene s = loadReported(o.common.scene);
+    platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
+    render::Renderer renderer(ctx.info(), s);
+    applySunOverride(o.common, renderer);
+    const scene::Camera cam = pickCamera(o.common, s);
+    render::FrameInput in;
+    in.camera = render::makeCameraView(cam, o.common.width, o.common.height);
+    in.width = o.common.width;
+    in.height = o.common.height;
+    for (int f = 0; f < o.warmup; ++f) renderer.render(in);
+    renderer.profiler().clearHistory();
+    std::vector<double> frameMs;
+    for (int f = 0; f < o.frames; ++f) {
+        renderer.render(in);
+        double total = 0.0;
+        for (const auto& [n, ms] : renderer.profiler().lastFrame()) total += ms;
+        frameMs.push_back(total);
+    }
+    checkGlErrors(ctx.debug());
+
+    nlohmann::json j;
+    j["scene"] = o.common.scene;
+    j["device"] = ctx.info().renderer;
+    j["size"] = std::to_string(o.common.width) + "x" + std::to_string(o.common.height);
+    j["frames"] = o.frames;
+    j["triangles"] = s.triangleCount();
+    j["timer"] = renderer.profiler().usesTimerQueries() ? "GL_TIME_ELAPSED" : "glFinish + wall clock";
+    std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
+    auto row = [&](const std::string& name, const platform::TimingStats& st) {
+        std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), st.median, st.min, st.max);
+        j["stage_ms"][name] = {{"median", st.median}, {"min", st.min}, {"max", st.max}};
+    };
+    for (const auto& name : renderer.profiler().names()) row(name, renderer.profiler().stats(name));
+    std::vector<double> sorted = frameMs;
+    std::sort(sorted.begin(), sorted.end());
+    platform::TimingStats fs;
+    fs.min = sorted.front();
+    fs.max = sorted.back();
+    fs.median = sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
+    row("frame", fs);
+    if (!o.json.empty()) {
+        const std::filesystem::path p(o.json);
+        if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+        std::ofstream out(p);
+        if (!out) throw std::runtime_error(o.json + ": cannot write");
+        out << j.dump(2) << "\n";
+        std::printf("%s\n", std::filesystem::absolute(p).string().c_str());
+    }
+    return 0;
+}
+
+}  // namespace svogi::app

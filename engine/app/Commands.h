@@ -1,0 +1,52 @@
+#pragma once
+// The `svogi` subcommands. Each returns the process exit code; errors are thrown as exceptions with a
+// one-line reason and reported by main.
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+
+#include "render/View.h"
+
+namespace svogi::app {
+
+struct CommonOptions {
+    std::string scene;                 // glTF file
+    int width = 1280, height = 720;
+    std::string camera;                // glTF camera name; empty: the scene's first, else a default
+    std::optional<glm::vec3> eye, target;
+    float fovDeg = 0.0f;               // 0: the camera's own
+    std::string egl = "auto";
+    std::string sunOverride;           // "azimuth,elevation,lux"
+};
+
+struct RenderOptions {
+    CommonOptions common;
+    std::string out;
+    std::string view = "final";
+    int frames = 1;
+    bool ui = false;
+};
+
+struct ViewOptions {
+    CommonOptions common;
+    int frames = 0;          // 0: until the window closes
+    std::string screenshot;  // written after the last frame, when set
+};
+
+struct BenchOptions {
+    CommonOptions common;
+    int frames = 20;
+    int warmup = 3;
+    std::string json;
+};
+
+int runRender(const RenderOptions& o);
+int runView(const ViewOptions& o);
+int runBench(const BenchOptions& o);
+
+// "1280x720" -> width, height; throws std::invalid_argument with the reason.
+void parseSize(const std::string& s, int& width, int& height);
+glm::vec3 parseVec3(const std::string& s, const char* what);
+
+}  // namespace svogi::app

@@ -1,0 +1,285 @@
+#include "cpu/RayTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <thread>
+
+namespace svogi::cpu {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+bool rayBox(const glm::vec3& o, const glm::vec3& invD, const glm::vec3& mn, const glm::vec3& mx, float tMax) {
+    const glm::vec3 t0 = (mn - o) * invD, t1 = (mx - o) * invD;
+    const glm::vec3 lo = glm::min(t0, t1), hi = glm::max(t0, t1);
+    const float enter = std::max(std::max(lo.x, lo.y), std::max(lo.z, 0.0f));
+    const float exit = std::min(std::min(hi.x, hi.y), std::min(hi.z, tMax));
+    return enter <= exit;
+}
+
+// Möller-Trumbore; both faces.
+bool rayTriangle(const glm::vec3& o, const glm::vec3& d, const glm::vec3& a, const glm::vec3& b,
+                 const glm::vec3& c, float tMax, float& t, float& u, float& v) {
+    const glm::vec3 e1 = b - a, e2 = c - a;
+    const glm::vec3 p = glm::cross(d, e2);
+    const float det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-12f) return false;
+    const float inv = 1.0f / det;
+    const glm::vec3 s = o - a;
+    u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return false;
+    const glm::vec3 q = glm::cross(s, e1);
+    v = glm::dot(d, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return false;
+    t = glm::dot(e2, q) * inv;
+    return t > 0.0f && t < tMax;
+}
+
+struct Rng {  // PCG32
+    std::uint64_t state;
+    explicit Rng(std::uint64_t seed) : state(seed * 6364136223846793005ULL + 1442695040888963407ULL) {}
+    float next() {
+        const std::uint64_t old = state;
+        state = old * 6364136223846793005ULL + 1442695040888963407ULL;
+        const std::uint32_t x = static_cast<std::uint32_t>(((old >> 18u) ^ old) >> 27u);
+        const std::uint32_t rot = static_cast<std::uint32_t>(old >> 59u);
+        const std::uint32_t r = (x >> rot) | (x << ((32u - rot) & 31u));
+        return static_cast<float>(r >> 8) * (1.0f / 16777216.0f);
+    }
+};
+
+template <class F>
+void parallelRows(int height, F&& f) {
+    const unsigned n = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> threads;
+    for (unsigned t = 0; t < n; ++t)
+        threads.emplace_back([&, t] {
+            for (int y = static_cast<int>(t); y < height; y += static_cast<int>(n)) f(y);
+        });
+    for (auto& th : threads) th.join();
+}
+
+}  // namespace
+
+RayTracer::RayTracer(const scene::Scene& s) : scene_(s) {
+    const std::uint32_t tris = static_cast<std::uint32_t>(s.triangleCount());
+    order_.resize(tris);
+    std::iota(order_.begin(), order_.end(), 0u);
+    centroids_.resize(tris);
+    for (std::uint32_t t = 0; t < tris; ++t)
+        centroids_[t] = (s.vertices[s.indices[3 * t]].position + s.vertices[s.indices[3 * t + 1]].position +
+                         s.vertices[s.indices[3 * t + 2]].position) / 3.0f;
+    nodes_.reserve(2 * tris / 2 + 1);
+    nodes_.push_back({});
+    build(0, 0, tris, 0);
+}
+
+void RayTracer::build(std::uint32_t node, std::uint32_t first, std::uint32_t count, int depth) {
+    glm::vec3 mn(1e30f), mx(-1e30f), cmn(1e30f), cmx(-1e30f);
+    for (std::uint32_t i = first; i < first + count; ++i) {
+        const std::uint32_t t = order_[i];
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3& p = scene_.vertices[scene_.indices[3 * t + static_cast<std::uint32_t>(k)]].position;
+            mn = glm::min(mn, p);
+            mx = glm::max(mx, p);
+        }
+        cmn = glm::min(cmn, centroids_[t]);
+        cmx = glm::max(cmx, centroids_[t]);
+    }
+    nodes_[node].min = mn;
+    nodes_[node].max = mx;
+    if (count <= 4 || depth > 40) {
+        nodes_[node].left = first;
+        nodes_[node].count = count;
+        return;
+    }
+    const glm::vec3 ext = cmx - cmn;
+    const int axis = ext.x > ext.y && ext.x > ext.z ? 0 : (ext.y > ext.z ? 1 : 2);
+    const std::uint32_t mid = first + count / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
+                     [&](std::uint32_t a, std::uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+    const std::uint32_t left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.push_back({});
+    nodes_.push_back({});
+    nodes_[node].left = left;
+    nodes_[node].count = 0;
+    build(left, first, mid - first, depth + 1);
+    build(left + 1, mid, first + count - mid, depth + 1);
+}
+
+template <bool AnyHit>
+bool RayTracer::traverse(const glm::vec3& o, const glm::vec3& d, float tMax, Hit* hit) const {
+    const glm::vec3 invD = 1.0f / glm::vec3(d.x == 0.0f ? 1e-30f : d.x, d.y == 0.0f ? 1e-30f : d.y,
+                                            d.z == 0.0f ? 1e-30f : d.z);
+    std::uint32_t stack[96];
+    int sp = 0;
+    stack[sp++] = 0;
+    bool found = false;
+    float best = tMax;
+    while (sp > 0) {
+        const Node& n = nodes_[stack[--sp]];
+        if (!rayBox(o, invD, n.min, n.max, best)) continue;
+        if (n.count > 0) {
+            for (std::uint32_t i = n.left; i < n.left + n.count; ++i) {
+                const std::uint32_t t = order_[i];
+                float tt, u, v;
+                const auto& V = scene_.vertices;
+                const auto& I = scene_.indices;
+                if (rayTriangle(o, d, V[I[3 * t]].position, V[I[3 * t + 1]].position, V[I[3 * t + 2]].position, best,
+                                tt, u, v)) {
+                    if (AnyHit) return true;
+                    best = tt;
+                    found = true;
+                    *hit = Hit{tt, t, u, v};
+                }
+            }
+        } else {
+            stack[sp++] = n.left;
+            stack[sp++] = n.left + 1;
+        }
+    }
+    return found;
+}
+
+bool RayTracer::closestHit(const glm::vec3& o, const glm::vec3& d, float tMax, Hit& hit) const {
+    return traverse<false>(o, d, tMax, &hit);
+}
+
+bool RayTracer::occluded(const glm::vec3& o, const glm::vec3& d, float tMax) const {
+    return traverse<true>(o, d, tMax, nullptr);
+}
+
+RayTracer::Surface RayTracer::surface(const Hit& h, const glm::vec3& rayDir) const {
+    const auto& V = scene_.vertices;
+    const auto& I = scene_.indices;
+    const scene::Vertex &a = V[I[3 * h.triangle]], &b = V[I[3 * h.triangle + 1]], &c = V[I[3 * h.triangle + 2]];
+    Surface s;
+    const float w = 1.0f - h.u - h.v;
+    s.position = w * a.position + h.u * b.position + h.v * c.position;
+    glm::vec3 n = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+    if (glm::dot(n, rayDir) > 0.0f) n = -n;
+    s.normal = n;
+    const scene::Material& m = scene_.materials[a.material];
+    glm::vec3 albedo = glm::vec3(m.baseColorFactor);
+    if (m.baseColor.image >= 0) {  // nearest texel, enough for the reference scenes' flat materials
+        const scene::Image& img = scene_.images[static_cast<size_t>(m.baseColor.image)];
+        const glm::vec2 uv = w * a.uv + h.u * b.uv + h.v * c.uv;
+        const int x = static_cast<int>(std::floor((uv.x - std::floor(uv.x)) * img.width)) % img.width;
+        const int y = static_cast<int>(std::floor((uv.y - std::floor(uv.y)) * img.height)) % img.height;
+        const std::uint8_t* p = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+        auto lin = [](std::uint8_t v) {
+            const float c = v / 255.0f;
+            return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+        };
+        albedo *= glm::vec3(lin(p[0]), lin(p[1]), lin(p[2]));
+    }
+    s.albedo = albedo;
+    s.emission = m.emissiveFactor * m.emissiveStrength;
+    return s;
+}
+
+glm::vec3 RayTracer::directDiffuse(const Surface& s) const {
+    glm::vec3 e(0.0f);
+    const float eps = 1e-4f * std::max(1.0f, glm::length(scene_.bounds.size()));
+    const glm::vec3 origin = s.position + s.normal * eps;
+    for (const auto& l : scene_.lights) {
+        if (l.type == scene::LightType::Directional) {
+            const glm::vec3 toL = -glm::normalize(l.direction);
+            const float c = glm::dot(s.normal, toL);
+            if (c > 0.0f && !occluded(origin, toL, 1e30f)) e += l.color * l.intensity * c;
+        } else {
+            glm::vec3 d = l.position - s.position;
+            const float dist = glm::length(d);
+            d /= dist;
+            const float c = glm::dot(s.normal, d);
+            if (c <= 0.0f || occluded(origin, d, dist - eps)) continue;
+            float att = 1.0f / (dist * dist);
+            if (l.range > 0.0f) {
+                const float q = dist / l.range;
+                att *= std::pow(std::clamp(1.0f - q * q * q * q, 0.0f, 1.0f), 2.0f);
+            }
+            if (l.type == scene::LightType::Spot) {
+                const float cosOuter = std::cos(l.outerConeAngle), cosInner = std::cos(l.innerConeAngle);
+                const float k = std::clamp((glm::dot(glm::normalize(l.direction), -d) - cosOuter) /
+                                               std::max(0.001f, cosInner - cosOuter), 0.0f, 1.0f);
+                att *= k * k;
+            }
+            e += l.color * l.intensity * att * c;
+        }
+    }
+    return s.emission + s.albedo / kPi * e;
+}
+
+ReferenceCamera ReferenceCamera::from(const scene::Camera& c, int width, int height) {
+    ReferenceCamera r;
+    r.position = c.position;
+    r.forward = glm::normalize(c.forward());
+    r.up = glm::normalize(c.up());
+    r.right = glm::normalize(glm::cross(r.forward, r.up));
+    r.tanHalfFov = std::tan(0.5f * c.yfov);
+    r.aspect = static_cast<float>(width) / static_cast<float>(height);
+    return r;
+}
+
+glm::vec3 ReferenceCamera::rayThroughPixelCentre(int x, int y, int width, int height) const {
+    const float sx = (2.0f * (x + 0.5f) / width - 1.0f) * tanHalfFov * aspect;
+    const float sy = (1.0f - 2.0f * (y + 0.5f) / height) * tanHalfFov;
+    return glm::normalize(forward + sx * right + sy * up);
+}
+
+ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height) {
+    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
+    parallelRows(height, [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+            Hit h;
+            glm::vec3 L(0.0f);
+            if (rt.closestHit(cam.position, d, 1e30f, h)) L = rt.directDiffuse(rt.surface(h, d));
+            float* p = img.at(x, y);
+            p[0] = L.x; p[1] = L.y; p[2] = L.z; p[3] = 1.0f;
+        }
+    });
+    return img;
+}
+
+ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
+                             const ReferenceSettings& settings) {
+    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
+    const float eps = 1e-4f * std::max(1.0f, glm::length(rt.scene().bounds.size()));
+    parallelRows(height, [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            Rng rng(settings.seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
+            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+            Hit h;
+            glm::vec3 L(0.0f);
+            if (rt.closestHit(cam.position, d, 1e30f, h)) {
+                const auto s = rt.surface(h, d);
+                const glm::vec3 n = s.normal;
+                const glm::vec3 t = std::abs(n.x) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)))
+                                                         : glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
+                const glm::vec3 b = glm::cross(n, t);
+                glm::vec3 sum(0.0f);
+                const int N = settings.indirectSamples;
+                const int side = static_cast<int>(std::sqrt(static_cast<float>(N)));
+                for (int i = 0; i < N; ++i) {
+                    // Stratified cosine-weighted directions: pdf = cos/pi, so the estimator is albedo * mean(L1).
+                    const float u1 = i < side * side ? ((i % side) + rng.next()) / side : rng.next();
+                    const float u2 = i < side * side ? ((i / side) + rng.next()) / side : rng.next();
+                    const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
+                    const glm::vec3 w = glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b +
+                                                       std::sqrt(std::max(0.0f, 1.0f - u1)) * n);
+                    Hit h2;
+                    if (rt.closestHit(s.position + n * eps, w, 1e30f, h2)) sum += rt.directDiffuse(rt.surface(h2, w));
+                }
+                L = s.albedo * sum / static_cast<float>(N);
+            }
+            float* p = img.at(x, y);
+            p[0] = L.x; p[1] = L.y; p[2] = L.z; p[3] = 1.0f;
+        }
+    });
+    return img;
+}
+
+}  // namespace svogi::cpu

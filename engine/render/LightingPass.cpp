@@ -1,0 +1,72 @@
+#include "render/LightingPass.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <imgui.h>
+
+#include "gl/State.h"
+#include "shared/interop.h"
+
+namespace svogi::render {
+
+void LightingSettings::drawUi() {
+    ImGui::ColorEdit3("sky radiance", glm::value_ptr(skyRadiance), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+    ImGui::SliderFloat("indirect diffuse", &indirectDiffuseStrength, 0.0f, 4.0f);
+}
+
+LightingPass::LightingPass(gl::ProgramRegistry& programs) : registry_(programs) {
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    emptyVao_ = gl::VertexArray(vao);
+}
+
+LightingPass::~LightingPass() {
+    for (auto& [k, p] : programs_) registry_.remove(p.get());
+}
+
+gl::Program& LightingPass::program(ViewKind kind) {
+    auto it = programs_.find(kind);
+    if (it == programs_.end()) {
+        auto p = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "render/fullscreen.vert"},
+                                         {GL_FRAGMENT_SHADER, "render/lighting.frag"}},
+            std::vector<std::string>{"SVOGI_VIEW=" + std::to_string(static_cast<int>(kind))});
+        registry_.add(p.get());
+        it = programs_.emplace(kind, std::move(p)).first;
+    }
+    return *it->second;
+}
+
+void LightingPass::render(const GBufferPass& gbuffer, const ShadowPass& shadow, const IndirectInput& indirect,
+                          View view, platform::Profiler& profiler) {
+    platform::Profiler::Scope scope(profiler, "lighting");
+    const int w = gbuffer.width(), h = gbuffer.height();
+    if (!hdr_ || hdr_.desc().width != w || hdr_.desc().height != h) {
+        hdr_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "hdr");
+        fbo_ = gl::Framebuffer({&hdr_}, nullptr, "hdr");
+    }
+    gl::RasterState state;
+    state.viewportWidth = w;
+    state.viewportHeight = h;
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    gl::apply(state);
+    gbuffer.bindForReading();
+    shadow.map().bind(gpu::kTexShadowMap);
+    shadow.sampler().bind(gpu::kTexShadowMap);
+    if (indirect.texture) {
+        indirect.texture->bind(gpu::kTexIndirect);
+    } else {
+        glBindTextureUnit(gpu::kTexIndirect, gbuffer.albedo().id());  // never read: uIndirectEnabled = 0
+    }
+    glBindSampler(gpu::kTexIndirect, 0);
+    gl::Program& p = program(view.kind);
+    p.use();
+    gpu::LightingParams params{};
+    params.sky = glm::vec4(settings.skyRadiance, 0.0f);
+    params.indirect = glm::vec4(indirect.texture ? 1.0f : 0.0f, settings.indirectDiffuseStrength, 0.0f, 0.0f);
+    params_.update(params);
+    params_.bind(gpu::kUboPass);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+}  // namespace svogi::render

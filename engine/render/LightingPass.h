@@ -1,0 +1,51 @@
+#pragma once
+// Deferred lighting into an RGBA16F HDR target: direct light, emission, and the indirect slot filled by the
+// GI pass. One program per view, compiled on first use (the view is a shader define).
+#include <glm/glm.hpp>
+
+#include <map>
+#include <memory>
+
+#include "gl/Objects.h"
+#include "gl/Program.h"
+#include "gl/UniformBlock.h"
+#include "platform/Profiler.h"
+#include "render/GBufferPass.h"
+#include "render/ShadowPass.h"
+#include "render/View.h"
+
+namespace svogi::render {
+
+struct LightingSettings {
+    glm::vec3 skyRadiance{0.35f, 0.5f, 0.8f};  //!< background radiance behind the scene (final view only), 0..10
+    float indirectDiffuseStrength = 1.0f;      //!< multiplier on indirect diffuse in the final view, 0..4
+    void drawUi();
+};
+
+struct IndirectInput {
+    const gl::Texture* texture = nullptr;  // rgb indirect radiance, a AO; null: no indirect light
+};
+
+class LightingPass {
+public:
+    explicit LightingPass(gl::ProgramRegistry& programs);
+    ~LightingPass();
+    LightingSettings settings;
+
+    void render(const GBufferPass& gbuffer, const ShadowPass& shadow, const IndirectInput& indirect, View view,
+                platform::Profiler& profiler);
+    const gl::Texture& hdr() const { return hdr_; }
+    void drawUi() { settings.drawUi(); }
+
+private:
+    gl::Program& program(ViewKind kind);
+
+    gl::ProgramRegistry& registry_;
+    std::map<ViewKind, std::unique_ptr<gl::Program>> programs_;
+    gl::Texture hdr_;
+    gl::Framebuffer fbo_;
+    gl::VertexArray emptyVao_;
+    gl::UniformBlock<gpu::LightingParams> params_;
+};
+
+}  // namespace svogi::render

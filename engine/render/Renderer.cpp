@@ -1,0 +1,112 @@
+#include "render/Renderer.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <imgui.h>
+
+#include <cmath>
+
+namespace svogi::render {
+
+namespace {
+glm::mat4 perspective(float yfov, float aspect, float znear, float zfar) {
+    return zfar > 0.0f ? glm::perspective(yfov, aspect, znear, zfar) : glm::infinitePerspective(yfov, aspect, znear);
+}
+}  // namespace
+
+CameraView makeCameraView(const scene::Camera& c, int width, int height) {
+    CameraView v;
+    v.position = c.position;
+    v.view = glm::lookAt(c.position, c.position + c.forward(), c.up());
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    v.proj = perspective(c.yfov, aspect, c.znear, c.zfar);
+    return v;
+}
+
+CameraView lookAtView(const glm::vec3& eye, const glm::vec3& target, float yfov, int width, int height,
+                      float znear) {
+    CameraView v;
+    v.position = eye;
+    glm::vec3 f = glm::normalize(target - eye);
+    const glm::vec3 up = std::abs(f.y) > 0.999f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+    v.view = glm::lookAt(eye, target, up);
+    v.proj = perspective(yfov, static_cast<float>(width) / static_cast<float>(height), znear, 0.0f);
+    return v;
+}
+
+glm::vec3 SunSettings::direction() const {
+    const float az = glm::radians(azimuthDeg), el = glm::radians(elevationDeg);
+    return glm::normalize(glm::vec3(std::cos(el) * std::sin(az), -std::sin(el), std::cos(el) * std::cos(az)));
+}
+
+SunSettings SunSettings::fromLight(const scene::Light& l) {
+    SunSettings s;
+    const glm::vec3 d = glm::normalize(l.direction);
+    s.elevationDeg = glm::degrees(std::asin(glm::clamp(-d.y, -1.0f, 1.0f)));
+    s.azimuthDeg = glm::degrees(std::atan2(d.x, d.z));
+    if (s.azimuthDeg < 0.0f) s.azimuthDeg += 360.0f;
+    s.color = l.color;
+    s.illuminance = l.intensity;
+    return s;
+}
+
+void SunSettings::drawUi() {
+    ImGui::Checkbox("sun", &enabled);
+    ImGui::SliderFloat("azimuth", &azimuthDeg, 0.0f, 360.0f, "%.1f deg");
+    ImGui::SliderFloat("elevation", &elevationDeg, 0.0f, 90.0f, "%.1f deg");
+    ImGui::ColorEdit3("sun colour", glm::value_ptr(color), ImGuiColorEditFlags_Float);
+    ImGui::SliderFloat("illuminance", &illuminance, 0.0f, 100.0f, "%.2f lux", ImGuiSliderFlags_Logarithmic);
+}
+
+Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& scene)
+    : scene_(scene),
+      profiler_(context.timerQueriesTrusted),
+      sceneGpu_(scene, SceneGpuSettings{1024, context.softwareRenderer ? 1.0f : 8.0f}),
+      shadow_(programs_),
+      gbuffer_(programs_),
+      lighting_(programs_),
+      toneMap_(programs_) {
+    const scene::Light* s = scene.sun();
+    sun = SunSettings::fromLight(s ? *s : scene::defaultSun(scene.bounds));
+}
+
+void Renderer::render(const FrameInput& in, const Overlay& overlay) {
+    profiler_.beginFrame();
+    const glm::vec3 sunDir = sun.direction();
+    shadow_.render(sceneGpu_, sunDir, profiler_);
+
+    gpu::FrameUniforms f{};
+    f.view = in.camera.view;
+    f.proj = in.camera.proj;
+    f.viewProj = in.camera.proj * in.camera.view;
+    f.invViewProj = glm::inverse(f.viewProj);
+    f.sunShadow = shadow_.worldToClip();
+    f.cameraPos = glm::vec4(in.camera.position, 1.0f);
+    f.sunDirection = glm::vec4(sunDir, sun.enabled ? 1.0f : 0.0f);
+    f.sunIlluminance = glm::vec4(sun.color * sun.illuminance, 0.0f);
+    f.viewport = glm::vec4(in.width, in.height, 1.0f / in.width, 1.0f / in.height);
+    f.shadowParams = glm::vec4(shadow_.texelWorldSize(), shadow_.settings.pcfRadius, shadow_.settings.normalOffset,
+                               shadow_.settings.depthBias);
+    f.counts = glm::uvec4(sceneGpu_.punctualLightCount(), frameIndex_, 0, 0);
+    frameBlock_.update(f);
+    frameBlock_.bind(gpu::kUboFrame);
+
+    gbuffer_.render(sceneGpu_, f.viewProj, in.width, in.height, profiler_);
+    lighting_.render(gbuffer_, shadow_, IndirectInput{}, in.view, profiler_);
+    toneMap_.render(lighting_.hdr(), in.view, profiler_);
+    if (overlay) {
+        platform::Profiler::Scope scope(profiler_, "ui");
+        overlay(toneMap_.framebuffer(), in.width, in.height);
+    }
+    ++frameIndex_;
+    profiler_.endFrame();
+}
+
+void Renderer::drawUi() {
+    if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) sun.drawUi();
+    if (ImGui::CollapsingHeader("Shadow map")) shadow_.drawUi();
+    if (ImGui::CollapsingHeader("Lighting")) lighting_.drawUi();
+    if (ImGui::CollapsingHeader("Tone mapping", ImGuiTreeNodeFlags_DefaultOpen)) toneMap_.drawUi();
+}
+
+}  // namespace svogi::render

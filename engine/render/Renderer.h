@@ -1,0 +1,91 @@
+#pragma once
+// The frame as a chain of passes: shadow map -> G-buffer -> (GI, later) -> lighting -> tone map.
+// The renderer is given a current GL context and a scene; it never creates either.
+#include <glm/glm.hpp>
+
+#include <functional>
+#include <optional>
+
+#include "gl/Program.h"
+#include "gl/UniformBlock.h"
+#include "platform/GlContext.h"
+#include "platform/Profiler.h"
+#include "render/GBufferPass.h"
+#include "render/LightingPass.h"
+#include "render/SceneGpu.h"
+#include "render/ShadowPass.h"
+#include "render/ToneMapPass.h"
+#include "render/View.h"
+#include "scene/Scene.h"
+#include "shared/interop.h"
+
+namespace svogi::render {
+
+struct CameraView {
+    glm::vec3 position{0.0f};
+    glm::mat4 view{1.0f};
+    glm::mat4 proj{1.0f};
+};
+
+// The camera matrices for a glTF camera (or the free-fly camera) at a render target's aspect.
+CameraView makeCameraView(const scene::Camera& camera, int width, int height);
+CameraView lookAtView(const glm::vec3& eye, const glm::vec3& target, float yfov, int width, int height,
+                      float znear = 0.05f);
+
+struct SunSettings {
+    bool enabled = true;
+    float azimuthDeg = 0.0f;    //!< direction the sunlight travels, around +Y, degrees 0..360
+    float elevationDeg = 60.0f; //!< height of the sun above the horizon, degrees 0..90
+    glm::vec3 color{1.0f};      //!< linear colour, 0..1
+    float illuminance = 3.0f;   //!< E in lux on a surface facing the sun, 0..100
+    glm::vec3 direction() const;  // the way sunlight travels (unit)
+    static SunSettings fromLight(const scene::Light& l);
+    void drawUi();
+};
+
+struct FrameInput {
+    CameraView camera;
+    int width = 0, height = 0;
+    View view;
+};
+
+class Renderer {
+public:
+    Renderer(const platform::ContextInfo& context, const scene::Scene& scene);
+
+    // Draws on top of the tone-mapped image (ImGui): framebuffer, width, height.
+    using Overlay = std::function<void(GLuint, int, int)>;
+
+    // Renders one frame into output() (LDR, sRGB-encoded) and hdr() (linear radiance or data).
+    void render(const FrameInput& in, const Overlay& overlay = {});
+
+    const gl::Texture& hdr() const { return lighting_.hdr(); }
+    const gl::Texture& output() const { return toneMap_.output(); }
+    GLuint outputFramebuffer() const { return toneMap_.framebuffer(); }
+
+    void drawUi();  // the renderer's own sections (each pass draws its settings)
+
+    platform::Profiler& profiler() { return profiler_; }
+    gl::ProgramRegistry& programs() { return programs_; }
+    const SceneGpu& sceneGpu() const { return sceneGpu_; }
+    const scene::Scene& scene() const { return scene_; }
+    SunSettings sun;
+    ShadowPass& shadow() { return shadow_; }
+    LightingPass& lighting() { return lighting_; }
+    ToneMapPass& toneMap() { return toneMap_; }
+    std::uint32_t frameIndex() const { return frameIndex_; }
+
+private:
+    const scene::Scene& scene_;
+    platform::Profiler profiler_;
+    gl::ProgramRegistry programs_;
+    SceneGpu sceneGpu_;
+    ShadowPass shadow_;
+    GBufferPass gbuffer_;
+    LightingPass lighting_;
+    ToneMapPass toneMap_;
+    gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
+    std::uint32_t frameIndex_ = 0;
+};
+
+}  // namespace svogi::render

@@ -1,0 +1,177 @@
+#include "render/SceneGpu.h"
+
+#include <spdlog/spdlog.h>
+#include <stb_image_resize.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "shared/interop.h"
+
+namespace svogi::render {
+
+namespace {
+
+struct LayerBuilder {
+    int size = 1;
+    std::vector<std::uint8_t> pixels;  // layers of size*size RGBA8
+    std::map<int, int> layerOfImage;
+    bool srgb = false;
+
+    int add(const scene::Scene& s, int image) {
+        if (image < 0) return -1;
+        if (auto it = layerOfImage.find(image); it != layerOfImage.end()) return it->second;
+        const scene::Image& img = s.images[static_cast<size_t>(image)];
+        const int layer = static_cast<int>(layerOfImage.size());
+        layerOfImage[image] = layer;
+        const size_t bytes = static_cast<size_t>(size) * size * 4;
+        pixels.resize(pixels.size() + bytes);
+        std::uint8_t* dst = pixels.data() + static_cast<size_t>(layer) * bytes;
+        if (img.width == size && img.height == size) {
+            std::copy(img.rgba.begin(), img.rgba.end(), dst);
+        } else if (srgb) {
+            stbir_resize_uint8_srgb(img.rgba.data(), img.width, img.height, 0, dst, size, size, 0, 4, 3, 0);
+        } else {
+            stbir_resize_uint8(img.rgba.data(), img.width, img.height, 0, dst, size, size, 0, 4);
+        }
+        return layer;
+    }
+};
+
+std::uint32_t wrapBits(const scene::TextureRef& t) {
+    return static_cast<std::uint32_t>(t.wrapS) | (static_cast<std::uint32_t>(t.wrapT) << 2);
+}
+
+int materialClass(const scene::Material& m) {
+    if (m.alphaMode == scene::AlphaMode::Mask) return 2;
+    return m.doubleSided ? 1 : 0;
+}
+
+}  // namespace
+
+SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bounds_(s.bounds) {
+    // Texture layer size: the largest image in use, limited by the setting.
+    int largest = 1;
+    for (const auto& m : s.materials)
+        for (const auto* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.emissive})
+            if (t->image >= 0) {
+                const auto& img = s.images[static_cast<size_t>(t->image)];
+                largest = std::max({largest, img.width, img.height});
+            }
+    const int layerSize = std::min(1 << static_cast<int>(std::ceil(std::log2(largest))), settings.maxTextureSize);
+    LayerBuilder srgb{layerSize, {}, {}, true}, linear{layerSize, {}, {}, false};
+
+    std::vector<gpu::GpuMaterial> mats;
+    for (const auto& m : s.materials) {
+        gpu::GpuMaterial g{};
+        g.baseColorFactor = m.baseColorFactor;
+        g.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
+        g.params = glm::vec4(m.metallic, m.roughness, m.alphaCutoff, m.normalScale);
+        g.layers = glm::ivec4(srgb.add(s, m.baseColor.image), linear.add(s, m.metallicRoughness.image),
+                              linear.add(s, m.normal.image), srgb.add(s, m.emissive.image));
+        const std::uint32_t wrap = wrapBits(m.baseColor) | (wrapBits(m.metallicRoughness) << 4) |
+                                   (wrapBits(m.normal) << 8) | (wrapBits(m.emissive) << 12);
+        g.flags = glm::uvec4(static_cast<std::uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, wrap, 0u);
+        mats.push_back(g);
+    }
+    materials_ = gl::Buffer(mats.size() * sizeof(gpu::GpuMaterial), mats.data(), 0, "materials");
+
+    auto upload = [&](LayerBuilder& b, GLenum format, const char* label) {
+        const int layers = std::max<int>(1, static_cast<int>(b.layerOfImage.size()));
+        gl::Texture t({GL_TEXTURE_2D_ARRAY, format, b.size, b.size, layers, 0}, label);
+        if (!b.layerOfImage.empty())
+            glTextureSubImage3D(t.id(), 0, 0, 0, 0, b.size, b.size, layers, GL_RGBA, GL_UNSIGNED_BYTE, b.pixels.data());
+        glGenerateTextureMipmap(t.id());
+        textureBytes_ += static_cast<size_t>(b.size) * b.size * 4 * layers * 4 / 3;
+        return t;
+    };
+    srgbArray_ = upload(srgb, GL_SRGB8_ALPHA8, "textures.srgb");
+    linearArray_ = upload(linear, GL_RGBA8, "textures.linear");
+    gl::SamplerDesc sd;
+    sd.minFilter = GL_LINEAR_MIPMAP_LINEAR;
+    sd.magFilter = GL_LINEAR;
+    sd.wrap = GL_REPEAT;  // clamp and mirror are applied in the shader per texture (material wrap bits)
+    sd.anisotropy = settings.anisotropy;
+    materialSampler_ = gl::Sampler(sd);
+
+    // Group the triangles by how they are drawn; the order inside each group is kept.
+    std::vector<std::uint32_t> grouped[3];
+    for (size_t t = 0; t < s.indices.size(); t += 3) {
+        const auto& mat = s.materials[s.vertices[s.indices[t]].material];
+        auto& g = grouped[materialClass(mat)];
+        g.insert(g.end(), {s.indices[t], s.indices[t + 1], s.indices[t + 2]});
+    }
+    std::vector<std::uint32_t> indices;
+    DrawRange* ranges[3] = {&opaqueSingleSided, &opaqueDoubleSided, &masked};
+    for (int c = 0; c < 3; ++c) {
+        ranges[c]->firstIndex = static_cast<std::uint32_t>(indices.size());
+        ranges[c]->indexCount = static_cast<std::uint32_t>(grouped[c].size());
+        indices.insert(indices.end(), grouped[c].begin(), grouped[c].end());
+    }
+    indexCount_ = static_cast<std::uint32_t>(indices.size());
+    vertices_ = gl::Buffer(s.vertices.size() * sizeof(scene::Vertex), s.vertices.data(), 0, "vertices");
+    indices_ = gl::Buffer(indices.size() * sizeof(std::uint32_t), indices.data(), 0, "indices");
+
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    vao_ = gl::VertexArray(vao);
+    glVertexArrayVertexBuffer(vao, 0, vertices_.id(), 0, sizeof(scene::Vertex));
+    glVertexArrayElementBuffer(vao, indices_.id());
+    auto attrib = [&](GLuint loc, GLint n, GLuint offset) {
+        glEnableVertexArrayAttrib(vao, loc);
+        glVertexArrayAttribFormat(vao, loc, n, GL_FLOAT, GL_FALSE, offset);
+        glVertexArrayAttribBinding(vao, loc, 0);
+    };
+    attrib(0, 3, offsetof(scene::Vertex, position));
+    attrib(1, 3, offsetof(scene::Vertex, normal));
+    attrib(2, 4, offsetof(scene::Vertex, tangent));
+    attrib(3, 2, offsetof(scene::Vertex, uv));
+    glEnableVertexArrayAttrib(vao, 4);
+    glVertexArrayAttribIFormat(vao, 4, 1, GL_UNSIGNED_INT, offsetof(scene::Vertex, material));
+    glVertexArrayAttribBinding(vao, 4, 0);
+
+    std::vector<gpu::GpuLight> lights;
+    for (const auto& l : s.lights) {
+        if (l.type == scene::LightType::Directional) continue;  // the sun travels in FrameUniforms
+        gpu::GpuLight g{};
+        g.position = glm::vec4(l.position, l.range);
+        const float type = l.type == scene::LightType::Point ? float(gpu::kLightPoint) : float(gpu::kLightSpot);
+        g.direction = glm::vec4(l.direction, type);
+        g.radiant = glm::vec4(l.color * l.intensity, 0.0f);
+        // KHR_lights_punctual's recommended smooth cone falloff, as scale and offset on cos(angle).
+        const float cosOuter = std::cos(l.outerConeAngle);
+        const float cosInner = std::cos(l.innerConeAngle);
+        const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
+        g.spot = l.type == scene::LightType::Spot ? glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f)
+                                                  : glm::vec4(0.0f, 1.0f, -1.0f, 0.0f);
+        lights.push_back(g);
+    }
+    punctualLights_ = static_cast<std::uint32_t>(lights.size());
+    lights_ = gl::Buffer(std::max<size_t>(1, lights.size()) * sizeof(gpu::GpuLight), lights.empty() ? nullptr : lights.data(), 0,
+                         "lights");
+    spdlog::info("scene on GPU: {} triangles ({} culled, {} double-sided, {} alpha-masked), {} materials, "
+                 "texture layers {}+{} at {}px",
+                 triangleCount(), opaqueSingleSided.indexCount / 3, opaqueDoubleSided.indexCount / 3,
+                 masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
+}
+
+void SceneGpu::bind() const {
+    glBindVertexArray(vao_.id());
+    materials_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboMaterials);
+    lights_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLights);
+    srgbArray_.bind(gpu::kTexBaseColorArray);
+    linearArray_.bind(gpu::kTexLinearArray);
+    materialSampler_.bind(gpu::kTexBaseColorArray);
+    materialSampler_.bind(gpu::kTexLinearArray);
+}
+
+void SceneGpu::draw(const DrawRange& r) const {
+    if (r.indexCount == 0) return;
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.indexCount), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<uintptr_t>(r.firstIndex) * sizeof(std::uint32_t)));
+}
+
+void SceneGpu::drawAll() const { draw(all()); }
+
+}  // namespace svogi::render

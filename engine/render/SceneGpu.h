@@ -1,0 +1,52 @@
+#pragma once
+// The scene on the GPU: one vertex and index buffer for the whole scene (triangles grouped by how they must
+// be drawn), materials and punctual lights as SSBOs, and every texture as a layer of one of two texture
+// arrays (sRGB: base colour and emissive; linear: normal and metallic-roughness). One binding set serves
+// every pass, so voxelization can draw the whole scene at once.
+#include <cstdint>
+
+#include "gl/Objects.h"
+#include "scene/Scene.h"
+
+namespace svogi::render {
+
+struct DrawRange {
+    std::uint32_t firstIndex = 0;
+    std::uint32_t indexCount = 0;
+};
+
+struct SceneGpuSettings {
+    int maxTextureSize = 1024;  //!< texture array layer size in texels, 64..4096 (larger images are reduced)
+    float anisotropy = 8.0f;    //!< max anisotropic filtering, 1..16 (llvmpipe: 1, its anisotropic path costs ~200x)
+};
+
+class SceneGpu {
+public:
+    SceneGpu(const scene::Scene& scene, const SceneGpuSettings& settings = {});
+
+    // Binds vertex array, materials, lights and textures (the complete input set of a scene draw).
+    void bind() const;
+    void drawAll() const;
+    void draw(const DrawRange& r) const;
+
+    // Triangle groups: opaque single-sided (back faces culled), opaque double-sided, alpha-masked.
+    DrawRange opaqueSingleSided, opaqueDoubleSided, masked;
+    DrawRange all() const { return {0, indexCount_}; }
+
+    const scene::Bounds& bounds() const { return bounds_; }
+    std::size_t triangleCount() const { return indexCount_ / 3; }
+    std::uint32_t punctualLightCount() const { return punctualLights_; }
+    std::size_t textureBytes() const { return textureBytes_; }
+
+private:
+    gl::VertexArray vao_;
+    gl::Buffer vertices_, indices_, materials_, lights_;
+    gl::Texture srgbArray_, linearArray_;
+    gl::Sampler materialSampler_;
+    std::uint32_t indexCount_ = 0;
+    std::uint32_t punctualLights_ = 0;
+    std::size_t textureBytes_ = 0;
+    scene::Bounds bounds_;
+};
+
+}  // namespace svogi::render

@@ -1,0 +1,64 @@
+#include "render/ToneMapPass.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+#include "gl/State.h"
+#include "shared/interop.h"
+
+namespace svogi::render {
+
+void ToneMapSettings::drawUi() {
+    ImGui::SliderFloat("exposure (EV)", &exposureEv, -10.0f, 10.0f, "%.2f");
+    int o = static_cast<int>(op);
+    if (ImGui::Combo("tone curve", &o, "none\0Reinhard\0ACES\0")) op = static_cast<ToneOperator>(o);
+    ImGui::SliderFloat("depth scale", &depthScale, 0.1f, 100.0f, "%.1f m", ImGuiSliderFlags_Logarithmic);
+}
+
+ToneMapPass::ToneMapPass(gl::ProgramRegistry& programs) : registry_(programs) {
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    emptyVao_ = gl::VertexArray(vao);
+}
+
+ToneMapPass::~ToneMapPass() {
+    for (auto& [k, p] : programs_) registry_.remove(p.get());
+}
+
+gl::Program& ToneMapPass::program(ViewKind kind) {
+    auto it = programs_.find(kind);
+    if (it == programs_.end()) {
+        auto p = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "render/fullscreen.vert"},
+                                         {GL_FRAGMENT_SHADER, "render/tonemap.frag"}},
+            std::vector<std::string>{"SVOGI_VIEW=" + std::to_string(static_cast<int>(kind))});
+        registry_.add(p.get());
+        it = programs_.emplace(kind, std::move(p)).first;
+    }
+    return *it->second;
+}
+
+void ToneMapPass::render(const gl::Texture& hdr, View view, platform::Profiler& profiler) {
+    platform::Profiler::Scope scope(profiler, "tonemap");
+    const int w = hdr.desc().width, h = hdr.desc().height;
+    if (!ldr_ || ldr_.desc().width != w || ldr_.desc().height != h) {
+        ldr_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA8, w, h, 1, 1}, "ldr");
+        fbo_ = gl::Framebuffer({&ldr_}, nullptr, "ldr");
+    }
+    gl::RasterState state;
+    state.viewportWidth = w;
+    state.viewportHeight = h;
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+    gl::apply(state);
+    hdr.bind(gpu::kTexHdr);
+    glBindSampler(gpu::kTexHdr, 0);
+    gl::Program& p = program(view.kind);
+    p.use();
+    params_.update({glm::vec4(std::exp2(settings.exposureEv), static_cast<float>(settings.op), settings.depthScale, 0.0f)});
+    params_.bind(gpu::kUboPass);
+    glBindVertexArray(emptyVao_.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+}  // namespace svogi::render

@@ -1,0 +1,45 @@
+#pragma once
+// HDR to an 8-bit sRGB-encoded target that ImGui draws on and that is written to PNG or the window.
+#include <map>
+#include <memory>
+
+#include "gl/Objects.h"
+#include "gl/Program.h"
+#include "gl/UniformBlock.h"
+#include "shared/interop.h"
+#include "platform/Profiler.h"
+#include "render/View.h"
+
+namespace svogi::render {
+
+enum class ToneOperator : int { None = 0, Reinhard = 1, Aces = 2 };
+
+struct ToneMapSettings {
+    float exposureEv = 0.0f;                 //!< exposure in stops (x 2^EV) for radiance views, -10..10
+    ToneOperator op = ToneOperator::Aces;    //!< tone curve for radiance views
+    float depthScale = 5.0f;                 //!< depth view shows s / (s + d), metres, 0.1..100
+    void drawUi();
+};
+
+class ToneMapPass {
+public:
+    explicit ToneMapPass(gl::ProgramRegistry& programs);
+    ~ToneMapPass();
+    ToneMapSettings settings;
+
+    void render(const gl::Texture& hdr, View view, platform::Profiler& profiler);
+    const gl::Texture& output() const { return ldr_; }
+    GLuint framebuffer() const { return fbo_.id(); }
+    void drawUi() { settings.drawUi(); }
+
+private:
+    gl::Program& program(ViewKind kind);
+    gl::ProgramRegistry& registry_;
+    std::map<ViewKind, std::unique_ptr<gl::Program>> programs_;
+    gl::Texture ldr_;
+    gl::Framebuffer fbo_;
+    gl::VertexArray emptyVao_;
+    gl::UniformBlock<gpu::ToneMapParams> params_;
+};
+
+}  // namespace svogi::render

@@ -1,0 +1,39 @@
+#pragma once
+// What a frame shows. Radiance views follow assets/scenes/README.md; data views show G-buffer contents.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "shared/interop.h"
+
+namespace svogi::render {
+
+enum class ViewKind : int {
+    Final = SVOGI_VIEW_FINAL,
+    Albedo = SVOGI_VIEW_ALBEDO,
+    Normal = SVOGI_VIEW_NORMAL,
+    Depth = SVOGI_VIEW_DEPTH,
+    DirectDiffuse = SVOGI_VIEW_DIRECT_DIFFUSE,
+    IndirectDiffuse = SVOGI_VIEW_INDIRECT_DIFFUSE,
+    IndirectSpecular = SVOGI_VIEW_INDIRECT_SPECULAR,
+    Ao = SVOGI_VIEW_AO,
+    Voxels = SVOGI_VIEW_VOXELS,
+};
+
+struct View {
+    ViewKind kind = ViewKind::Final;
+    int voxelLevel = -1;  // for ViewKind::Voxels: octree level shown (-1: the leaves)
+};
+
+// "final", "albedo", ..., "voxels:K". Returns nullopt for an unknown name.
+std::optional<View> parseView(const std::string& name);
+std::string viewName(const View& v);
+std::vector<std::string> viewNames();  // for --help and the UI
+
+// Radiance views are exposed and tone mapped; data views are encoded as they are.
+inline bool isRadianceView(ViewKind k) {
+    return k == ViewKind::Final || k == ViewKind::DirectDiffuse || k == ViewKind::IndirectDiffuse ||
+           k == ViewKind::IndirectSpecular;
+}
+
+}  // namespace svogi::render

@@ -1,0 +1,534 @@
+// glTF 2.0 import through tinygltf. Every accessor is validated against its buffer before it is read, so a
+// malformed file becomes a SceneError naming the file and the problem instead of a crash.
+#include <tiny_gltf.h>
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <spdlog/spdlog.h>
+#include <stb_image.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "scene/Scene.h"
+
+namespace svogi::scene {
+
+namespace {
+
+constexpr std::array kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+
+struct Context {
+    const tinygltf::Model& model;
+    std::string file;  // for messages
+    Scene& scene;
+
+    [[noreturn]] void fail(const std::string& problem) const { throw SceneError(file + ": " + problem); }
+    void warn(const std::string& message) const {
+        scene.warnings.push_back(message);
+        spdlog::warn("{}: {}", file, message);
+    }
+};
+
+// Decodes every image with stb_image; an image that cannot be decoded becomes empty (a warning follows when
+// a material uses it), so a broken texture never stops the scene from loading.
+bool decodeImage(tinygltf::Image* image, const int index, std::string* /*err*/, std::string* warn, int, int,
+                 const unsigned char* bytes, int size, void*) {
+    int w = 0, h = 0, comp = 0;
+    unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
+    if (!pixels) {
+        if (warn)
+            *warn += "image[" + std::to_string(index) + "] '" + image->uri + "' cannot be decoded (" +
+                     stbi_failure_reason() + ")\n";
+        image->width = image->height = 0;
+        image->image.clear();
+        return true;
+    }
+    image->width = w;
+    image->height = h;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image.assign(pixels, pixels + static_cast<size_t>(w) * h * 4);
+    stbi_image_free(pixels);
+    return true;
+}
+
+int componentCount(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return 1;
+        case TINYGLTF_TYPE_VEC2: return 2;
+        case TINYGLTF_TYPE_VEC3: return 3;
+        case TINYGLTF_TYPE_VEC4: return 4;
+        case TINYGLTF_TYPE_MAT4: return 16;
+        default: return 0;
+    }
+}
+
+int componentSize(int componentType) {
+    switch (componentType) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+        default: return 0;
+    }
+}
+
+// A checked view of an accessor's elements.
+struct AccessorView {
+    const unsigned char* data = nullptr;
+    size_t count = 0;
+    size_t stride = 0;
+    int components = 0;
+    int componentType = 0;
+    bool normalized = false;
+
+    double component(size_t i, int c) const {
+        const unsigned char* p = data + i * stride + static_cast<size_t>(c) * componentSize(componentType);
+        switch (componentType) {
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return normalized ? v / 4294967295.0 : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
+            case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
+            case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
+            default: return 0.0;
+        }
+    }
+    glm::vec4 vec(size_t i) const {
+        glm::vec4 v(0.0f, 0.0f, 0.0f, 1.0f);
+        for (int c = 0; c < std::min(components, 4); ++c) v[c] = static_cast<float>(component(i, c));
+        return v;
+    }
+};
+
+AccessorView viewAccessor(const Context& ctx, int index, const std::string& what) {
+    const auto& m = ctx.model;
+    if (index < 0 || static_cast<size_t>(index) >= m.accessors.size())
+        ctx.fail(what + " refers to accessor " + std::to_string(index) + ", which does not exist");
+    const auto& a = m.accessors[static_cast<size_t>(index)];
+    const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
+    if (a.sparse.isSparse) ctx.fail(name + " is sparse, which is not supported");
+    AccessorView v;
+    v.count = a.count;
+    v.components = componentCount(a.type);
+    v.componentType = a.componentType;
+    v.normalized = a.normalized;
+    const int csize = componentSize(a.componentType);
+    if (v.components == 0 || csize == 0) ctx.fail(name + " has an invalid type or component type");
+    if (a.bufferView < 0 || static_cast<size_t>(a.bufferView) >= m.bufferViews.size())
+        ctx.fail(name + " has no valid bufferView");
+    const auto& bv = m.bufferViews[static_cast<size_t>(a.bufferView)];
+    if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= m.buffers.size())
+        ctx.fail("bufferView " + std::to_string(a.bufferView) + " refers to a buffer that does not exist");
+    const auto& buffer = m.buffers[static_cast<size_t>(bv.buffer)];
+    if (bv.byteOffset + bv.byteLength > buffer.data.size())
+        ctx.fail("bufferView " + std::to_string(a.bufferView) + " is out of range of buffer " +
+                 std::to_string(bv.buffer) + " (" + std::to_string(bv.byteOffset + bv.byteLength) + " > " +
+                 std::to_string(buffer.data.size()) + " bytes)");
+    const size_t elementSize = static_cast<size_t>(v.components) * csize;
+    v.stride = bv.byteStride ? bv.byteStride : elementSize;
+    if (v.stride < elementSize) ctx.fail(name + ": byteStride is smaller than an element");
+    if (a.count > 0 && a.byteOffset + v.stride * (a.count - 1) + elementSize > bv.byteLength)
+        ctx.fail(name + " is out of range of its bufferView (" + std::to_string(a.count) + " elements)");
+    v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
+    return v;
+}
+
+glm::mat4 localTransform(const tinygltf::Node& n) {
+    if (n.matrix.size() == 16) {
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<size_t>(i)]);
+        return m;
+    }
+    glm::mat4 t(1.0f), r(1.0f), s(1.0f);
+    if (n.translation.size() == 3)
+        t = glm::translate(glm::mat4(1.0f), glm::vec3(n.translation[0], n.translation[1], n.translation[2]));
+    if (n.rotation.size() == 4)
+        r = glm::mat4_cast(glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
+                                     static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2])));
+    if (n.scale.size() == 3) s = glm::scale(glm::mat4(1.0f), glm::vec3(n.scale[0], n.scale[1], n.scale[2]));
+    return t * r * s;
+}
+
+Wrap toWrap(int mode) {
+    switch (mode) {
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::Clamp;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::Mirror;
+        default: return Wrap::Repeat;
+    }
+}
+
+TextureRef textureRef(const Context& ctx, int textureIndex, int texCoord, const std::string& what) {
+    TextureRef ref;
+    if (textureIndex < 0) return ref;
+    const auto& m = ctx.model;
+    if (static_cast<size_t>(textureIndex) >= m.textures.size())
+        ctx.fail(what + " refers to texture " + std::to_string(textureIndex) + ", which does not exist");
+    if (texCoord != 0) ctx.warn(what + " uses TEXCOORD_" + std::to_string(texCoord) + "; TEXCOORD_0 is used instead");
+    const auto& tex = m.textures[static_cast<size_t>(textureIndex)];
+    if (tex.source < 0 || static_cast<size_t>(tex.source) >= m.images.size()) {
+        ctx.warn(what + ": texture " + std::to_string(textureIndex) + " has no image; a neutral value is used");
+        return ref;
+    }
+    const auto& img = m.images[static_cast<size_t>(tex.source)];
+    if (img.image.empty() || img.width <= 0 || img.height <= 0) {
+        const std::string name = img.uri.empty() ? img.name : img.uri;
+        ctx.warn(what + ": image '" + name + "' is missing or cannot be decoded; a neutral value is used");
+        return ref;
+    }
+    ref.image = tex.source;
+    if (tex.sampler >= 0 && static_cast<size_t>(tex.sampler) < m.samplers.size()) {
+        ref.wrapS = toWrap(m.samplers[static_cast<size_t>(tex.sampler)].wrapS);
+        ref.wrapT = toWrap(m.samplers[static_cast<size_t>(tex.sampler)].wrapT);
+    }
+    return ref;
+}
+
+void loadMaterials(const Context& ctx) {
+    for (size_t i = 0; i < ctx.model.materials.size(); ++i) {
+        const auto& src = ctx.model.materials[i];
+        Material mat;
+        mat.name = src.name.empty() ? "material " + std::to_string(i) : src.name;
+        const std::string what = "material '" + mat.name + "'";
+        const auto& pbr = src.pbrMetallicRoughness;
+        if (pbr.baseColorFactor.size() == 4)
+            mat.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
+                                            pbr.baseColorFactor[3]);
+        mat.metallic = static_cast<float>(pbr.metallicFactor);
+        mat.roughness = static_cast<float>(pbr.roughnessFactor);
+        if (src.emissiveFactor.size() == 3)
+            mat.emissiveFactor = glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+        if (auto it = src.extensions.find("KHR_materials_emissive_strength"); it != src.extensions.end()) {
+            const auto& v = it->second.Get("emissiveStrength");
+            if (v.IsNumber()) mat.emissiveStrength = static_cast<float>(v.GetNumberAsDouble());
+        }
+        mat.alphaCutoff = static_cast<float>(src.alphaCutoff);
+        if (src.alphaMode == "MASK") mat.alphaMode = AlphaMode::Mask;
+        else if (src.alphaMode == "BLEND") mat.alphaMode = AlphaMode::Blend;
+        mat.doubleSided = src.doubleSided;
+        mat.normalScale = static_cast<float>(src.normalTexture.scale);
+        mat.baseColor = textureRef(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, what + " baseColorTexture");
+        mat.metallicRoughness = textureRef(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                                           what + " metallicRoughnessTexture");
+        mat.normal = textureRef(ctx, src.normalTexture.index, src.normalTexture.texCoord, what + " normalTexture");
+        mat.emissive = textureRef(ctx, src.emissiveTexture.index, src.emissiveTexture.texCoord, what + " emissiveTexture");
+        ctx.scene.materials.push_back(std::move(mat));
+    }
+}
+
+// Flat normals for a triangle list without NORMAL (the glTF rule), after un-indexing.
+void generateFlatNormals(std::vector<Vertex>& verts, std::vector<uint32_t>& idx) {
+    std::vector<Vertex> flat;
+    flat.reserve(idx.size());
+    for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+        Vertex a = verts[idx[t]], b = verts[idx[t + 1]], c = verts[idx[t + 2]];
+        glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);
+        const float len = glm::length(n);
+        n = len > 0.0f ? n / len : glm::vec3(0, 1, 0);
+        a.normal = b.normal = c.normal = n;
+        flat.push_back(a);
+        flat.push_back(b);
+        flat.push_back(c);
+    }
+    verts = std::move(flat);
+    idx.resize(verts.size());
+    for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<uint32_t>(i);
+}
+
+// Per-vertex tangents from UV gradients (accumulated over the triangles), orthogonalised against N.
+void generateTangents(std::vector<Vertex>& verts, const std::vector<uint32_t>& idx) {
+    std::vector<glm::vec3> tan(verts.size(), glm::vec3(0.0f)), bit(verts.size(), glm::vec3(0.0f));
+    for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+        const Vertex &a = verts[idx[t]], &b = verts[idx[t + 1]], &c = verts[idx[t + 2]];
+        const glm::vec3 e1 = b.position - a.position, e2 = c.position - a.position;
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (std::abs(det) < 1e-20f) continue;
+        const float r = 1.0f / det;
+        const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
+        const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
+        for (int k = 0; k < 3; ++k) {
+            tan[idx[t + static_cast<size_t>(k)]] += sdir;
+            bit[idx[t + static_cast<size_t>(k)]] += tdir;
+        }
+    }
+    for (size_t i = 0; i < verts.size(); ++i) {
+        const glm::vec3 n = verts[i].normal;
+        glm::vec3 t = tan[i] - n * glm::dot(n, tan[i]);
+        if (glm::dot(t, t) < 1e-12f) {  // no usable UVs: any vector perpendicular to N
+            t = std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0)) : glm::cross(n, glm::vec3(0, 1, 0));
+        }
+        t = glm::normalize(t);
+        const float w = glm::dot(glm::cross(n, t), bit[i]) < 0.0f ? -1.0f : 1.0f;
+        verts[i].tangent = glm::vec4(t, w);
+    }
+}
+
+void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const glm::mat4& world,
+                   const std::string& what) {
+    Scene& scene = ctx.scene;
+    int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        ctx.warn(what + ": points and lines are not rendered");
+        return;
+    }
+    auto attr = [&](const char* name) {
+        auto it = prim.attributes.find(name);
+        return it == prim.attributes.end() ? -1 : it->second;
+    };
+    if (attr("POSITION") < 0) ctx.fail(what + " has no POSITION attribute");
+    const AccessorView pos = viewAccessor(ctx, attr("POSITION"), what + " POSITION");
+    if (pos.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT || pos.components != 3)
+        ctx.fail(what + ": POSITION must be float VEC3");
+    const size_t n = pos.count;
+    auto optional = [&](const char* name, int comps) -> std::optional<AccessorView> {
+        if (attr(name) < 0) return std::nullopt;
+        AccessorView v = viewAccessor(ctx, attr(name), what + " " + name);
+        if (v.components != comps) ctx.fail(what + ": " + name + " must have " + std::to_string(comps) + " components");
+        if (v.count != n) ctx.fail(what + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION has " + std::to_string(n));
+        return v;
+    };
+    const auto normals = optional("NORMAL", 3);
+    const auto tangents = optional("TANGENT", 4);
+    const auto uvs = optional("TEXCOORD_0", 2);
+
+    int material = prim.material;
+    if (material < 0 || static_cast<size_t>(material) >= ctx.model.materials.size()) {
+        if (material >= 0) ctx.fail(what + " refers to material " + std::to_string(material) + ", which does not exist");
+        material = -1;  // resolved to the default material below
+    }
+
+    std::vector<Vertex> verts(n);
+    for (size_t i = 0; i < n; ++i) {
+        Vertex& v = verts[i];
+        v.position = glm::vec3(pos.vec(i));
+        v.normal = normals ? glm::vec3(normals->vec(i)) : glm::vec3(0, 1, 0);
+        v.tangent = tangents ? tangents->vec(i) : glm::vec4(1, 0, 0, 1);
+        v.uv = uvs ? glm::vec2(uvs->vec(i)) : glm::vec2(0.0f);
+    }
+
+    std::vector<uint32_t> idx;
+    if (prim.indices >= 0) {
+        const AccessorView iv = viewAccessor(ctx, prim.indices, what + " indices");
+        if (iv.components != 1 || (iv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                                   iv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                                   iv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+            ctx.fail(what + ": indices must be unsigned byte, short or int scalars");
+        AccessorView raw = iv;
+        raw.normalized = false;
+        idx.resize(iv.count);
+        for (size_t i = 0; i < iv.count; ++i) {
+            const double value = raw.component(i, 0);
+            if (value >= static_cast<double>(n))
+                ctx.fail(what + ": index " + std::to_string(static_cast<uint64_t>(value)) + " at position " +
+                         std::to_string(i) + " is out of range (" + std::to_string(n) + " vertices)");
+            idx[i] = static_cast<uint32_t>(value);
+        }
+    } else {
+        idx.resize(n);
+        for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
+    }
+    if (mode != TINYGLTF_MODE_TRIANGLES) {  // strips and fans to a list
+        std::vector<uint32_t> list;
+        for (size_t i = 2; i < idx.size(); ++i) {
+            if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+                if (i % 2 == 0) list.insert(list.end(), {idx[i - 2], idx[i - 1], idx[i]});
+                else list.insert(list.end(), {idx[i - 1], idx[i - 2], idx[i]});
+            } else {
+                list.insert(list.end(), {idx[0], idx[i - 1], idx[i]});
+            }
+        }
+        idx = std::move(list);
+    }
+    idx.resize(idx.size() - idx.size() % 3);
+    if (idx.empty()) return;
+
+    // To world space; a mirroring transform flips the winding so front faces stay front faces.
+    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(world));
+    const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
+    for (Vertex& v : verts) {
+        v.position = glm::vec3(world * glm::vec4(v.position, 1.0f));
+        if (normals) {
+            const glm::vec3 nn = normalMatrix * v.normal;
+            v.normal = glm::length(nn) > 0.0f ? glm::normalize(nn) : glm::vec3(0, 1, 0);
+        }
+        if (tangents) {
+            const glm::vec3 t = glm::mat3(world) * glm::vec3(v.tangent);
+            v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(1, 0, 0),
+                                  (v.tangent.w < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f));
+        }
+    }
+    if (mirrored)
+        for (size_t t = 0; t < idx.size(); t += 3) std::swap(idx[t + 1], idx[t + 2]);
+    if (!normals) generateFlatNormals(verts, idx);
+    if (!tangents) generateTangents(verts, idx);
+
+    const uint32_t base = static_cast<uint32_t>(scene.vertices.size());
+    const uint32_t mat = material < 0 ? UINT32_MAX : static_cast<uint32_t>(material);
+    for (Vertex& v : verts) {
+        v.material = mat;
+        scene.bounds.extend(v.position);
+        scene.vertices.push_back(v);
+    }
+    for (uint32_t i : idx) scene.indices.push_back(base + i);
+    ++scene.primitiveCount;
+}
+
+void loadLight(const Context& ctx, int index, const glm::mat4& world) {
+    const auto& lights = ctx.model.lights;
+    if (index < 0 || static_cast<size_t>(index) >= lights.size())
+        ctx.fail("a node refers to light " + std::to_string(index) + ", which does not exist");
+    const auto& src = lights[static_cast<size_t>(index)];
+    Light l;
+    l.name = src.name;
+    if (src.type == "directional") l.type = LightType::Directional;
+    else if (src.type == "point") l.type = LightType::Point;
+    else if (src.type == "spot") l.type = LightType::Spot;
+    else ctx.fail("light " + std::to_string(index) + " has unknown type '" + src.type + "'");
+    if (src.color.size() == 3) l.color = glm::vec3(src.color[0], src.color[1], src.color[2]);
+    l.intensity = static_cast<float>(src.intensity);
+    l.range = static_cast<float>(src.range);
+    l.innerConeAngle = static_cast<float>(src.spot.innerConeAngle);
+    l.outerConeAngle = static_cast<float>(src.spot.outerConeAngle);
+    l.position = glm::vec3(world[3]);
+    l.direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
+    ctx.scene.lights.push_back(l);
+}
+
+void loadCamera(const Context& ctx, int index, const glm::mat4& world, const std::string& nodeName) {
+    const auto& cams = ctx.model.cameras;
+    if (index < 0 || static_cast<size_t>(index) >= cams.size())
+        ctx.fail("node '" + nodeName + "' refers to camera " + std::to_string(index) + ", which does not exist");
+    const auto& src = cams[static_cast<size_t>(index)];
+    if (src.type != "perspective") {
+        ctx.warn("camera '" + src.name + "' is orthographic, which is not supported; skipped");
+        return;
+    }
+    Camera c;
+    c.name = !src.name.empty() ? src.name : !nodeName.empty() ? nodeName : "camera " + std::to_string(index);
+    c.position = glm::vec3(world[3]);
+    glm::mat3 rot(world);
+    for (int i = 0; i < 3; ++i) rot[i] = glm::normalize(rot[i]);
+    c.orientation = glm::quat_cast(rot);
+    c.yfov = static_cast<float>(src.perspective.yfov);
+    c.aspectRatio = static_cast<float>(src.perspective.aspectRatio);
+    c.znear = static_cast<float>(src.perspective.znear);
+    c.zfar = static_cast<float>(src.perspective.zfar);
+    if (c.yfov <= 0.0f || c.znear <= 0.0f) ctx.fail("camera '" + c.name + "' has a non-positive yfov or znear");
+    ctx.scene.cameras.push_back(c);
+}
+
+void visitNode(const Context& ctx, int index, const glm::mat4& parent, std::set<int>& visiting) {
+    const auto& nodes = ctx.model.nodes;
+    if (index < 0 || static_cast<size_t>(index) >= nodes.size())
+        ctx.fail("node " + std::to_string(index) + " does not exist");
+    if (!visiting.insert(index).second) ctx.fail("node " + std::to_string(index) + " is part of a cycle");
+    const auto& node = nodes[static_cast<size_t>(index)];
+    const glm::mat4 world = parent * localTransform(node);
+    if (node.mesh >= 0) {
+        if (static_cast<size_t>(node.mesh) >= ctx.model.meshes.size())
+            ctx.fail("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+        const auto& mesh = ctx.model.meshes[static_cast<size_t>(node.mesh)];
+        for (size_t p = 0; p < mesh.primitives.size(); ++p)
+            loadPrimitive(ctx, mesh.primitives[p], world,
+                          "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p));
+    }
+    if (node.camera >= 0) loadCamera(ctx, node.camera, world, node.name);
+    if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
+        const auto& v = it->second.Get("light");
+        if (v.IsInt() || v.IsNumber()) loadLight(ctx, static_cast<int>(v.GetNumberAsDouble()), world);
+    }
+    for (int child : node.children) visitNode(ctx, child, world, visiting);
+    visiting.erase(index);
+}
+
+}  // namespace
+
+Scene loadScene(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) throw SceneError(name + ": no such file");
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(decodeImage, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const std::string ext = file.extension().string();
+    bool ok = false;
+    if (ext == ".glb" || ext == ".GLB")
+        ok = loader.LoadBinaryFromFile(&model, &err, &warn, name);
+    else if (ext == ".gltf" || ext == ".GLTF")
+        ok = loader.LoadASCIIFromFile(&model, &err, &warn, name);
+    else
+        throw SceneError(name + ": not a glTF file (expected .gltf or .glb)");
+    if (!ok) {
+        std::string reason = err.empty() ? "cannot be parsed" : err;
+        std::replace(reason.begin(), reason.end(), '\n', ' ');
+        while (!reason.empty() && reason.back() == ' ') reason.pop_back();
+        throw SceneError(name + ": " + reason);
+    }
+
+    Scene scene;
+    scene.path = file;
+    Context ctx{model, name, scene};
+    if (!warn.empty()) {
+        std::istringstream lines(warn);
+        for (std::string line; std::getline(lines, line);)
+            if (!line.empty()) ctx.warn(line);
+    }
+    for (const auto& req : model.extensionsRequired)
+        if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), req) == kSupportedExtensions.end())
+            ctx.fail("requires extension " + req + ", which is not supported");
+
+    loadMaterials(ctx);
+    std::vector<int> roots;
+    if (!model.scenes.empty()) {
+        const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (static_cast<size_t>(s) >= model.scenes.size()) ctx.fail("default scene " + std::to_string(s) + " does not exist");
+        roots = model.scenes[static_cast<size_t>(s)].nodes;
+    } else {  // no scene: every node that is nobody's child
+        std::vector<bool> isChild(model.nodes.size(), false);
+        for (const auto& n : model.nodes)
+            for (int c : n.children)
+                if (c >= 0 && static_cast<size_t>(c) < isChild.size()) isChild[static_cast<size_t>(c)] = true;
+        for (size_t i = 0; i < model.nodes.size(); ++i)
+            if (!isChild[i]) roots.push_back(static_cast<int>(i));
+    }
+    std::set<int> visiting;
+    for (int r : roots) visitNode(ctx, r, glm::mat4(1.0f), visiting);
+    if (scene.indices.empty()) ctx.fail("contains no triangles");
+
+    // Primitives without a material get the glTF default material (appended last).
+    const bool needsDefault = std::any_of(scene.vertices.begin(), scene.vertices.end(),
+                                          [](const Vertex& v) { return v.material == UINT32_MAX; });
+    if (needsDefault || scene.materials.empty()) {
+        Material def;
+        def.name = "default";
+        scene.materials.push_back(def);
+        const uint32_t id = static_cast<uint32_t>(scene.materials.size() - 1);
+        for (Vertex& v : scene.vertices)
+            if (v.material == UINT32_MAX) v.material = id;
+    }
+
+    scene.images.resize(model.images.size());
+    for (size_t i = 0; i < model.images.size(); ++i) {
+        auto& src = model.images[i];
+        Image& dst = scene.images[i];
+        dst.name = src.uri.empty() ? src.name : src.uri;
+        if (src.image.empty()) continue;
+        dst.width = src.width;
+        dst.height = src.height;
+        dst.rgba = std::move(src.image);
+    }
+    return scene;
+}
+
+}  // namespace svogi::scene

@@ -1,0 +1,126 @@
+#pragma once
+// The scene as the renderer sees it: one flattened, world-space triangle soup (so that voxelization, the
+// shadow map and the G-buffer are each one draw of the whole scene), materials, decoded images, lights and
+// cameras. The scene is static: node transforms are applied at load time.
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace svogi::scene {
+
+// "file: problem" errors for anything that makes the file unusable.
+class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Vertex {
+    glm::vec3 position;  // world space
+    glm::vec3 normal;    // world space, unit
+    glm::vec4 tangent;   // xyz world space, w bitangent sign (B = cross(N, T) * w)
+    glm::vec2 uv;
+    std::uint32_t material;
+};
+static_assert(sizeof(Vertex) == 52);
+
+struct Bounds {
+    glm::vec3 min{1e30f};
+    glm::vec3 max{-1e30f};
+    void extend(const glm::vec3& p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+    bool empty() const { return min.x > max.x; }
+    glm::vec3 center() const { return 0.5f * (min + max); }
+    glm::vec3 size() const { return max - min; }
+};
+
+enum class Wrap : std::uint32_t { Repeat = 0, Clamp = 1, Mirror = 2 };
+
+struct TextureRef {
+    int image = -1;  // index into Scene::images, -1 when the material has no such texture
+    Wrap wrapS = Wrap::Repeat;
+    Wrap wrapT = Wrap::Repeat;
+};
+
+enum class AlphaMode : std::uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
+
+struct Material {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    glm::vec3 emissiveFactor{0.0f};
+    float emissiveStrength = 1.0f;
+    float metallic = 1.0f;
+    float roughness = 1.0f;
+    float normalScale = 1.0f;
+    float alphaCutoff = 0.5f;
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    bool doubleSided = false;
+    TextureRef baseColor, metallicRoughness, normal, emissive;
+};
+
+struct Image {
+    std::string name;  // uri or name, for messages
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;  // RGBA8
+};
+
+enum class LightType { Directional, Point, Spot };
+
+struct Light {
+    std::string name;
+    LightType type = LightType::Directional;
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;  // lux (directional) or candela (point, spot)
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the way the light travels
+    float range = 0.0f;                      // 0: infinite
+    float innerConeAngle = 0.0f;
+    float outerConeAngle = 0.785398f;
+};
+
+struct Camera {
+    std::string name;
+    glm::vec3 position{0.0f};
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f};  // looks along local -Z, up +Y
+    float yfov = 0.8f;
+    float aspectRatio = 0.0f;  // 0: take the render target's
+    float znear = 0.05f;
+    float zfar = 0.0f;  // 0: infinite
+    glm::vec3 forward() const { return orientation * glm::vec3(0, 0, -1); }
+    glm::vec3 up() const { return orientation * glm::vec3(0, 1, 0); }
+};
+
+struct Scene {
+    std::filesystem::path path;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  // triangles
+    std::vector<Material> materials;     // never empty: a default material is added when needed
+    std::vector<Image> images;
+    std::vector<Light> lights;
+    std::vector<Camera> cameras;
+    std::vector<std::string> warnings;
+    Bounds bounds;
+    std::size_t primitiveCount = 0;
+
+    std::size_t triangleCount() const { return indices.size() / 3; }
+    const Light* sun() const;  // the first directional light, or null
+    const Camera* findCamera(const std::string& name) const;
+};
+
+// Loads .gltf or .glb. Throws SceneError("<file>: <problem>") when the file cannot be used; recoverable
+// problems (a missing texture, an unsupported primitive mode) become warnings in Scene::warnings.
+Scene loadScene(const std::filesystem::path& file);
+
+// A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
+Light defaultSun(const Bounds& bounds);
+
+// A camera for scenes that bring none: inside the bounds, looking along the longest horizontal axis.
+Camera defaultCamera(const Bounds& bounds);
+
+}  // namespace svogi::scene

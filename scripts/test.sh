@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Quick start (b): set up, build, and run every test: the whole CTest suite (CPU, GPU on llvmpipe, command
+# line, window under Xvfb), then the CPU-side tests again under ASan + UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build_dir=${SVOGI_BUILD_DIR:-build}
+export MESA_SHADER_CACHE_DIR="$PWD/$build_dir/mesa-shader-cache"
+ctest --test-dir "$build_dir" --output-on-failure --timeout 900 -j2
+
+asan_dir=${build_dir}-asan
+cmake -S . -B "$asan_dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSVOGI_SANITIZE=ON >/dev/null
+cmake --build "$asan_dir" --parallel --target svogi_cpu_tests
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir "$asan_dir" --output-on-failure -j2

@@ -1,0 +1,2 @@
+// Shadow-map depth for opaque materials: depth only.
+void main() {}

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The svogi command line: --help everywhere, one-line errors with a non-zero exit, headless output files.
+set -u
+svogi=$1; root=$2; out=$3
+mkdir -p "$out"
+fail=0
+scene="$root/assets/scenes/cornell-sun.gltf"
+
+expect_error() {  # expect_error "what" "pattern" args...
+    local what=$1 pattern=$2; shift 2
+    local msg rc
+    msg=$("$svogi" "$@" 2>&1 >/dev/null); rc=$?
+    local lines; lines=$(printf '%s\n' "$msg" | grep -c .)
+    if [ $rc -eq 0 ] || ! grep -q -- "$pattern" <<<"$msg" || [ "$lines" -ne 1 ]; then
+        echo "FAIL $what: rc=$rc lines=$lines msg=$msg"; fail=1
+    else
+        echo "ok   $what: $msg"
+    fi
+}
+
+for sub in "" render view bench; do
+    if ! "$svogi" $sub --help >/dev/null 2>&1; then echo "FAIL --help for '$sub'"; fail=1; fi
+done
+expect_error "missing scene" "no such file" render "$out/missing.gltf" --out "$out/x.png" --log-level off
+expect_error "bad output extension" "must end in .png or .hdr" render "$scene" --out "$out/x.jpg" --log-level off
+expect_error "unknown view" "unknown view 'bogus'" render "$scene" --out "$out/x.png" --view bogus --log-level off
+expect_error "bad size" "WxH" render "$scene" --out "$out/x.png" --size 12by3 --log-level off
+expect_error "unknown camera" "no camera named 'nope'" render "$scene" --out "$out/x.png" --camera nope --log-level off
+expect_error "eye without target" "go together" render "$scene" --out "$out/x.png" --eye 1,2,3 --log-level off
+expect_error "unknown option" "--bogus" render "$scene" --out "$out/x.png" --bogus
+printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
+expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
+
+# Headless renders: PNG and HDR, the path printed on stdout.
+p=$("$svogi" render "$scene" --size 64x64 --camera front --out "$out/front.png" --log-level warn) || { echo "FAIL render png"; fail=1; }
+[ -s "$out/front.png" ] && [ "$p" = "$out/front.png" ] || { echo "FAIL png not written or path not printed ($p)"; fail=1; }
+"$svogi" render "$scene" --size 64x64 --view direct-diffuse --out "$out/front.hdr" --log-level warn >/dev/null || { echo "FAIL render hdr"; fail=1; }
+head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; fail=1; }
+"$svogi" render "$scene" --size 96x64 --ui --out "$out/ui.png" --log-level warn >/dev/null || { echo "FAIL render --ui"; fail=1; }
+"$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
+grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
+[ $fail -eq 0 ] && echo "cli: all passed"
+exit $fail

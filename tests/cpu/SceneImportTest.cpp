@@ -1,0 +1,242 @@
+// glTF import: the shipped scenes, Sponza's known figures, and every error path (files broken on purpose).
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "scene/Scene.h"
+#include "support/GltfWriter.h"
+
+using namespace svogi;
+
+namespace {
+
+const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets";
+
+test::GltfWriter triangleScene() {
+    test::GltfWriter w;
+    const int m = w.addMaterial({});
+    w.addTriangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, m);
+    return w;
+}
+
+std::string loadError(const std::filesystem::path& p) {
+    try {
+        scene::loadScene(p);
+    } catch (const scene::SceneError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(SceneImport, SponzaMatchesItsReadme) {
+    const scene::Scene s = scene::loadScene(kAssets / "sponza/Sponza.gltf");
+    EXPECT_EQ(s.triangleCount(), 262267u);
+    EXPECT_EQ(s.primitiveCount, 103u);
+    EXPECT_EQ(s.materials.size(), 25u);
+    EXPECT_EQ(s.images.size(), 69u);
+    // Node scale 0.008 applied: README world bounds.
+    EXPECT_NEAR(s.bounds.min.x, -15.36757f, 2e-3f);
+    EXPECT_NEAR(s.bounds.min.y, -1.01154f, 2e-3f);
+    EXPECT_NEAR(s.bounds.min.z, -9.46246f, 2e-3f);
+    EXPECT_NEAR(s.bounds.max.x, 14.39927f, 2e-3f);
+    EXPECT_NEAR(s.bounds.max.y, 11.43602f, 2e-3f);
+    EXPECT_NEAR(s.bounds.max.z, 8.84315f, 2e-3f);
+    int masked = 0;
+    for (const auto& m : s.materials) {
+        if (m.alphaMode == scene::AlphaMode::Mask) {
+            ++masked;
+            EXPECT_FLOAT_EQ(m.alphaCutoff, 0.5f);
+            EXPECT_TRUE(m.doubleSided);
+            EXPECT_GE(m.baseColor.image, 0);
+        }
+    }
+    EXPECT_EQ(masked, 3);
+    EXPECT_TRUE(s.lights.empty());
+    EXPECT_TRUE(s.warnings.empty());
+    for (const auto& img : s.images) EXPECT_FALSE(img.rgba.empty()) << img.name;
+    // Tangent sign survives import (58% are -1 per the README) and every normal is unit length.
+    size_t negative = 0;
+    for (const auto& v : s.vertices) {
+        negative += v.tangent.w < 0.0f;
+        ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-3f);
+    }
+    EXPECT_NEAR(static_cast<double>(negative) / s.vertices.size(), 0.58, 0.03);
+}
+
+TEST(SceneImport, AnalyticScenes) {
+    const scene::Scene sun = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
+    ASSERT_NE(sun.sun(), nullptr);
+    EXPECT_FLOAT_EQ(sun.sun()->intensity, 3.0f);
+    ASSERT_NE(sun.findCamera("front"), nullptr);
+    EXPECT_NEAR(sun.findCamera("front")->position.z, 3.9f, 1e-5f);
+    EXPECT_NEAR(glm::length(sun.sun()->direction), 1.0f, 1e-5f);
+    EXPECT_LT(sun.sun()->direction.y, 0.0f);  // shining down
+
+    const scene::Scene em = scene::loadScene(kAssets / "scenes/cornell-emissive.gltf");
+    bool panel = false;
+    for (const auto& m : em.materials)
+        if (m.name == "panel") {
+            panel = true;
+            EXPECT_FLOAT_EQ(m.emissiveStrength, 20.0f);
+            EXPECT_EQ(m.emissiveFactor, glm::vec3(1.0f));
+        }
+    EXPECT_TRUE(panel);
+    const scene::Scene sealed = scene::loadScene(kAssets / "scenes/sealed-room.gltf");
+    EXPECT_NE(sealed.findCamera("inside"), nullptr);
+    EXPECT_NE(sealed.findCamera("outside"), nullptr);
+}
+
+TEST(SceneImport, GeneratesFlatNormalsAndTangents) {
+    test::GltfWriter w;
+    const int m = w.addMaterial({});
+    w.addTriangles({{0, 0, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, 0}, {1, 0}, {0, 1}}, m, /*withNormals=*/false);
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "no-normals"));
+    ASSERT_EQ(s.vertices.size(), 3u);
+    for (const auto& v : s.vertices) {
+        EXPECT_NEAR(v.normal.y, 1.0f, 1e-5f);  // counter-clockwise seen from +Y
+        EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-5f);
+        EXPECT_NEAR(v.tangent.x, 1.0f, 1e-5f);  // +U runs along +X
+    }
+}
+
+TEST(SceneImport, NodeHierarchyTransformsCompose) {
+    test::GltfWriter w = triangleScene();
+    auto& j = w.json();
+    // Parent scales by 2 and translates by (0, 10, 0); the mesh node becomes its child.
+    j["nodes"].push_back({{"scale", {2, 2, 2}}, {"translation", {0, 10, 0}}, {"children", {0}}});
+    j["scenes"][0]["nodes"] = {j["nodes"].size() - 1};
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "hierarchy"));
+    EXPECT_NEAR(s.bounds.max.x, 2.0f, 1e-5f);
+    EXPECT_NEAR(s.bounds.min.y, 10.0f, 1e-5f);
+    EXPECT_NEAR(s.bounds.max.y, 12.0f, 1e-5f);
+}
+
+TEST(SceneImport, EveryIndexType) {
+    for (int type : {5121, 5123, 5125}) {
+        test::GltfWriter w = triangleScene();
+        auto& j = w.json();
+        const int indexAccessor = j["meshes"][0]["primitives"][0]["indices"];
+        const int view = j["accessors"][indexAccessor]["bufferView"];
+        const size_t offset = j["bufferViews"][view]["byteOffset"];
+        auto& bin = w.bin();
+        const size_t elem = type == 5121 ? 1 : type == 5123 ? 2 : 4;
+        bin.resize(offset + 3 * elem);
+        for (size_t i = 0; i < 3; ++i)
+            for (size_t b = 0; b < elem; ++b) bin[offset + i * elem + b] = b == 0 ? static_cast<unsigned char>(2 - i) : 0;
+        j["bufferViews"][view]["byteLength"] = 3 * elem;
+        j["accessors"][indexAccessor]["componentType"] = type;
+        const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "index" + std::to_string(type)));
+        ASSERT_EQ(s.indices.size(), 3u) << type;
+        EXPECT_EQ(s.indices[0], 2u) << type;
+    }
+}
+
+TEST(SceneImport, MissingTextureWarnsAndFallsBack) {
+    test::GltfWriter w;
+    test::TestMaterial tm;
+    tm.baseColorImage = "does-not-exist.png";
+    const int m = w.addMaterial(tm);
+    w.addTriangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, m);
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "missing-texture"));
+    EXPECT_EQ(s.materials[0].baseColor.image, -1);
+    bool named = false;
+    for (const auto& warning : s.warnings) named |= warning.find("does-not-exist.png") != std::string::npos;
+    EXPECT_TRUE(named) << "a warning must name the missing texture";
+}
+
+TEST(SceneImport, UndecodableTextureWarnsAndFallsBack) {
+    const auto dir = test::testOutputDir("import");
+    std::ofstream(dir / "garbage.png") << "this is not a PNG file at all";
+    test::GltfWriter w;
+    test::TestMaterial tm;
+    tm.baseColorImage = "garbage.png";
+    const int m = w.addMaterial(tm);
+    w.addTriangles({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0}, {1, 0}, {0, 1}}, m);
+    const scene::Scene s = scene::loadScene(w.write(dir, "garbage-texture"));
+    EXPECT_EQ(s.materials[0].baseColor.image, -1);
+    bool named = false;
+    for (const auto& warning : s.warnings) named |= warning.find("garbage.png") != std::string::npos;
+    EXPECT_TRUE(named);
+}
+
+struct BrokenCase {
+    const char* name;
+    void (*breakIt)(test::GltfWriter&, const std::filesystem::path& dir);
+    const char* expected;  // part of the message
+};
+
+class BrokenFile : public ::testing::TestWithParam<BrokenCase> {};
+
+TEST_P(BrokenFile, GivesAClearErrorNamingTheFile) {
+    const auto dir = test::testOutputDir("import/broken");
+    test::GltfWriter w = triangleScene();
+    GetParam().breakIt(w, dir);
+    std::filesystem::path path = dir / (std::string(GetParam().name) + ".gltf");
+    if (!std::filesystem::exists(path)) path = w.write(dir, GetParam().name);
+    const std::string error = loadError(path);
+    ASSERT_FALSE(error.empty()) << "loading must fail";
+    EXPECT_NE(error.find(path.string()), std::string::npos) << error;
+    EXPECT_NE(error.find(GetParam().expected), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Errors, BrokenFile,
+    ::testing::Values(
+        BrokenCase{"malformed-json",
+                   [](test::GltfWriter&, const std::filesystem::path& d) {
+                       std::ofstream(d / "malformed-json.gltf") << "{ \"asset\": { \"version\": \"2.0\" ";
+                   },
+                   "parse"},
+        BrokenCase{"accessor-out-of-range",
+                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["accessors"][0]["count"] = 1000; },
+                   "out of range"},
+        BrokenCase{"index-out-of-range",
+                   [](test::GltfWriter& w, const std::filesystem::path&) {
+                       const int ia = w.json()["meshes"][0]["primitives"][0]["indices"];
+                       const int view = w.json()["accessors"][ia]["bufferView"];
+                       const size_t off = w.json()["bufferViews"][view]["byteOffset"];
+                       w.bin()[off] = 200;  // index 200 of 3 vertices
+                   },
+                   "index 200"},
+        BrokenCase{"unsupported-required-extension",
+                   [](test::GltfWriter& w, const std::filesystem::path&) {
+                       w.json()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                       w.json()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                   },
+                   "KHR_draco_mesh_compression"},
+        BrokenCase{"missing-accessor",
+                   [](test::GltfWriter& w, const std::filesystem::path&) {
+                       w.json()["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;
+                   },
+                   "accessor 42"},
+        BrokenCase{"truncated-buffer",
+                   [](test::GltfWriter& w, const std::filesystem::path&) { w.bin().resize(8); },
+                   "buffer"},
+        BrokenCase{"bad-material",
+                   [](test::GltfWriter& w, const std::filesystem::path&) {
+                       w.json()["meshes"][0]["primitives"][0]["material"] = 7;
+                   },
+                   "material 7"},
+        BrokenCase{"node-cycle",
+                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["nodes"][0]["children"] = {0}; },
+                   "cycle"},
+        BrokenCase{"no-triangles",
+                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["scenes"][0]["nodes"] = nlohmann::json::array(); },
+                   "no triangles"}),
+    [](const auto& info) {
+        std::string n = info.param.name;
+        std::replace(n.begin(), n.end(), '-', '_');
+        return n;
+    });
+
+TEST(SceneImport, MissingFileAndWrongExtension) {
+    EXPECT_NE(loadError("/nonexistent/scene.gltf").find("no such file"), std::string::npos);
+    const auto dir = test::testOutputDir("import");
+    std::ofstream(dir / "scene.obj") << "v 0 0 0\n";
+    EXPECT_NE(loadError(dir / "scene.obj").find("not a glTF file"), std::string::npos);
+    std::ofstream(dir / "bad.glb") << "glTF but not really";
+    EXPECT_FALSE(loadError(dir / "bad.glb").empty());
+}

@@ -1,0 +1,53 @@
+#pragma once
+// Writes small glTF files for tests: meshes from triangle lists, materials, lights, cameras, and images.
+// Tests then break them on purpose (through json()) to exercise the loader's error paths.
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace svogi::test {
+
+struct TestMaterial {
+    glm::vec4 baseColor{0.8f, 0.8f, 0.8f, 1.0f};
+    std::string baseColorImage;  // uri relative to the glTF, empty: none
+    bool alphaMask = false;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    glm::vec3 emissive{0.0f};
+    float emissiveStrength = 1.0f;
+};
+
+class GltfWriter {
+public:
+    // A primitive of triangles (positions and UVs per corner, non-indexed data turned into an index list).
+    void addTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec2>& uvs, int material,
+                      bool withNormals = true);
+    // An axis-aligned quad from the four corners (counter-clockwise seen from the front).
+    void addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, int material);
+    int addMaterial(const TestMaterial& m);
+    void addSun(const glm::vec3& direction, float lux);
+    void addCamera(const std::string& name, const glm::vec3& eye, const glm::vec3& target, float yfov);
+
+    nlohmann::json& json() { return gltf_; }
+    std::vector<unsigned char>& bin() { return bin_; }
+    // Writes <dir>/<name>.gltf and <name>.bin; returns the .gltf path.
+    std::filesystem::path write(const std::filesystem::path& dir, const std::string& name);
+
+    GltfWriter();
+
+private:
+    int addAccessor(const void* data, size_t bytes, size_t count, int componentType, const char* type,
+                    int target, bool minMax = false, const glm::vec3* mn = nullptr, const glm::vec3* mx = nullptr);
+    nlohmann::json gltf_;
+    std::vector<unsigned char> bin_;
+};
+
+// A checkerboard RGBA PNG: `cells` x `cells` squares, odd squares transparent (alpha 0).
+void writeCheckerPng(const std::filesystem::path& file, int size, int cells, glm::u8vec3 color);
+
+std::filesystem::path testOutputDir(const std::string& sub);
+
+}  // namespace svogi::test

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# `svogi view` in a real GLFW window under Xvfb: a few frames with the ImGui panel, then a screenshot.
+set -u
+svogi=$1; root=$2; out=$3
+mkdir -p "$out"
+rm -f "$out/window.png"
+xvfb-run -a -s "-screen 0 800x600x24" "$svogi" view "$root/assets/scenes/cornell-sun.gltf" --size 320x240 \
+    --frames 3 --screenshot "$out/window.png" --log-level warn || { echo "FAIL svogi view exited with $?"; exit 1; }
+[ -s "$out/window.png" ] || { echo "FAIL no screenshot"; exit 1; }
+echo "window: ok ($out/window.png)"
