@@ -52,7 +52,7 @@ function(svogi_target_defaults target)
 endfunction()
 
 # CPU-only core: scene import, CPU references, reports. The sanitizer build covers exactly this.
-file(GLOB_RECURSE SVOGI_CORE_SOURCES CONFIGURE_DEPENDS engine/scene/*.cpp engine/cpu/*.cpp)
+file(GLOB_RECURSE SVOGI_CORE_SOURCES CONFIGURE_DEPENDS engine/scene/*.cpp engine/cpu/*.cpp engine/voxel/Octree.cpp)
 list(REMOVE_ITEM SVOGI_CORE_SOURCES ${CMAKE_SOURCE_DIR}/engine/scene/ThirdPartyImpl.cpp)
 add_library(svogi_core STATIC ${SVOGI_CORE_SOURCES})
 target_include_directories(svogi_core PUBLIC engine shaders)
@@ -64,6 +64,7 @@ svogi_target_defaults(svogi_core)
 if(NOT SVOGI_SANITIZE)
   file(GLOB_RECURSE SVOGI_ENGINE_SOURCES CONFIGURE_DEPENDS
     engine/platform/*.cpp engine/gl/*.cpp engine/render/*.cpp engine/voxel/*.cpp engine/gi/*.cpp engine/ui/*.cpp)
+  list(REMOVE_ITEM SVOGI_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/voxel/Octree.cpp)
   add_library(svogi_engine STATIC ${SVOGI_ENGINE_SOURCES})
   target_include_directories(svogi_engine PUBLIC engine shaders)
   target_compile_definitions(svogi_engine PUBLIC SVOGI_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")

@@ -65,13 +65,15 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       shadow_(programs_),
       gbuffer_(programs_),
       lighting_(programs_),
-      toneMap_(programs_) {
+      toneMap_(programs_),
+      octree_(programs_, scene) {
     const scene::Light* s = scene.sun();
     sun = SunSettings::fromLight(s ? *s : scene::defaultSun(scene.bounds));
 }
 
 void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     profiler_.beginFrame();
+    octree_.update(sceneGpu_, profiler_);
     const glm::vec3 sunDir = sun.direction();
     shadow_.render(sceneGpu_, sunDir, profiler_);
 
@@ -104,6 +106,7 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
 
 void Renderer::drawUi() {
     if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) sun.drawUi();
+    if (ImGui::CollapsingHeader("Sparse voxel octree", ImGuiTreeNodeFlags_DefaultOpen)) octree_.drawUi();
     if (ImGui::CollapsingHeader("Shadow map")) shadow_.drawUi();
     if (ImGui::CollapsingHeader("Lighting")) lighting_.drawUi();
     if (ImGui::CollapsingHeader("Tone mapping", ImGuiTreeNodeFlags_DefaultOpen)) toneMap_.drawUi();

@@ -18,6 +18,7 @@
 #include "render/View.h"
 #include "scene/Scene.h"
 #include "shared/interop.h"
+#include "voxel/OctreeBuilder.h"
 
 namespace svogi::render {
 
@@ -73,6 +74,7 @@ public:
     ShadowPass& shadow() { return shadow_; }
     LightingPass& lighting() { return lighting_; }
     ToneMapPass& toneMap() { return toneMap_; }
+    voxel::OctreeBuilder& octree() { return octree_; }
     std::uint32_t frameIndex() const { return frameIndex_; }
 
 private:
@@ -84,6 +86,7 @@ private:
     GBufferPass gbuffer_;
     LightingPass lighting_;
     ToneMapPass toneMap_;
+    voxel::OctreeBuilder octree_;
     gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
     std::uint32_t frameIndex_ = 0;
 };

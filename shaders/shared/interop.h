@@ -118,7 +118,84 @@ struct ToneMapParams {
     vec4 params;  // x exposure multiplier, y operator (0 none, 1 Reinhard, 2 ACES), z depth scale (m)
 };
 
+// ---- sparse voxel octree ------------------------------------------------------------------------------
+// Nodes live in tiles of 8 siblings (octant i at node 8 * tile + i). Tile 0 holds the root at node 0 (its
+// other 7 slots stay empty), so tile index 0 also means "no children".
+// Child word of a node: bits 0..23 child tile; during the build bit 31 flags "subdivide"; once built,
+// bits 24..31 hold the node's opacity (0..255).
+SVOGI_CONST(uint, kMaxLevels, 12u);   // levels 0 (root) .. 11 (2048^3 leaves)
+SVOGI_CONST(uint, kMaxBatches, 16u);  // triangle batches per build when the fragment list cannot hold all
+SVOGI_CONST(uint, kTileMask, 0x00FFFFFFu);
+SVOGI_CONST(uint, kNodeFlag, 0x80000000u);
+SVOGI_CONST(uint, kOpacityShift, 24u);
+SVOGI_CONST(uint, kGroupSize, 64u);   // compute work-group width of every octree pass
+SVOGI_CONST(uint, kInvalidNode, 0xFFFFFFFFu);
+
+// Accumulator planes (one uint per node each): sums over a leaf's fragments. Integer sums make the leaf
+// average independent of the order in which threads add (GUIDE.md §6, determinism).
+SVOGI_CONST(uint, kAccumAlbedoR, 0u);
+SVOGI_CONST(uint, kAccumAlbedoG, 1u);
+SVOGI_CONST(uint, kAccumAlbedoB, 2u);
+SVOGI_CONST(uint, kAccumCoverage, 3u);
+SVOGI_CONST(uint, kAccumNormalX, 4u);   // signed, two's complement
+SVOGI_CONST(uint, kAccumNormalY, 5u);
+SVOGI_CONST(uint, kAccumNormalZ, 6u);
+SVOGI_CONST(uint, kAccumEmissionR, 7u);
+SVOGI_CONST(uint, kAccumEmissionG, 8u);
+SVOGI_CONST(uint, kAccumEmissionB, 9u);
+SVOGI_CONST(uint, kAccumCount, 10u);
+SVOGI_CONST(uint, kAccumPlanes, 11u);
+SVOGI_CONST(uint, kSsboAccumBase, 12u);  // planes at bindings 12 .. 22
+SVOGI_CONST(uint, kSsboTilePos, 23u);
+SVOGI_CONST(uint, kSsboFragNode, 24u);
+SVOGI_CONST(uint, kSsboNodeEmission, 25u);
+SVOGI_CONST(uint, kSsboDrawArgs, 26u);
+
+SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
+SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
+
+// One voxel fragment (20 bytes): produced by voxelization, read by the build.
+struct VoxelFragment {
+    uint posXY;     // x | y << 16 (leaf coordinates)
+    uint posZ;      // z
+    uint albedo;    // RGBA8: linear albedo, a = coverage
+    uint normal;    // x, y, z as signed 8-bit (kNormalQuant), w unused
+    uint emission;  // r | g << 10 | b << 20 in units of maxEmission / kEmissionQuant
+};
+
+struct BuildCounters {
+    uint fragmentCount;     // fragments appended (may exceed capacity: then the batch is redone)
+    uint fragmentCapacity;
+    uint tileCount;         // tiles handed out (may exceed capacity: then the build is redone)
+    uint tileCapacity;
+    uint batch;             // current batch
+    uint pad0, pad1, pad2;
+};
+
+struct LevelRange {
+    uint firstTile;
+    uint tileCount;
+    uint pad0, pad1;
+};
+
+struct DispatchArgs {  // glDispatchComputeIndirect, padded to 16 bytes
+    uint x, y, z, pad;
+};
+
+struct DrawArgs {  // glDrawArraysIndirect
+    uint count, instanceCount, first, baseInstance;
+};
+
+struct OctreeParams {
+    vec4 grid;       // xyz world position of the cube's min corner, w cube side (world units)
+    uvec4 dims;      // x leaf resolution 2^L, y levels L, z voxelization mode (0 thin, 1 conservative), w alpha test
+    vec4 emission;   // x largest emitted radiance in the scene (fragment emission scale)
+    uvec4 batch;     // x batch index, y level, z range index (batch * kMaxLevels + level), w max work groups x
+};
+
 #ifdef __cplusplus
+static_assert(sizeof(VoxelFragment) == 20);
+static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(GpuMaterial) == 80);
 static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(FrameUniforms) == 5 * 64 + 6 * 16);

@@ -1,0 +1,28 @@
+#pragma once
+// CPU references for the octree: the exact set of voxels each triangle touches (triangle/box overlap, the
+// same separating-axis test as shaders/voxel/tribox.glsl, in double precision) and the octree that the GPU
+// build must produce from a given fragment list (the same integer rules for leaf means and mipmaps).
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "scene/Scene.h"
+#include "shared/interop.h"
+#include "voxel/Octree.h"
+
+namespace svogi::cpu {
+
+bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& centre,
+                         const glm::dvec3& halfSize);
+
+// Keys as voxel::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked.
+std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const voxel::Grid& grid,
+                                              bool skipMasked = false);
+
+// The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
+voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
+                                      float maxEmission);
+
+}  // namespace svogi::cpu

@@ -1,0 +1,437 @@
+#include "voxel/OctreeBuilder.h"
+
+#include <imgui.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <stdexcept>
+
+#include "gl/State.h"
+
+namespace svogi::voxel {
+
+namespace {
+
+constexpr std::uint32_t kRanges = gpu::kMaxBatches * gpu::kMaxLevels;
+constexpr std::uint32_t kSlotFragments = 0;
+std::uint32_t slotNodes(std::uint32_t r) { return 1 + r; }
+std::uint32_t rangeIndex(std::uint32_t batch, std::uint32_t level) { return batch * gpu::kMaxLevels + level; }
+
+std::size_t nextPow2(std::size_t v) {
+    std::size_t p = 1;
+    while (p < v) p <<= 1;
+    return p;
+}
+
+gl::Program compute(const char* file) { return gl::Program({{GL_COMPUTE_SHADER, file}}); }
+
+constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT |
+                                 GL_BUFFER_UPDATE_BARRIER_BIT;
+
+}  // namespace
+
+void OctreeSettings::drawUi() {
+    ImGui::SliderInt("levels", &levels, 5, 11, "%d");
+    ImGui::SameLine();
+    ImGui::Text("(%d^3)", 1 << levels);
+    int m = static_cast<int>(mode);
+    if (ImGui::Combo("voxelization", &m, "thin\0conservative\0")) mode = static_cast<VoxelizationMode>(m);
+    ImGui::Checkbox("alpha test", &alphaTest);
+    ImGui::SameLine();
+    ImGui::Checkbox("rebuild every frame", &rebuildEveryFrame);
+}
+
+OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene)
+    : registry_(programs),
+      voxelize_({{GL_VERTEX_SHADER, "voxel/voxelize.vert"},
+                 {GL_GEOMETRY_SHADER, "voxel/voxelize.geom"},
+                 {GL_FRAGMENT_SHADER, "voxel/voxelize.frag"}}),
+      reset_(compute("voxel/reset.comp")),
+      prepare_(compute("voxel/prepare_fragments.comp")),
+      record_(compute("voxel/record_range.comp")),
+      tag_(compute("voxel/tag.comp")),
+      allocate_(compute("voxel/allocate.comp")),
+      initTiles_(compute("voxel/init_tiles.comp")),
+      leafAccumulate_(compute("voxel/leaf_accumulate.comp")),
+      leafFinalize_(compute("voxel/leaf_finalize.comp")),
+      mipmap_(compute("voxel/mipmap.comp")),
+      maxEmission_(maxEmission(scene)) {
+    for (gl::Program* p : {&voxelize_, &reset_, &prepare_, &record_, &tag_, &allocate_, &initTiles_,
+                           &leafAccumulate_, &leafFinalize_, &mipmap_})
+        registry_.add(p);
+    GLint64 block = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
+    maxBlockBytes_ = static_cast<std::size_t>(block);
+    GLint groups = 0;
+    glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &groups);
+    maxGroupsX_ = static_cast<std::uint32_t>(groups);
+    counters_ = gl::Buffer(sizeof(gpu::BuildCounters), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.counters");
+    ranges_ = gl::Buffer(kRanges * sizeof(gpu::LevelRange), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.ranges");
+    dispatch_ = gl::Buffer((1 + kRanges) * sizeof(gpu::DispatchArgs), nullptr, GL_DYNAMIC_STORAGE_BIT,
+                           "octree.dispatch");
+    drawArgs_ = gl::Buffer(kRanges * sizeof(gpu::DrawArgs), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.drawArgs");
+}
+
+OctreeBuilder::~OctreeBuilder() {
+    for (gl::Program* p : {&voxelize_, &reset_, &prepare_, &record_, &tag_, &allocate_, &initTiles_,
+                           &leafAccumulate_, &leafFinalize_, &mipmap_})
+        registry_.remove(p);
+}
+
+void OctreeBuilder::ensureFragmentCapacity(std::size_t fragments) {
+    if (fragments <= fragmentCapacity_ && fragments_) return;
+    fragmentCapacity_ = fragments;
+    fragments_ = gl::Buffer(fragments * sizeof(gpu::VoxelFragment), nullptr, 0, "octree.fragments");
+    fragNode_ = gl::Buffer(fragments * sizeof(std::uint32_t), nullptr, 0, "octree.fragNode");
+}
+
+void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
+    nodes = (nodes + 7) / 8 * 8;
+    if (nodes <= nodeCapacity_ && child_) return;
+    nodeCapacity_ = nodes;
+    const std::size_t bytes = nodes * sizeof(std::uint32_t);
+    child_ = gl::Buffer(bytes, nullptr, 0, "octree.child");
+    albedo_ = gl::Buffer(bytes, nullptr, 0, "octree.albedo");
+    normal_ = gl::Buffer(bytes, nullptr, 0, "octree.normal");
+    emission_ = gl::Buffer(bytes, nullptr, 0, "octree.emission");
+    tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
+    for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
+}
+
+std::size_t OctreeBuilder::workingBytes() const {
+    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() + dispatch_.size() +
+                    drawArgs_.size() + tilePos_.size() + albedo_.size() + normal_.size() + emission_.size();
+    for (const auto& a : accum_) b += a.size();
+    return b;
+}
+
+MemoryReport OctreeBuilder::memory() const { return memoryReport(stats_, workingBytes()); }
+
+void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range) {
+    paramValues_.batch = glm::uvec4(batch, level, range, maxGroupsX_);
+    params_.update(paramValues_);
+}
+
+void OctreeBuilder::dispatch(gl::Program& p, std::uint32_t slot) {
+    p.use();
+    glDispatchComputeIndirect(static_cast<GLintptr>(slot * sizeof(gpu::DispatchArgs)));
+    glMemoryBarrier(kBarriers);
+}
+
+void OctreeBuilder::dispatchOne(gl::Program& p) {
+    p.use();
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(kBarriers);
+}
+
+std::uint32_t OctreeBuilder::readCounter(std::size_t offset) const {
+    std::uint32_t v = 0;
+    counters_.download(offset, sizeof(v), &v);
+    return v;
+}
+
+void OctreeBuilder::bindForReading() const {
+    params_.bind(gpu::kUboPass);
+    child_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeChild);
+    tilePos_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTilePos);
+    ranges_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLevelInfo);
+    albedo_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeAlbedo);
+    normal_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeNormal);
+    emission_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeEmission);
+}
+
+void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& profiler) {
+    const bool changed = !built_ || builtWith_.levels != settings.levels || builtWith_.mode != settings.mode ||
+                         builtWith_.alphaTest != settings.alphaTest;
+    if (settings.rebuildEveryFrame || changed) build(scene, profiler);
+}
+
+void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& profiler) {
+    if (settings.levels < 1 || settings.levels > static_cast<int>(gpu::kMaxLevels) - 1)
+        throw std::invalid_argument("octree levels must be 1.." + std::to_string(gpu::kMaxLevels - 1));
+    const int L = settings.levels;
+    grid_ = Grid::around(scene.bounds(), L);
+    if (grid_.resolution() != voxelFboSize_) {
+        voxelFbo_ = gl::Framebuffer::empty(grid_.resolution(), grid_.resolution(), "octree.voxelize");
+        voxelFboSize_ = grid_.resolution();
+    }
+    const std::size_t maxFragments = std::min(
+        settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX, maxBlockBytes_ / sizeof(gpu::VoxelFragment));
+    const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
+    ensureFragmentCapacity(std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
+    ensureNodeCapacity(std::max(nodeCapacity_, settings.initialNodeCapacity));
+    if (batches_.empty() || batches_.front().firstIndex != 0 || settings.maxFragmentCapacity)
+        batches_ = {scene.all()};
+
+    stats_ = OctreeStats{};
+    stats_.levels = L;
+    paramValues_.grid = glm::vec4(grid_.origin, grid_.side);
+    paramValues_.dims = glm::uvec4(static_cast<std::uint32_t>(grid_.resolution()), static_cast<std::uint32_t>(L),
+                                   static_cast<std::uint32_t>(settings.mode), settings.alphaTest ? 1u : 0u);
+    paramValues_.emission = glm::vec4(maxEmission_, 0.0f, 0.0f, 0.0f);
+
+    for (int attempt = 0; attempt < 16; ++attempt) {
+        if (buildOnce(scene, profiler)) {
+            built_ = true;
+            builtWith_ = settings;
+            if (!stats_.lastEvent.empty()) spdlog::info("octree: {}", stats_.lastEvent);
+            return;
+        }
+        if (nodeCapacity_ >= maxNodes) break;
+    }
+    throw std::runtime_error("octree: the scene needs more nodes than one storage block holds at " +
+                             std::to_string(grid_.resolution()) + "^3 (" + std::to_string(maxNodes) + " nodes)");
+}
+
+// One attempt; returns false when the node pool overflowed (it has been grown: build again).
+bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler& profiler) {
+    const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
+    const std::size_t maxFragments = std::min(
+        settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX, maxBlockBytes_ / sizeof(gpu::VoxelFragment));
+    const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
+
+    auto bindBuild = [&] {
+        bindForReading();
+        fragments_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments);
+        counters_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCounters);
+        fragNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
+        dispatch_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboIndirect);
+        drawArgs_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboDrawArgs);
+        for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i)
+            accum_[i].bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboAccumBase + i);
+        glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
+    };
+
+    {
+        platform::Profiler::Scope scope(profiler, "build");
+        gpu::BuildCounters c{};
+        c.fragmentCapacity = static_cast<std::uint32_t>(fragmentCapacity_);
+        c.tileCapacity = static_cast<std::uint32_t>(nodeCapacity_ / 8);
+        counters_.upload(0, sizeof(c), &c);
+        ranges_.clearToZero();
+        dispatch_.clearToZero();
+        drawArgs_.clearToZero();
+        setParams(0, 0, 0);
+        bindBuild();
+        dispatchOne(reset_);
+        setParams(0, 0, 0);
+        dispatch(initTiles_, slotNodes(0));
+    }
+
+    stats_.fragments = 0;
+    for (std::size_t b = 0; b < batches_.size(); ++b) {
+        if (b >= gpu::kMaxBatches)
+            throw std::runtime_error("octree: more than " + std::to_string(gpu::kMaxBatches) +
+                                     " triangle batches needed at this resolution");
+        const std::uint32_t batch = static_cast<std::uint32_t>(b);
+        std::uint32_t count = 0;
+        {
+            platform::Profiler::Scope scope(profiler, "voxelize");
+            const std::uint32_t zero = 0;
+            counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
+            const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
+            counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
+            setParams(batch, 0, 0);
+            gl::RasterState state;
+            state.colorWrite = false;
+            state.viewportWidth = state.viewportHeight = grid_.resolution();
+            glBindFramebuffer(GL_FRAMEBUFFER, voxelFbo_.id());
+            gl::apply(state);
+            scene.bind();
+            bindBuild();
+            voxelize_.use();
+            scene.draw(batches_[b]);
+            glMemoryBarrier(kBarriers);
+            count = readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+        }
+        if (count > fragmentCapacity_) {
+            if (fragmentCapacity_ < maxFragments) {
+                const std::size_t grown = std::min(maxFragments, nextPow2(count + count / 8));
+                stats_.lastEvent = "fragment list grew from " + std::to_string(fragmentCapacity_) + " to " +
+                                   std::to_string(grown) + " (batch needed " + std::to_string(count) + ")";
+                ensureFragmentCapacity(grown);
+                ++stats_.fragmentGrows;
+            } else {
+                const render::DrawRange r = batches_[b];
+                const std::uint32_t tris = r.indexCount / 3;
+                if (tris < 2)
+                    throw std::runtime_error("octree: one triangle makes more fragments than the list can hold");
+                const render::DrawRange first{r.firstIndex, (tris / 2) * 3};
+                const render::DrawRange second{r.firstIndex + first.indexCount, r.indexCount - first.indexCount};
+                batches_[b] = first;
+                batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, second);
+                ++stats_.batchSplits;
+                stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
+                                   " fragments: triangles split into " + std::to_string(batches_.size()) + " batches";
+            }
+            --b;  // redo this batch; the tree built by earlier batches stays
+            continue;
+        }
+        stats_.fragments += count;
+        {
+            platform::Profiler::Scope scope(profiler, "build");
+            bindBuild();
+            setParams(batch, 0, 0);
+            dispatchOne(prepare_);
+            for (std::uint32_t level = 0; level < L; ++level) {
+                setParams(batch, level, 0);
+                dispatch(tag_, kSlotFragments);
+                record_.use();
+                glProgramUniform1ui(record_.id(), 0, 0u);
+                dispatchOne(record_);
+                for (std::uint32_t b2 = 0; b2 <= batch; ++b2) {
+                    const std::uint32_t r = rangeIndex(b2, level);
+                    setParams(batch, level, r);
+                    dispatch(allocate_, slotNodes(r));
+                }
+                setParams(batch, level, 0);
+                glProgramUniform1ui(record_.id(), 0, 1u);
+                dispatchOne(record_);
+                const std::uint32_t next = rangeIndex(batch, level + 1);
+                setParams(batch, level + 1, next);
+                dispatch(initTiles_, slotNodes(next));  // a thread per node of the new tiles
+            }
+        }
+        {
+            platform::Profiler::Scope scope(profiler, "leaves");
+            setParams(batch, L, 0);
+            dispatch(leafAccumulate_, kSlotFragments);
+        }
+    }
+
+    const std::uint32_t tiles = readCounter(offsetof(gpu::BuildCounters, tileCount));
+    stats_.batches = static_cast<int>(batches_.size());
+    stats_.fragmentCapacity = fragmentCapacity_;
+    if (static_cast<std::size_t>(tiles) * 8 > nodeCapacity_) {
+        const std::size_t grown = std::min(maxNodes, nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
+        stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " + std::to_string(grown) +
+                           " nodes (build needed " + std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
+        spdlog::info("octree: {}", stats_.lastEvent);
+        ++stats_.nodeGrows;
+        const int grows = stats_.nodeGrows;
+        ensureNodeCapacity(grown);
+        stats_.nodeGrows = grows;
+        return false;
+    }
+
+    {
+        platform::Profiler::Scope scope(profiler, "leaves");
+        bindBuild();
+        for (std::uint32_t b = 0; b < batches_.size(); ++b) {
+            const std::uint32_t r = rangeIndex(b, L);
+            setParams(b, L, r);
+            dispatch(leafFinalize_, slotNodes(r));
+        }
+    }
+    {
+        platform::Profiler::Scope scope(profiler, "mipmap");
+        bindBuild();
+        for (int level = static_cast<int>(L) - 1; level >= 0; --level)
+            for (std::uint32_t b = 0; b < batches_.size(); ++b) {
+                const std::uint32_t r = rangeIndex(b, static_cast<std::uint32_t>(level));
+                setParams(b, static_cast<std::uint32_t>(level), r);
+                dispatch(mipmap_, slotNodes(r));
+            }
+    }
+
+    std::vector<gpu::LevelRange> ranges(kRanges);
+    ranges_.download(0, ranges.size() * sizeof(gpu::LevelRange), ranges.data());
+    stats_.nodesPerLevel.assign(L + 1, 0);
+    stats_.nodesPerLevel[0] = 1;
+    for (std::uint32_t b = 0; b < batches_.size(); ++b)
+        for (std::uint32_t level = 1; level <= L; ++level)
+            stats_.nodesPerLevel[level] += 8ull * ranges[rangeIndex(b, level)].tileCount;
+    stats_.nodes = 0;
+    for (auto n : stats_.nodesPerLevel) stats_.nodes += n;
+    stats_.nodeCapacity = nodeCapacity_;
+    return true;
+}
+
+OctreeSnapshot OctreeBuilder::readBack() const {
+    OctreeSnapshot s;
+    const std::uint32_t L = static_cast<std::uint32_t>(stats_.levels);
+    s.levels = stats_.levels;
+    s.nodesPerLevel = stats_.nodesPerLevel;
+    s.nodes.resize(L + 1);
+    const std::uint32_t tiles = std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, tileCount)),
+                                                        static_cast<std::uint32_t>(nodeCapacity_ / 8));
+    const std::size_t n = static_cast<std::size_t>(tiles) * 8;
+    std::vector<std::uint32_t> child(n), albedo(n), normal(n), emission(n), tilePos(tiles);
+    child_.download(0, n * 4, child.data());
+    albedo_.download(0, n * 4, albedo.data());
+    normal_.download(0, n * 4, normal.data());
+    emission_.download(0, n * 4, emission.data());
+    tilePos_.download(0, tiles * 4, tilePos.data());
+    std::vector<gpu::LevelRange> ranges(kRanges);
+    ranges_.download(0, ranges.size() * sizeof(gpu::LevelRange), ranges.data());
+    auto unpack = [](std::uint32_t p) { return glm::uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); };
+    for (std::uint32_t b = 0; b < static_cast<std::uint32_t>(stats_.batches); ++b)
+        for (std::uint32_t level = 0; level <= L; ++level) {
+            const gpu::LevelRange& r = ranges[rangeIndex(b, level)];
+            for (std::uint32_t t = r.firstTile; t < r.firstTile + r.tileCount; ++t)
+                for (std::uint32_t i = 0; i < 8; ++i) {
+                    const std::uint32_t node = t * 8 + i;
+                    if (level == 0 && node != 0) continue;
+                    NodeValue v;
+                    v.interior = (child[node] & gpu::kTileMask) != 0;
+                    v.opacity = child[node] >> gpu::kOpacityShift;
+                    v.albedo = albedo[node];
+                    v.normal = normal[node];
+                    v.emission = level == L ? emission[node] : 0;
+                    if (!v.interior && v.opacity == 0 && v.albedo == 0) continue;
+                    const glm::uvec3 pos = level == 0 ? glm::uvec3(0)
+                                                      : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);
+                    s.nodes[level][OctreeSnapshot::key(pos)] = v;
+                }
+        }
+    return s;
+}
+
+std::vector<gpu::VoxelFragment> OctreeBuilder::readFragments() const {
+    const std::uint32_t count = std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, fragmentCount)),
+                                                        static_cast<std::uint32_t>(fragmentCapacity_));
+    std::vector<gpu::VoxelFragment> f(count);
+    fragments_.download(0, count * sizeof(gpu::VoxelFragment), f.data());
+    return f;
+}
+
+void OctreeBuilder::drawUi() {
+    settings.drawUi();
+    const auto& s = stats_;
+    ImGui::Text("%d^3 leaves, cube side %.2f, voxel %.4f", grid_.resolution(), grid_.side, grid_.voxelSize());
+    ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments), s.batches,
+                static_cast<unsigned long long>(s.fragmentCapacity));
+    ImGui::Text("%llu nodes; pool %llu (%.0f%% used)", static_cast<unsigned long long>(s.nodes),
+                static_cast<unsigned long long>(s.nodeCapacity),
+                s.nodeCapacity ? 100.0 * static_cast<double>(s.nodes) / static_cast<double>(s.nodeCapacity) : 0.0);
+    if (!s.lastEvent.empty()) ImGui::TextWrapped("last: %s", s.lastEvent.c_str());
+    if (ImGui::BeginTable("levels", 2, ImGuiTableFlags_SizingStretchProp)) {
+        for (std::size_t l = 0; l < s.nodesPerLevel.size(); ++l) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::Text("level %zu", l);
+            ImGui::TableNextColumn();
+            ImGui::Text("%llu", static_cast<unsigned long long>(s.nodesPerLevel[l]));
+        }
+        ImGui::EndTable();
+    }
+    const MemoryReport m = memory();
+    if (ImGui::BeginTable("memory", 2, ImGuiTableFlags_SizingStretchProp)) {
+        auto row = [](const char* name, double mb) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(name);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.1f MB", mb);
+        };
+        row("dense 3D texture", m.denseTexture);
+        row("full octree", m.fullOctree);
+        row("voxel fragment list", m.fragmentList);
+        row("SVO (resident)", m.svo);
+        row("build working set", m.working);
+        ImGui::EndTable();
+    }
+}
+
+}  // namespace svogi::voxel

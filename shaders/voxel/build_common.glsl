@@ -1,0 +1,42 @@
+// Buffers that only the octree build touches.
+#include "octree.glsl"
+
+#ifdef SVOGI_NEED_FRAGMENTS
+layout(std430, binding = kSsboFragments) readonly buffer FragmentBlock { VoxelFragment fragments[]; };
+layout(std430, binding = kSsboFragNode) buffer FragNodeBlock { uint fragNode[]; };
+#endif
+#ifdef SVOGI_NEED_COUNTERS
+layout(std430, binding = kSsboCounters) buffer CounterBlock { BuildCounters counters; };
+#endif
+#ifdef SVOGI_NEED_ARGS
+layout(std430, binding = kSsboIndirect) buffer IndirectBlock { DispatchArgs dispatchArgs[]; };
+layout(std430, binding = kSsboDrawArgs) buffer DrawArgsBlock { DrawArgs drawArgs[]; };
+#endif
+
+// Flat thread index of a 2-D indirect dispatch (work beyond 65,535 groups wraps into y).
+uint threadIndex() {
+    return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
+}
+
+// Indirect slots: 0 the fragments, 1 + r the nodes of range r (a thread per node).
+const uint kSlotFragments = 0u;
+uint slotNodes(uint r) { return 1u + r; }
+
+DispatchArgs argsFor(uint threads) {
+    uint groups = (threads + kGroupSize - 1u) / kGroupSize;
+    uint x = min(groups, octree.batch.w);
+    uint y = x == 0u ? 0u : (groups + x - 1u) / x;
+    return DispatchArgs(x, y == 0u ? 0u : y, 1u, 0u);
+}
+
+#ifdef SVOGI_NEED_COUNTERS
+uint fragmentsInList() { return min(counters.fragmentCount, counters.fragmentCapacity); }
+uint tilesInPool() { return min(counters.tileCount, counters.tileCapacity); }
+#endif
+
+#ifdef SVOGI_NEED_FRAGMENTS
+uvec3 fragmentPos(uint i) {
+    VoxelFragment f = fragments[i];
+    return uvec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ);
+}
+#endif

@@ -1,0 +1,20 @@
+// Initialize the tiles handed out by the last allocation: no children, empty accumulators and values.
+#define SVOGI_NEED_RANGES
+#define SVOGI_NEED_VALUES
+#include "build_common.glsl"
+#include "accum.glsl"
+layout(local_size_x = kGroupSize) in;
+
+void main() {
+    uint r = octree.batch.z;
+    uint i = threadIndex();
+    if (i >= 8u * ranges[r].tileCount) return;
+    uint n = ranges[r].firstTile * 8u + i;
+    nodeChild[n] = 0u;
+    nodeAlbedo[n] = 0u;
+    nodeNormal[n] = 0u;
+    nodeEmission[n] = 0u;
+    accAlbedoR[n] = 0u; accAlbedoG[n] = 0u; accAlbedoB[n] = 0u; accCoverage[n] = 0u;
+    accNormalX[n] = 0u; accNormalY[n] = 0u; accNormalZ[n] = 0u;
+    accEmissionR[n] = 0u; accEmissionG[n] = 0u; accEmissionB[n] = 0u; accCount[n] = 0u;
+}

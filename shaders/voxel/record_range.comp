@@ -1,0 +1,21 @@
+// Book-keeping around an allocation: mode 0 notes the first tile that the allocation will hand out for
+// (batch, level + 1); mode 1 notes how many it handed out and writes the dispatch and draw sizes for them.
+#define SVOGI_NEED_COUNTERS
+#define SVOGI_NEED_RANGES
+#define SVOGI_NEED_ARGS
+#include "build_common.glsl"
+layout(local_size_x = 1) in;
+layout(location = 0) uniform uint uMode;
+
+void main() {
+    uint r = rangeIndex(octree.batch.x, octree.batch.y + 1u);
+    if (uMode == 0u) {
+        ranges[r].firstTile = tilesInPool();
+        ranges[r].tileCount = 0u;
+    } else {
+        uint count = tilesInPool() - ranges[r].firstTile;
+        ranges[r].tileCount = count;
+        dispatchArgs[slotNodes(r)] = argsFor(8u * count);
+        drawArgs[r] = DrawArgs(36u, 8u * count, 0u, 0u);
+    }
+}

@@ -1,0 +1,233 @@
+// The GPU octree against the CPU references: the conservative voxelization contains the exact
+// triangle/box set; the tree built from a fragment list equals the CPU tree from the same list; rebuilds are
+// identical; buffers forced far too small give the same tree; alpha-masked foliage is cut out.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+#include "cpu/Voxelizer.h"
+#include "support/GltfWriter.h"
+#include "support/GpuTest.h"
+#include "voxel/OctreeBuilder.h"
+
+using namespace svogi;
+
+namespace {
+
+const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets";
+
+const scene::Scene& sponza() {
+    static scene::Scene s = scene::loadScene(kAssets / "sponza/Sponza.gltf");
+    return s;
+}
+
+struct OctreeRig {
+    gl::ProgramRegistry programs;
+    platform::Profiler profiler{false};
+    render::SceneGpu gpu;
+    voxel::OctreeBuilder builder;
+    explicit OctreeRig(const scene::Scene& s, int levels) : gpu(s, {256, 1.0f}), builder(programs, s) {
+        builder.settings.levels = levels;
+    }
+    void build() {
+        profiler.beginFrame();
+        builder.build(gpu, profiler);
+        profiler.endFrame();
+    }
+};
+
+std::unordered_set<std::uint64_t> voxelSet(const std::vector<gpu::VoxelFragment>& f) {
+    std::unordered_set<std::uint64_t> s;
+    for (const auto& v : f) s.insert(voxel::OctreeSnapshot::key({v.posXY & 0xFFFF, v.posXY >> 16, v.posZ}));
+    return s;
+}
+
+bool touchesAny(std::uint64_t key, const std::unordered_set<std::uint64_t>& set) {
+    const glm::ivec3 p(voxel::OctreeSnapshot::position(key));
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const glm::ivec3 q = p + glm::ivec3(dx, dy, dz);
+                if (glm::any(glm::lessThan(q, glm::ivec3(0)))) continue;
+                if (set.count(voxel::OctreeSnapshot::key(glm::uvec3(q)))) return true;
+            }
+    return false;
+}
+
+// Conservative GPU voxels contain the exact set; extra voxels each touch an exact one.
+void expectConservative(const scene::Scene& s, int levels, const std::string& what) {
+    OctreeRig rig(s, levels);
+    rig.builder.settings.alphaTest = false;  // the exact reference has no textures
+    rig.build();
+    ASSERT_EQ(rig.builder.stats().batches, 1);
+    const auto gpuSet = voxelSet(rig.builder.readFragments());
+    const auto exact = cpu::exactVoxels(s, rig.builder.grid());
+    std::size_t missed = 0, extra = 0, farExtra = 0;
+    for (auto k : exact) missed += gpuSet.count(k) == 0;
+    for (auto k : gpuSet)
+        if (!exact.count(k)) {
+            ++extra;
+            farExtra += !touchesAny(k, exact);
+        }
+    std::printf("%s at %d^3: exact %zu voxels, gpu %zu, missed %zu, extra %zu (not touching: %zu)\n", what.c_str(),
+                1 << levels, exact.size(), gpuSet.size(), missed, extra, farExtra);
+    EXPECT_GT(exact.size(), 0u);
+    EXPECT_EQ(missed, 0u) << what;
+    EXPECT_EQ(farExtra, 0u) << what;
+}
+
+scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 boundsMin,
+                            glm::vec3 boundsMax) {
+    test::GltfWriter w;
+    const int m = w.addMaterial({});
+    w.addTriangles({a, b, c}, {{0, 0}, {1, 0}, {0, 1}}, m);
+    // Two tiny triangles at opposite corners fix the grid cube, whatever the triangle under test.
+    w.addTriangles({boundsMin, boundsMin + glm::vec3(1e-3f, 0, 0), boundsMin + glm::vec3(0, 1e-3f, 0)}, {}, m);
+    w.addTriangles({boundsMax, boundsMax - glm::vec3(1e-3f, 0, 0), boundsMax - glm::vec3(0, 1e-3f, 0)}, {}, m);
+    return scene::loadScene(w.write(test::testOutputDir("octree"), name));
+}
+
+void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot& b, const std::string& what,
+                    bool exactNormals = true) {
+    ASSERT_EQ(a.levels, b.levels);
+    EXPECT_EQ(a.nodesPerLevel, b.nodesPerLevel) << what;
+    for (int k = 0; k <= a.levels; ++k) {
+        const auto& la = a.nodes[static_cast<std::size_t>(k)];
+        const auto& lb = b.nodes[static_cast<std::size_t>(k)];
+        ASSERT_EQ(la.size(), lb.size()) << what << " level " << k;
+        std::size_t differ = 0;
+        for (const auto& [key, va] : la) {
+            auto it = lb.find(key);
+            if (it == lb.end()) {
+                ++differ;
+                continue;
+            }
+            const auto& vb = it->second;
+            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity && va.interior == vb.interior;
+            if (exactNormals) {
+                same = same && va.normal == vb.normal && va.emission == vb.emission;
+            } else {  // within one step of rounding per byte (GLSL leaves round-half direction open)
+                for (int c = 0; c < 4; ++c)
+                    same = same && std::abs(int(std::int8_t(va.normal >> (8 * c))) - int(std::int8_t(vb.normal >> (8 * c)))) <= 1;
+                same = same && (va.emission >> 27) == (vb.emission >> 27) ? same && std::abs(int(va.emission & 511) - int(vb.emission & 511)) <= 1 : same;
+            }
+            differ += !same;
+        }
+        EXPECT_EQ(differ, 0u) << what << ": " << differ << " nodes differ at level " << k;
+    }
+}
+
+}  // namespace
+
+class Octree : public test::GpuTest {};
+
+TEST_F(Octree, ConservativeVoxelizationOfSpecialTriangles) {
+    const glm::vec3 lo(-1.0f), hi(1.0f);
+    expectConservative(singleTriangle("axis-aligned", {-0.7f, 0.1f, -0.6f}, {0.6f, 0.1f, -0.6f}, {-0.7f, 0.1f, 0.5f}, lo, hi),
+                       6, "axis-aligned triangle");
+    expectConservative(singleTriangle("sliver", {-0.9f, -0.8f, 0.1f}, {0.85f, 0.7f, 0.13f}, {0.851f, 0.702f, 0.125f}, lo, hi),
+                       6, "sliver");
+    expectConservative(singleTriangle("sub-voxel", {0.101f, 0.202f, 0.303f}, {0.104f, 0.203f, 0.304f}, {0.102f, 0.206f, 0.305f}, lo, hi),
+                       6, "sub-voxel triangle");
+    expectConservative(singleTriangle("diagonal", {-0.95f, -0.9f, -0.85f}, {0.9f, -0.7f, 0.95f}, {-0.3f, 0.95f, 0.2f}, lo, hi),
+                       6, "large diagonal triangle");
+    expectConservative(singleTriangle("huge", {-1.0f, -1.0f, 0.99f}, {1.0f, -1.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, lo, hi),
+                       5, "very large triangle");
+}
+
+TEST_F(Octree, ConservativeVoxelizationOfTheScenes) {
+    for (const char* name : {"cornell-sun", "cornell-emissive", "sealed-room"})
+        expectConservative(scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf")), 6, name);
+    expectConservative(sponza(), 6, "sponza");
+}
+
+TEST_F(Octree, ThinVoxelsAreASubsetOfConservativeOnes) {
+    OctreeRig rig(sponza(), 6);
+    rig.builder.settings.alphaTest = false;
+    rig.build();
+    const auto conservative = voxelSet(rig.builder.readFragments());
+    rig.builder.settings.mode = voxel::VoxelizationMode::Thin;
+    rig.build();
+    const auto thin = voxelSet(rig.builder.readFragments());
+    std::size_t outside = 0;
+    for (auto k : thin) outside += conservative.count(k) == 0;
+    std::printf("sponza 64^3: thin %zu voxels, conservative %zu\n", thin.size(), conservative.size());
+    EXPECT_EQ(outside, 0u);
+    EXPECT_LT(thin.size(), conservative.size());
+}
+
+TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
+    for (const char* name : {"cornell-sun", "cornell-emissive"}) {
+        const scene::Scene s = scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf"));
+        OctreeRig rig(s, 7);
+        rig.build();
+        const auto ref = cpu::referenceOctree(rig.builder.readFragments(), 7, voxel::maxEmission(s));
+        expectSameTree(rig.builder.readBack(), ref, name, /*exactNormals=*/false);
+        EXPECT_EQ(rig.builder.stats().nodesPerLevel, ref.nodesPerLevel);
+    }
+    OctreeRig rig(sponza(), 7);
+    rig.build();
+    const auto ref = cpu::referenceOctree(rig.builder.readFragments(), 7, 1.0f);
+    expectSameTree(rig.builder.readBack(), ref, "sponza", false);
+    std::printf("sponza 128^3 nodes per level:");
+    for (auto n : ref.nodesPerLevel) std::printf(" %llu", static_cast<unsigned long long>(n));
+    std::printf("\n");
+}
+
+TEST_F(Octree, RebuildsAreIdentical) {
+    OctreeRig rig(sponza(), 7);
+    rig.build();
+    const auto first = rig.builder.readBack();
+    rig.build();
+    expectSameTree(first, rig.builder.readBack(), "second build");
+}
+
+TEST_F(Octree, TinyBuffersGiveTheSameTree) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-emissive.gltf");
+    OctreeRig large(s, 6);
+    large.build();
+    const auto expected = large.builder.readBack();
+    OctreeRig tiny(s, 6);
+    tiny.builder.settings.initialFragmentCapacity = 64;
+    tiny.builder.settings.initialNodeCapacity = 64;
+    tiny.builder.settings.maxFragmentCapacity = 8192;  // far below the scene's ~43k fragments: forces batches
+    tiny.build();
+    const auto& st = tiny.builder.stats();
+    std::printf("tiny buffers: %d batches, %d fragment grows, %d node grows, %d splits\n", st.batches,
+                st.fragmentGrows, st.nodeGrows, st.batchSplits);
+    EXPECT_GT(st.batches, 1);
+    EXPECT_GT(st.nodeGrows, 0);
+    EXPECT_GT(st.fragmentGrows, 0);
+    EXPECT_EQ(st.fragments, large.builder.stats().fragments);
+    expectSameTree(expected, tiny.builder.readBack(), "tiny buffers");
+}
+
+TEST_F(Octree, AlphaTestCutsFoliage) {
+    OctreeRig rig(sponza(), 7);
+    rig.builder.settings.alphaTest = false;
+    rig.build();
+    const auto solid = rig.builder.stats().fragments;
+    rig.builder.settings.alphaTest = true;
+    rig.build();
+    const auto cut = rig.builder.stats().fragments;
+    std::printf("sponza 128^3 fragments: %llu without alpha test, %llu with\n", static_cast<unsigned long long>(solid),
+                static_cast<unsigned long long>(cut));
+    EXPECT_LT(cut, solid * 97 / 100);  // the foliage planes are mostly transparent
+}
+
+TEST_F(Octree, SponzaMemoryAt256) {
+    OctreeRig rig(sponza(), 8);
+    rig.build();
+    const auto m = rig.builder.memory();
+    std::printf("sponza 256^3: %llu fragments, %llu nodes; dense %.0f MB, full %.0f MB, fragments %.1f MB, "
+                "SVO %.1f MB, working %.1f MB\n", static_cast<unsigned long long>(rig.builder.stats().fragments),
+                static_cast<unsigned long long>(rig.builder.stats().nodes), m.denseTexture, m.fullOctree,
+                m.fragmentList, m.svo, m.working);
+    EXPECT_LE(m.svo, 15.0);  // the seed's figure (GUIDE.md §5)
+    EXPECT_NEAR(m.denseTexture, 128.0, 1e-9);
+    EXPECT_EQ(rig.builder.stats().nodesPerLevel.size(), 9u);
+}
+
