@@ -32,6 +32,13 @@ void parseSize(const std::string& s, int& width, int& height) {
     height = h;
 }
 
+int levelsForResolution(int resolution) {
+    for (int l = 5; l <= 11; ++l)
+        if ((1 << l) == resolution) return l;
+    throw std::invalid_argument("--resolution " + std::to_string(resolution) +
+                                " is not a power of two from 32 to 2048");
+}
+
 glm::vec3 parseVec3(const std::string& s, const char* what) {
     glm::vec3 v;
     char c1 = 0, c2 = 0, extra = 0;
@@ -83,6 +90,7 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
 }
 
 void applySunOverride(const CommonOptions& o, render::Renderer& r) {
+    r.octree().settings.levels = levelsForResolution(o.resolution);
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;
@@ -223,35 +231,59 @@ int runBench(const BenchOptions& o) {
     in.height = o.common.height;
     for (int f = 0; f < o.warmup; ++f) renderer.render(in);
     renderer.profiler().clearHistory();
-    std::vector<double> frameMs;
+    std::vector<double> frameMs, rebuildMs;
     for (int f = 0; f < o.frames; ++f) {
         renderer.render(in);
-        double total = 0.0;
-        for (const auto& [n, ms] : renderer.profiler().lastFrame()) total += ms;
+        double total = 0.0, rebuild = 0.0;
+        for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
+            total += ms;
+            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap") rebuild += ms;
+        }
         frameMs.push_back(total);
+        rebuildMs.push_back(rebuild);
     }
     checkGlErrors(ctx.debug());
 
+    const auto& st = renderer.octree().stats();
+    const auto mem = renderer.octree().memory();
     nlohmann::json j;
     j["scene"] = o.common.scene;
     j["device"] = ctx.info().renderer;
+    j["gl_version"] = ctx.info().version;
     j["size"] = std::to_string(o.common.width) + "x" + std::to_string(o.common.height);
+    j["resolution"] = o.common.resolution;
+    j["levels"] = st.levels;
     j["frames"] = o.frames;
+    j["warmup"] = o.warmup;
     j["triangles"] = s.triangleCount();
+    j["fragments"] = st.fragments;
+    j["batches"] = st.batches;
+    j["nodes"] = st.nodes;
+    j["nodes_per_level"] = st.nodesPerLevel;
+    j["memory_mb"] = {{"dense_texture", mem.denseTexture}, {"full_octree", mem.fullOctree},
+                      {"fragment_list", mem.fragmentList}, {"svo", mem.svo}, {"working", mem.working}};
     j["timer"] = renderer.profiler().usesTimerQueries() ? "GL_TIME_ELAPSED" : "glFinish + wall clock";
+    std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n", o.common.scene.c_str(),
+                o.common.resolution, ctx.info().renderer.c_str(), s.triangleCount(),
+                static_cast<unsigned long long>(st.fragments), st.batches, static_cast<unsigned long long>(st.nodes));
+    std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n", mem.denseTexture,
+                mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
     std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
-    auto row = [&](const std::string& name, const platform::TimingStats& st) {
-        std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), st.median, st.min, st.max);
-        j["stage_ms"][name] = {{"median", st.median}, {"min", st.min}, {"max", st.max}};
+    auto row = [&](const std::string& name, const platform::TimingStats& stats) {
+        std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), stats.median, stats.min, stats.max);
+        j["stage_ms"][name] = {{"median", stats.median}, {"min", stats.min}, {"max", stats.max}};
     };
     for (const auto& name : renderer.profiler().names()) row(name, renderer.profiler().stats(name));
-    std::vector<double> sorted = frameMs;
-    std::sort(sorted.begin(), sorted.end());
-    platform::TimingStats fs;
-    fs.min = sorted.front();
-    fs.max = sorted.back();
-    fs.median = sorted.size() % 2 ? sorted[sorted.size() / 2] : 0.5 * (sorted[sorted.size() / 2 - 1] + sorted[sorted.size() / 2]);
-    row("frame", fs);
+    auto statsOf = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        platform::TimingStats t;
+        t.min = v.front();
+        t.max = v.back();
+        t.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+        return t;
+    };
+    row("rebuild", statsOf(rebuildMs));
+    row("frame", statsOf(frameMs));
     if (!o.json.empty()) {
         const std::filesystem::path p(o.json);
         if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());

@@ -18,6 +18,7 @@ struct CommonOptions {
     float fovDeg = 0.0f;               // 0: the camera's own
     std::string egl = "auto";
     std::string sunOverride;           // "azimuth,elevation,lux"
+    int resolution = 256;              // octree leaf voxels per side of its cube (power of two, 32..2048)
 };
 
 struct RenderOptions {
@@ -44,6 +45,9 @@ struct BenchOptions {
 int runRender(const RenderOptions& o);
 int runView(const ViewOptions& o);
 int runBench(const BenchOptions& o);
+
+// Octree levels for a --resolution (a power of two from 32 to 2048); throws std::invalid_argument.
+int levelsForResolution(int resolution);
 
 // "1280x720" -> width, height; throws std::invalid_argument with the reason.
 void parseSize(const std::string& s, int& width, int& height);

@@ -49,7 +49,7 @@ void drawPanel(render::Renderer& r, PanelState& s) {
         const auto views = render::viewNames();
         int current = 0;
         std::vector<const char*> vn;
-        for (size_t i = 0; i + 1 < views.size(); ++i) {  // the last entry is the voxels:K pattern
+        for (size_t i = 0; i < views.size(); ++i) {
             vn.push_back(views[i].c_str());
             if (render::parseView(views[i])->kind == s.view.kind) current = static_cast<int>(i);
         }

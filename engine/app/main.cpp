@@ -25,6 +25,8 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--target", s.target, "point the camera looks at X,Y,Z (with --eye)");
     cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)");
     cmd->add_option("--sun", o.sunOverride, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
+    cmd->add_option("--resolution", o.resolution, "octree leaf voxels per side of the scene's cube (32 .. 2048)")
+        ->default_val(256);
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }
@@ -36,6 +38,7 @@ void finishCommon(app::CommonOptions& o, const CommonStrings& s) {
     if (!s.target.empty()) o.target = app::parseVec3(s.target, "--target");
     if (o.eye.has_value() != o.target.has_value()) throw std::invalid_argument("--eye and --target go together");
     if (o.eye && !o.camera.empty()) throw std::invalid_argument("--camera cannot be combined with --eye/--target");
+    app::levelsForResolution(o.resolution);
 }
 
 }  // namespace
@@ -56,6 +59,7 @@ int main(int argc, char** argv) {
         ->required();
     std::string viewHelp = "what to show:";
     for (const auto& n : render::viewNames()) viewHelp += " " + n;
+    viewHelp += "[:K] (octree level K as boxes)";
     renderCmd->add_option("--view", render.view, viewHelp);
     renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")->check(CLI::Range(1, 100000));
     renderCmd->add_flag("--ui", render.ui, "draw the ImGui panel into the image");

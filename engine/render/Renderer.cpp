@@ -66,7 +66,8 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       gbuffer_(programs_),
       lighting_(programs_),
       toneMap_(programs_),
-      octree_(programs_, scene) {
+      octree_(programs_, scene),
+      voxelDebug_(programs_) {
     const scene::Light* s = scene.sun();
     sun = SunSettings::fromLight(s ? *s : scene::defaultSun(scene.bounds));
 }
@@ -94,7 +95,13 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     frameBlock_.bind(gpu::kUboFrame);
 
     gbuffer_.render(sceneGpu_, f.viewProj, in.width, in.height, profiler_);
-    lighting_.render(gbuffer_, shadow_, IndirectInput{}, in.view, profiler_);
+    const bool debugView = in.view.kind == ViewKind::Voxels || in.view.kind == ViewKind::Fragments;
+    lighting_.render(gbuffer_, shadow_, IndirectInput{}, debugView ? View{ViewKind::Final, -1} : in.view, profiler_);
+    if (debugView) {
+        if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0) voxelDebug_.settings.level = in.view.voxelLevel;
+        voxelDebug_.render(octree_, in.view.kind == ViewKind::Fragments, lighting_.hdr(), gbuffer_.depth(), f.viewProj,
+                           profiler_);
+    }
     toneMap_.render(lighting_.hdr(), in.view, profiler_);
     if (overlay) {
         platform::Profiler::Scope scope(profiler_, "ui");
@@ -107,6 +114,7 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
 void Renderer::drawUi() {
     if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) sun.drawUi();
     if (ImGui::CollapsingHeader("Sparse voxel octree", ImGuiTreeNodeFlags_DefaultOpen)) octree_.drawUi();
+    if (ImGui::CollapsingHeader("Octree debug view")) voxelDebug_.drawUi(octree_.settings.levels);
     if (ImGui::CollapsingHeader("Shadow map")) shadow_.drawUi();
     if (ImGui::CollapsingHeader("Lighting")) lighting_.drawUi();
     if (ImGui::CollapsingHeader("Tone mapping", ImGuiTreeNodeFlags_DefaultOpen)) toneMap_.drawUi();

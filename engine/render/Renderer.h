@@ -19,6 +19,7 @@
 #include "scene/Scene.h"
 #include "shared/interop.h"
 #include "voxel/OctreeBuilder.h"
+#include "voxel/VoxelDebugPass.h"
 
 namespace svogi::render {
 
@@ -75,6 +76,7 @@ public:
     LightingPass& lighting() { return lighting_; }
     ToneMapPass& toneMap() { return toneMap_; }
     voxel::OctreeBuilder& octree() { return octree_; }
+    voxel::VoxelDebugPass& voxelDebug() { return voxelDebug_; }
     std::uint32_t frameIndex() const { return frameIndex_; }
 
 private:
@@ -87,6 +89,7 @@ private:
     LightingPass lighting_;
     ToneMapPass toneMap_;
     voxel::OctreeBuilder octree_;
+    voxel::VoxelDebugPass voxelDebug_;
     gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
     std::uint32_t frameIndex_ = 0;
 };

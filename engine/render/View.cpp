@@ -6,7 +6,7 @@
 namespace svogi::render {
 
 namespace {
-constexpr std::array<std::pair<const char*, ViewKind>, 8> kNames = {{
+constexpr std::array<std::pair<const char*, ViewKind>, 9> kNames = {{
     {"final", ViewKind::Final},
     {"albedo", ViewKind::Albedo},
     {"normal", ViewKind::Normal},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<const char*, ViewKind>, 8> kNames = {{
     {"indirect-diffuse", ViewKind::IndirectDiffuse},
     {"indirect-specular", ViewKind::IndirectSpecular},
     {"ao", ViewKind::Ao},
+    {"fragments", ViewKind::Fragments},
 }};
 }  // namespace
 
@@ -45,7 +46,7 @@ std::string viewName(const View& v) {
 std::vector<std::string> viewNames() {
     std::vector<std::string> names;
     for (const auto& [n, k] : kNames) names.push_back(n);
-    names.push_back("voxels:K");
+    names.push_back("voxels");
     return names;
 }
 

@@ -17,7 +17,8 @@ enum class ViewKind : int {
     IndirectDiffuse = SVOGI_VIEW_INDIRECT_DIFFUSE,
     IndirectSpecular = SVOGI_VIEW_INDIRECT_SPECULAR,
     Ao = SVOGI_VIEW_AO,
-    Voxels = SVOGI_VIEW_VOXELS,
+    Voxels = SVOGI_VIEW_VOXELS,        // octree nodes of one level as boxes
+    Fragments = SVOGI_VIEW_FRAGMENTS,  // the voxel fragment list as points
 };
 
 struct View {
@@ -28,7 +29,7 @@ struct View {
 // "final", "albedo", ..., "voxels:K". Returns nullopt for an unknown name.
 std::optional<View> parseView(const std::string& name);
 std::string viewName(const View& v);
-std::vector<std::string> viewNames();  // for --help and the UI
+std::vector<std::string> viewNames();  // for --help and the UI ("voxels" takes an optional ":K")
 
 // Radiance views are exposed and tone mapped; data views are encoded as they are.
 inline bool isRadianceView(ViewKind k) {

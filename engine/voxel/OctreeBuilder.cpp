@@ -388,9 +388,13 @@ OctreeSnapshot OctreeBuilder::readBack() const {
     return s;
 }
 
+std::uint32_t OctreeBuilder::readFragmentCount() const {
+    return std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, fragmentCount)),
+                                   static_cast<std::uint32_t>(fragmentCapacity_));
+}
+
 std::vector<gpu::VoxelFragment> OctreeBuilder::readFragments() const {
-    const std::uint32_t count = std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, fragmentCount)),
-                                                        static_cast<std::uint32_t>(fragmentCapacity_));
+    const std::uint32_t count = readFragmentCount();
     std::vector<gpu::VoxelFragment> f(count);
     fragments_.download(0, count * sizeof(gpu::VoxelFragment), f.data());
     return f;

@@ -45,6 +45,8 @@ public:
     // For tests and tools (synchronous read-backs).
     OctreeSnapshot readBack() const;
     std::vector<gpu::VoxelFragment> readFragments() const;  // the last batch's list
+    std::uint32_t readFragmentCount() const;                // fragments in the list (the last batch)
+    void bindFragments() const { fragments_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments); }
 
     // The draw-argument buffer (one glDrawArraysIndirect record per level range) for debug views.
     const gl::Buffer& drawArgs() const { return drawArgs_; }

@@ -21,7 +21,7 @@ void main() {
     outColor = vec4(c * 0.5 + 0.5, 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DEPTH
     outColor = vec4(vec3(c.r > 0.0 ? pass.params.z / (pass.params.z + c.r) : 0.0), 1.0);
-#elif SVOGI_VIEW == SVOGI_VIEW_AO || SVOGI_VIEW == SVOGI_VIEW_VOXELS
+#elif SVOGI_VIEW == SVOGI_VIEW_AO || SVOGI_VIEW == SVOGI_VIEW_VOXELS || SVOGI_VIEW == SVOGI_VIEW_FRAGMENTS
     outColor = vec4(linearToSrgb(c), 1.0);
 #else
     c *= pass.params.x;

@@ -92,6 +92,7 @@ struct GpuLight {
 #define SVOGI_VIEW_INDIRECT_SPECULAR 6
 #define SVOGI_VIEW_AO 7
 #define SVOGI_VIEW_VOXELS 8
+#define SVOGI_VIEW_FRAGMENTS 9
 
 // ---- per-frame constants -------------------------------------------------------------------------------
 struct FrameUniforms {

@@ -82,7 +82,6 @@ TEST_F(Shaders, EveryShippedProgramBuilds) {
     const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("shaders"), "quad"));
     render::Renderer r(test::glContext().info(), s);
     for (const auto& name : render::viewNames()) {
-        if (name == "voxels:K") continue;
         EXPECT_NO_THROW(test::renderView(r, *s.findCamera("c"), 16, 16, name)) << name;
     }
 }

@@ -1,0 +1,44 @@
+#pragma once
+// The octree's most important debug tool: the nodes of one level drawn as boxes coloured by albedo, normal
+// or level, solid or as wireframe, over the scene (depth-tested against it) or alone; and the voxel fragment
+// list as points. Draws into the lighting pass's HDR target.
+#include <glm/glm.hpp>
+
+#include "gl/Objects.h"
+#include "gl/Program.h"
+#include "platform/Profiler.h"
+#include "voxel/OctreeBuilder.h"
+
+namespace svogi::voxel {
+
+enum class DebugColor : int { Albedo = 0, Normal = 1, Level = 2 };
+
+struct VoxelDebugSettings {
+    int level = -1;                       //!< octree level shown, 0..L (-1: the leaves)
+    DebugColor color = DebugColor::Albedo;
+    bool wireframe = false;
+    bool overScene = false;               //!< draw over the lit scene instead of on black
+    void drawUi(int maxLevel);
+};
+
+class VoxelDebugPass {
+public:
+    explicit VoxelDebugPass(gl::ProgramRegistry& programs);
+    ~VoxelDebugPass();
+    VoxelDebugSettings settings;
+
+    // `fragments`: draw the fragment list instead of a level. `sceneDepth`: the G-buffer depth for overScene.
+    void render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target, const gl::Texture& sceneDepth,
+                const glm::mat4& viewProj, platform::Profiler& profiler);
+    void drawUi(int maxLevel) { settings.drawUi(maxLevel); }
+
+private:
+    gl::ProgramRegistry& registry_;
+    gl::Program program_;
+    gl::Texture depth_;
+    gl::Framebuffer fbo_, depthSource_;
+    GLuint fboColor_ = 0, depthSourceId_ = 0;
+    gl::VertexArray vao_;
+};
+
+}  // namespace svogi::voxel

@@ -1,0 +1,68 @@
+// Debug view: the nodes of one octree level as boxes (solid or wireframe), or the fragment list as points.
+#define SVOGI_NEED_TILEPOS
+#define SVOGI_NEED_RANGES
+#define SVOGI_NEED_VALUES
+#include "octree.glsl"
+
+layout(std430, binding = kSsboFragments) readonly buffer FragmentBlock { VoxelFragment fragments[]; };
+
+layout(location = 0) uniform uvec4 uDraw;  // x range, y level, z colour (0 albedo, 1 normal, 2 level), w mode
+layout(location = 1) uniform mat4 uViewProj;
+
+layout(location = 0) out vec3 vColor;
+
+const vec3 kCorners[8] = vec3[8](vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(1, 1, 0),
+                                 vec3(0, 0, 1), vec3(1, 0, 1), vec3(0, 1, 1), vec3(1, 1, 1));
+// 12 triangles (two per face, with the face index for shading) and 12 edges.
+const int kTriangles[36] = int[36](0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                                   2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5);
+const int kEdges[24] = int[24](0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 2, 6, 3, 7);
+const float kFaceShade[6] = float[6](0.7, 0.8, 0.55, 1.0, 0.62, 0.9);
+
+vec3 levelColor(uint level) {
+    const vec3 palette[6] = vec3[6](vec3(0.9, 0.3, 0.25), vec3(0.95, 0.65, 0.2), vec3(0.85, 0.85, 0.25),
+                                    vec3(0.35, 0.8, 0.35), vec3(0.3, 0.6, 0.95), vec3(0.65, 0.4, 0.9));
+    return palette[level % 6u];
+}
+
+void hide() {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
+    vColor = vec3(0.0);
+}
+
+void main() {
+    uint mode = uDraw.w;  // 0 solid boxes, 1 wireframe boxes, 2 fragment points
+    vec3 albedo, normal;
+    vec3 cell;
+    float size;
+    uint level = uDraw.y;
+    if (mode == 2u) {
+        VoxelFragment f = fragments[gl_InstanceID];
+        cell = vec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ) + 0.5;
+        size = octree.grid.w / float(octree.dims.x);
+        albedo = unpackUnorm4x8(f.albedo).rgb;
+        normal = unpackSnorm4x8(f.normal).xyz;
+        level = octree.dims.y;
+        gl_PointSize = 2.0;
+        gl_Position = uViewProj * vec4(octree.grid.xyz + cell * size, 1.0);
+    } else {
+        uint node = ranges[uDraw.x].firstTile * 8u + uint(gl_InstanceID);
+        if (level == 0u && node != 0u) { hide(); return; }
+        uint word = nodeChild[node];
+        if (nodeOpacity(word) == 0u && childTile(word) == 0u) { hide(); return; }
+        int v = gl_VertexID;
+        if (mode == 1u && v >= 24) { hide(); return; }
+        int corner = mode == 1u ? kEdges[v] : kTriangles[v];
+        size = octree.grid.w / float(1u << level);
+        vec3 p = vec3(nodePosition(node, level)) + kCorners[corner];
+        gl_Position = uViewProj * vec4(octree.grid.xyz + p * size, 1.0);
+        albedo = unpackUnorm4x8(nodeAlbedo[node]).rgb;
+        normal = unpackSnorm4x8(nodeNormal[node]).xyz;
+        if (mode == 0u) {
+            float shade = kFaceShade[v / 6];
+            albedo *= shade;
+            normal = (normal * 0.5 + 0.5) * shade * 2.0 - 1.0;
+        }
+    }
+    vColor = uDraw.z == 0u ? albedo : (uDraw.z == 1u ? normal * 0.5 + 0.5 : levelColor(level));
+}
