@@ -91,6 +91,7 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
 
 void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.octree().settings.levels = levelsForResolution(o.resolution);
+    r.octree().settings.mode = o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;

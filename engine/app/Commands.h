@@ -19,6 +19,7 @@ struct CommonOptions {
     std::string egl = "auto";
     std::string sunOverride;           // "azimuth,elevation,lux"
     int resolution = 256;              // octree leaf voxels per side of its cube (power of two, 32..2048)
+    std::string voxelization = "conservative";  // or "thin"
 };
 
 struct RenderOptions {

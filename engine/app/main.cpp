@@ -27,6 +27,8 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--sun", o.sunOverride, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
     cmd->add_option("--resolution", o.resolution, "octree leaf voxels per side of the scene's cube (32 .. 2048)")
         ->default_val(256);
+    cmd->add_option("--voxelization", o.voxelization, "conservative (every voxel a triangle touches) or thin")
+        ->check(CLI::IsMember({"conservative", "thin"}));
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }

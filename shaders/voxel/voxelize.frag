@@ -20,8 +20,7 @@ layout(location = 7) flat in vec4 gBox;
 
 uvec3 unswizzle(uvec3 v, uint axis) { return axis == 0u ? v.zxy : (axis == 1u ? v.yzx : v); }
 
-void append(uvec3 voxel, uint albedo, uint normal, uint emission) {
-    uint i = atomicAdd(counters.fragmentCount, 1u);
+void store(uint i, uvec3 voxel, uint albedo, uint normal, uint emission) {
     if (i >= counters.fragmentCapacity) return;  // counted: the build grows the list and redoes the batch
     fragments[i].posXY = voxel.x | (voxel.y << 16);
     fragments[i].posZ = voxel.z;
@@ -52,7 +51,8 @@ void main() {
     float zc = gTri0.z + dot(slope, centre - gTri0.xy);
     if (octree.dims.z == 0u) {
         float z = floor(zc);
-        if (z >= 0.0 && z < res) append(unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);
+        if (z >= 0.0 && z < res)
+            store(atomicAdd(counters.fragmentCount, 1u), unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);
         return;
     }
     float reach = 0.5 * (abs(slope.x) + abs(slope.y));
@@ -60,9 +60,12 @@ void main() {
     int z1 = int(min(floor(zc + reach + 1e-3), res - 1.0));
     // A hair of slack so that a triangle lying exactly on a voxel face counts for both voxels.
     const vec3 halfSize = vec3(0.5 + 1e-4);
-    for (int z = z0; z <= z1; ++z) {
-        vec3 c = vec3(centre, float(z) + 0.5);
-        if (triangleOverlapsBox(gTri0, gTri1, gTri2, c, halfSize))
-            append(unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);
-    }
+    uint touched = 0u;  // bit k: voxel z0 + k (at most 3 candidates: |slope| <= 1)
+    for (int z = z0; z <= z1; ++z)
+        if (triangleOverlapsBox(gTri0, gTri1, gTri2, vec3(centre, float(z) + 0.5), halfSize)) touched |= 1u << (z - z0);
+    if (touched == 0u) return;
+    uint slot = atomicAdd(counters.fragmentCount, uint(bitCount(touched)));  // one atomic per pixel
+    for (int z = z0; z <= z1; ++z)
+        if ((touched & (1u << (z - z0))) != 0u)
+            store(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);
 }

@@ -83,6 +83,15 @@ void main() {
         vec3 h = cross(lines[(i + 2) % 3], lines[i]);
         poly[count++] = abs(h.z) > 1e-12 ? h.xy / h.z : p2[i];
     }
+    // Usually the enlarged corners stay close, and the fragment shader discards the pixels beyond the box.
+    // Thin slivers push a corner far out: only then clip to the box (it bounds the pixels rasterized).
+    vec2 reach = max(max(abs(poly[0] - clamp(poly[0], lo, hi)), abs(poly[1] - clamp(poly[1], lo, hi))),
+                     abs(poly[2] - clamp(poly[2], lo, hi)));
+    if (max(reach.x, reach.y) < 4.0) {
+        for (int i = 0; i < 3; ++i) emitAt(poly[i], area2);
+        EndPrimitive();
+        return;
+    }
     // Clip to the grown bounding box (Sutherland-Hodgman, one box side at a time).
     for (int side = 0; side < 4; ++side) {
         vec2 inPoly[9];
