@@ -244,10 +244,58 @@ ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int 
     return img;
 }
 
+namespace {
+
+// Picks surface points in proportion to area times an upper bound of their direct-diffuse radiance, so that
+// the reference sees small sunlit patches and emitters without millions of hemisphere samples.
+struct SurfaceSampler {
+    std::vector<double> cdf;
+    std::vector<float> bound;  // per triangle: max over RGB of emission + albedo/pi * E * |cos|
+    double total = 0.0;
+
+    explicit SurfaceSampler(const scene::Scene& s) {
+        const std::size_t n = s.triangleCount();
+        cdf.resize(n);
+        bound.resize(n);
+        for (std::size_t t = 0; t < n; ++t) {
+            const auto& a = s.vertices[s.indices[3 * t]];
+            const glm::vec3 pa = a.position, pb = s.vertices[s.indices[3 * t + 1]].position,
+                            pc = s.vertices[s.indices[3 * t + 2]].position;
+            const glm::vec3 c = glm::cross(pb - pa, pc - pa);
+            const float area = 0.5f * glm::length(c);
+            const glm::vec3 nrm = area > 0.0f ? glm::normalize(c) : glm::vec3(0.0f);
+            const scene::Material& m = s.materials[a.material];
+            glm::vec3 e = m.emissiveFactor * m.emissiveStrength;
+            glm::vec3 irr(0.0f);
+            for (const auto& l : s.lights)
+                if (l.type == scene::LightType::Directional)
+                    irr += l.color * l.intensity * std::abs(glm::dot(nrm, glm::normalize(l.direction)));
+            const glm::vec3 lmax = e + glm::vec3(m.baseColorFactor) / kPi * irr;
+            bound[t] = std::max({lmax.x, lmax.y, lmax.z});
+            total += static_cast<double>(area) * bound[t];
+            cdf[t] = total;
+        }
+    }
+    std::uint32_t pick(float u) const {
+        const double target = u * total;
+        return static_cast<std::uint32_t>(std::min<std::size_t>(
+            std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin(), cdf.size() - 1));
+    }
+    // Area pdf of a point on triangle t.
+    double areaPdf(std::uint32_t t) const { return total > 0.0 ? bound[t] / total : 0.0; }
+};
+
+}  // namespace
+
 ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                              const ReferenceSettings& settings) {
     ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
-    const float eps = 1e-4f * std::max(1.0f, glm::length(rt.scene().bounds.size()));
+    const scene::Scene& sc = rt.scene();
+    const float eps = 1e-4f * std::max(1.0f, glm::length(sc.bounds.size()));
+    const SurfaceSampler surfaces(sc);
+    // Multiple importance sampling (balance heuristic) of cosine-weighted directions and surface points.
+    const int nh = settings.indirectSamples;
+    const int na = surfaces.total > 0.0 ? settings.indirectSamples : 0;
     parallelRows(height, [&](int y) {
         for (int x = 0; x < width; ++x) {
             Rng rng(settings.seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
@@ -257,23 +305,59 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
             if (rt.closestHit(cam.position, d, 1e30f, h)) {
                 const auto s = rt.surface(h, d);
                 const glm::vec3 n = s.normal;
+                const glm::vec3 origin = s.position + n * eps;
                 const glm::vec3 t = std::abs(n.x) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)))
                                                          : glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
                 const glm::vec3 b = glm::cross(n, t);
-                glm::vec3 sum(0.0f);
-                const int N = settings.indirectSamples;
-                const int side = static_cast<int>(std::sqrt(static_cast<float>(N)));
-                for (int i = 0; i < N; ++i) {
-                    // Stratified cosine-weighted directions: pdf = cos/pi, so the estimator is albedo * mean(L1).
+                glm::dvec3 irradiance(0.0);
+                const int side = static_cast<int>(std::sqrt(static_cast<float>(nh)));
+                for (int i = 0; i < nh; ++i) {
                     const float u1 = i < side * side ? ((i % side) + rng.next()) / side : rng.next();
                     const float u2 = i < side * side ? ((i / side) + rng.next()) / side : rng.next();
                     const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
                     const glm::vec3 w = glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b +
                                                        std::sqrt(std::max(0.0f, 1.0f - u1)) * n);
                     Hit h2;
-                    if (rt.closestHit(s.position + n * eps, w, 1e30f, h2)) sum += rt.directDiffuse(rt.surface(h2, w));
+                    if (!rt.closestHit(origin, w, 1e30f, h2)) continue;
+                    const auto s2 = rt.surface(h2, w);
+                    const glm::vec3 L1 = rt.directDiffuse(s2);
+                    const double cosX = std::max(0.0f, glm::dot(n, w));
+                    const double pH = cosX / kPi;
+                    const double cosY = std::abs(glm::dot(s2.normal, w));
+                    const double pA = cosY > 0.0 ? surfaces.areaPdf(h2.triangle) * h2.t * h2.t / cosY : 0.0;
+                    const double weight = nh * pH / (nh * pH + na * pA);
+                    if (pH > 0.0) irradiance += glm::dvec3(L1) * (weight * cosX / pH / nh);
                 }
-                L = s.albedo * sum / static_cast<float>(N);
+                for (int j = 0; j < na; ++j) {
+                    const std::uint32_t tri = surfaces.pick(rng.next());
+                    float su = rng.next(), sv = rng.next();
+                    if (su + sv > 1.0f) {
+                        su = 1.0f - su;
+                        sv = 1.0f - sv;
+                    }
+                    const auto& V = sc.vertices;
+                    const auto& I = sc.indices;
+                    const glm::vec3 pa = V[I[3 * tri]].position, pb = V[I[3 * tri + 1]].position,
+                                    pc = V[I[3 * tri + 2]].position;
+                    const glm::vec3 py = pa + su * (pb - pa) + sv * (pc - pa);
+                    glm::vec3 dv = py - s.position;
+                    const float dist = glm::length(dv);
+                    if (dist <= 2.0f * eps) continue;
+                    const glm::vec3 w = dv / dist;
+                    const double cosX = glm::dot(n, w);
+                    if (cosX <= 0.0) continue;
+                    // The point must be the first surface along w (the hit tells its triangle too).
+                    Hit h2;
+                    if (!rt.closestHit(origin, w, dist + eps, h2) || h2.triangle != tri) continue;
+                    const auto s2 = rt.surface(h2, w);
+                    const double cosY = std::abs(glm::dot(s2.normal, w));
+                    if (cosY <= 0.0) continue;
+                    const double pOmega = surfaces.areaPdf(tri) * h2.t * h2.t / cosY;
+                    const double pH = cosX / kPi;
+                    const double weight = na * pOmega / (nh * pH + na * pOmega);
+                    irradiance += glm::dvec3(rt.directDiffuse(s2)) * (weight * cosX / pOmega / na);
+                }
+                L = s.albedo / kPi * glm::vec3(irradiance);
             }
             float* p = img.at(x, y);
             p[0] = L.x; p[1] = L.y; p[2] = L.z; p[3] = 1.0f;

@@ -148,26 +148,55 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
         const auto& below = s.nodes[static_cast<std::size_t>(k) + 1];
         for (std::uint64_t key : occupied[static_cast<std::size_t>(k)]) {
             const glm::uvec3 p = voxel::OctreeSnapshot::position(key);
+            const bool childrenAreLeaves = k + 1 == levels;
+            glm::uvec3 o[8];
+            std::uint32_t normals[8], albedos[8];
+            for (std::uint32_t c = 0; c < 8; ++c) {
+                const glm::uvec3 cp = 2u * p + glm::uvec3(c & 1, (c >> 1) & 1, c >> 2);
+                auto it = below.find(voxel::OctreeSnapshot::key(cp));
+                o[c] = glm::uvec3(0);
+                normals[c] = albedos[c] = 0;
+                if (it == below.end()) continue;
+                const auto& cv = it->second;
+                o[c] = childrenAreLeaves ? glm::uvec3(cv.opacity)
+                                         : glm::uvec3(cv.opacity, cv.opacityYZ & 0xFF, cv.opacityYZ >> 8);
+                normals[c] = cv.normal;
+                albedos[c] = cv.albedo;
+            }
+            // Directional opacity: front to back through each column of two children, mean of 4 columns.
+            glm::vec3 dir(0.0f);
+            for (std::uint32_t c = 0; c < 8; ++c)
+                for (int axis = 0; axis < 3; ++axis) {
+                    const std::uint32_t bit = 1u << axis;
+                    if (c & bit) continue;
+                    const float a0 = static_cast<float>(o[c][axis]) / 255.0f;
+                    const float a1 = static_cast<float>(o[c | bit][axis]) / 255.0f;
+                    dir[axis] += 1.0f - (1.0f - a0) * (1.0f - a1);
+                }
+            glm::uvec3 dq(dir / 4.0f * 255.0f + 0.5f);
+            auto iso = [](glm::uvec3 v) { return (v.x + v.y + v.z + 1) / 3; };
             std::uint32_t opacitySum = 0;
             glm::uvec3 albedoSum(0);
             glm::vec3 normalSum(0.0f);
             for (std::uint32_t c = 0; c < 8; ++c) {
-                const glm::uvec3 cp = 2u * p + glm::uvec3(c & 1, (c >> 1) & 1, c >> 2);
-                auto it = below.find(voxel::OctreeSnapshot::key(cp));
-                if (it == below.end() || it->second.opacity == 0) continue;
-                const std::uint32_t o = it->second.opacity, a = it->second.albedo;
-                albedoSum += o * glm::uvec3(a & 0xFF, (a >> 8) & 0xFF, (a >> 16) & 0xFF);
-                normalSum += static_cast<float>(o) * glm::vec3(unsnorm4x8(it->second.normal));
-                opacitySum += o;
+                const std::uint32_t w = iso(o[c]);
+                if (w == 0) continue;
+                const std::uint32_t a = albedos[c];
+                albedoSum += w * glm::uvec3(a & 0xFF, (a >> 8) & 0xFF, (a >> 16) & 0xFF);
+                normalSum += static_cast<float>(w) * glm::vec3(unsnorm4x8(normals[c]));
+                opacitySum += w;
             }
+            if (opacitySum > 0) dq = glm::max(dq, glm::uvec3(1));
             voxel::NodeValue v;
             v.interior = true;
-            v.opacity = opacitySum == 0 ? 0 : std::max(1u, (opacitySum + 4) / 8);
+            v.opacity = dq.x;
+            v.opacityYZ = dq.y | (dq.z << 8);
+            const std::uint32_t isoOpacity = iso(dq);
             const glm::uvec3 albedo = opacitySum ? (albedoSum + opacitySum / 2) / opacitySum : glm::uvec3(0);
-            v.albedo = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (v.opacity << 24);
+            v.albedo = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (isoOpacity << 24);
             const float len = glm::length(normalSum);
             v.normal = snorm4x8(glm::vec4(len > 0.0f ? normalSum / len : glm::vec3(0.0f),
-                                              opacitySum ? std::min(len / static_cast<float>(opacitySum), 1.0f) : 0.0f));
+                                          opacitySum ? std::min(len / static_cast<float>(opacitySum), 1.0f) : 0.0f));
             s.nodes[static_cast<std::size_t>(k)][key] = v;
         }
     }

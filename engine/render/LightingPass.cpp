@@ -10,7 +10,6 @@ namespace svogi::render {
 
 void LightingSettings::drawUi() {
     ImGui::ColorEdit3("sky radiance", glm::value_ptr(skyRadiance), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
-    ImGui::SliderFloat("indirect diffuse", &indirectDiffuseStrength, 0.0f, 4.0f);
 }
 
 LightingPass::LightingPass(gl::ProgramRegistry& programs) : registry_(programs) {
@@ -52,17 +51,17 @@ void LightingPass::render(const GBufferPass& gbuffer, const ShadowPass& shadow, 
     gbuffer.bindForReading();
     shadow.map().bind(gpu::kTexShadowMap);
     shadow.sampler().bind(gpu::kTexShadowMap);
-    if (indirect.texture) {
-        indirect.texture->bind(gpu::kTexIndirect);
-    } else {
-        glBindTextureUnit(gpu::kTexIndirect, gbuffer.albedo().id());  // never read: uIndirectEnabled = 0
-    }
+    // Without GI the slots hold any texture: the shader does not read them (indirect.x = 0).
+    glBindTextureUnit(gpu::kTexIndirect, indirect.diffuse ? indirect.diffuse->id() : gbuffer.albedo().id());
+    glBindTextureUnit(gpu::kTexIndirectSpecular, indirect.specular ? indirect.specular->id() : gbuffer.albedo().id());
     glBindSampler(gpu::kTexIndirect, 0);
+    glBindSampler(gpu::kTexIndirectSpecular, 0);
     gl::Program& p = program(view.kind);
     p.use();
     gpu::LightingParams params{};
     params.sky = glm::vec4(settings.skyRadiance, 0.0f);
-    params.indirect = glm::vec4(indirect.texture ? 1.0f : 0.0f, settings.indirectDiffuseStrength, 0.0f, 0.0f);
+    params.indirect = glm::vec4(indirect.diffuse ? 1.0f : 0.0f, indirect.diffuseStrength, indirect.specularStrength,
+                                indirect.aoStrength);
     params_.update(params);
     params_.bind(gpu::kUboPass);
     glBindVertexArray(emptyVao_.id());

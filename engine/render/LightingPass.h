@@ -18,12 +18,13 @@ namespace svogi::render {
 
 struct LightingSettings {
     glm::vec3 skyRadiance{0.35f, 0.5f, 0.8f};  //!< background radiance behind the scene (final view only), 0..10
-    float indirectDiffuseStrength = 1.0f;      //!< multiplier on indirect diffuse in the final view, 0..4
     void drawUi();
 };
 
 struct IndirectInput {
-    const gl::Texture* texture = nullptr;  // rgb indirect radiance, a AO; null: no indirect light
+    const gl::Texture* diffuse = nullptr;   // rgb indirect diffuse radiance, a AO; null: no indirect light
+    const gl::Texture* specular = nullptr;  // rgb indirect specular radiance
+    float diffuseStrength = 1.0f, specularStrength = 1.0f, aoStrength = 0.0f;
 };
 
 class LightingPass {

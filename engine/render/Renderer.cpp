@@ -67,7 +67,8 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       lighting_(programs_),
       toneMap_(programs_),
       octree_(programs_, scene),
-      voxelDebug_(programs_) {
+      voxelDebug_(programs_),
+      gi_(programs_) {
     const scene::Light* s = scene.sun();
     sun = SunSettings::fromLight(s ? *s : scene::defaultSun(scene.bounds));
 }
@@ -96,7 +97,14 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
 
     gbuffer_.render(sceneGpu_, f.viewProj, in.width, in.height, profiler_);
     const bool debugView = in.view.kind == ViewKind::Voxels || in.view.kind == ViewKind::Fragments;
-    lighting_.render(gbuffer_, shadow_, IndirectInput{}, debugView ? View{ViewKind::Final, -1} : in.view, profiler_);
+    IndirectInput indirect;
+    if (gi_.settings.enabled) {
+        gi_.inject(octree_, shadow_, profiler_);
+        gi_.trace(octree_, gbuffer_, profiler_);
+        indirect = {&gi_.diffuse(), &gi_.specular(), gi_.settings.diffuseStrength, gi_.settings.specularStrength,
+                    gi_.settings.aoStrength};
+    }
+    lighting_.render(gbuffer_, shadow_, indirect, debugView ? View{ViewKind::Final, -1} : in.view, profiler_);
     if (debugView) {
         if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0) voxelDebug_.settings.level = in.view.voxelLevel;
         voxelDebug_.render(octree_, in.view.kind == ViewKind::Fragments, lighting_.hdr(), gbuffer_.depth(), f.viewProj,
@@ -114,6 +122,7 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
 void Renderer::drawUi() {
     if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) sun.drawUi();
     if (ImGui::CollapsingHeader("Sparse voxel octree", ImGuiTreeNodeFlags_DefaultOpen)) octree_.drawUi();
+    if (ImGui::CollapsingHeader("Global illumination", ImGuiTreeNodeFlags_DefaultOpen)) gi_.drawUi();
     if (ImGui::CollapsingHeader("Octree debug view")) voxelDebug_.drawUi(octree_.settings.levels);
     if (ImGui::CollapsingHeader("Shadow map")) shadow_.drawUi();
     if (ImGui::CollapsingHeader("Lighting")) lighting_.drawUi();

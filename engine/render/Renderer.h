@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "gi/GiPass.h"
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
 #include "platform/GlContext.h"
@@ -77,6 +78,7 @@ public:
     ToneMapPass& toneMap() { return toneMap_; }
     voxel::OctreeBuilder& octree() { return octree_; }
     voxel::VoxelDebugPass& voxelDebug() { return voxelDebug_; }
+    gi::GiPass& gi() { return gi_; }
     std::uint32_t frameIndex() const { return frameIndex_; }
 
 private:
@@ -90,6 +92,7 @@ private:
     ToneMapPass toneMap_;
     voxel::OctreeBuilder octree_;
     voxel::VoxelDebugPass voxelDebug_;
+    gi::GiPass gi_;
     gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
     std::uint32_t frameIndex_ = 0;
 };

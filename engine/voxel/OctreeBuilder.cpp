@@ -95,6 +95,8 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     albedo_ = gl::Buffer(bytes, nullptr, 0, "octree.albedo");
     normal_ = gl::Buffer(bytes, nullptr, 0, "octree.normal");
     emission_ = gl::Buffer(bytes, nullptr, 0, "octree.emission");
+    radiance_ = gl::Buffer(bytes, nullptr, 0, "octree.radiance");
+    lobe_ = gl::Buffer(bytes, nullptr, 0, "octree.lobe");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
     for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
 }
@@ -139,6 +141,18 @@ void OctreeBuilder::bindForReading() const {
     albedo_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeAlbedo);
     normal_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeNormal);
     emission_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeEmission);
+    radiance_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeRadiance);
+    lobe_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeLobe);
+}
+
+void OctreeBuilder::dispatchLevel(gl::Program& program, std::uint32_t level) {
+    bindForReading();
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
+    for (std::uint32_t b = 0; b < static_cast<std::uint32_t>(stats_.batches); ++b) {
+        const std::uint32_t r = rangeIndex(b, level);
+        setParams(b, level, r);
+        dispatch(program, slotNodes(r));
+    }
 }
 
 void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& profiler) {
@@ -357,8 +371,9 @@ OctreeSnapshot OctreeBuilder::readBack() const {
     const std::uint32_t tiles = std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, tileCount)),
                                                         static_cast<std::uint32_t>(nodeCapacity_ / 8));
     const std::size_t n = static_cast<std::size_t>(tiles) * 8;
-    std::vector<std::uint32_t> child(n), albedo(n), normal(n), emission(n), tilePos(tiles);
+    std::vector<std::uint32_t> child(n), albedo(n), normal(n), emission(n), tilePos(tiles), aux(n);
     child_.download(0, n * 4, child.data());
+    lobe_.download(0, n * 4, aux.data());
     albedo_.download(0, n * 4, albedo.data());
     normal_.download(0, n * 4, normal.data());
     emission_.download(0, n * 4, emission.data());
@@ -379,6 +394,7 @@ OctreeSnapshot OctreeBuilder::readBack() const {
                     v.albedo = albedo[node];
                     v.normal = normal[node];
                     v.emission = level == L ? emission[node] : 0;
+                    v.opacityYZ = level == L ? 0 : (aux[node] & 0xFFFFu);
                     if (!v.interior && v.opacity == 0 && v.albedo == 0) continue;
                     const glm::uvec3 pos = level == 0 ? glm::uvec3(0)
                                                       : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);

@@ -54,6 +54,10 @@ public:
     const gl::Buffer& nodeEmission() const { return emission_; }
     const gl::Buffer& nodeNormal() const { return normal_; }
     const gl::Buffer& nodeAlbedo() const { return albedo_; }
+
+    // Runs `program` once per level range of `level` (one per batch), a thread per node, with the params UBO
+    // naming the range. For passes that walk the tree level by level (light injection, radiance mipmap).
+    void dispatchLevel(gl::Program& program, std::uint32_t level);
     std::uint32_t nodeCapacity() const { return static_cast<std::uint32_t>(nodeCapacity_); }
 
 private:
@@ -78,6 +82,7 @@ private:
     int voxelFboSize_ = 0;
     gl::Buffer fragments_, fragNode_, counters_, ranges_, dispatch_, drawArgs_;
     gl::Buffer child_, tilePos_, albedo_, normal_, emission_;
+    gl::Buffer radiance_, lobe_;  // resident with child_: written by light injection
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
     std::vector<render::DrawRange> batches_;

@@ -10,6 +10,7 @@ layout(binding = kTexGbufMaterial) uniform sampler2D uMaterial;
 layout(binding = kTexGbufEmission) uniform sampler2D uEmission;
 layout(binding = kTexGbufDepth) uniform sampler2D uDepth;
 layout(binding = kTexIndirect) uniform sampler2D uIndirect;  // rgb: indirect diffuse radiance, a: AO
+layout(binding = kTexIndirectSpecular) uniform sampler2D uIndirectSpecular;
 
 layout(std140, binding = kUboPass) uniform PassBlock { LightingParams pass; };
 
@@ -45,6 +46,12 @@ void main() {
     outColor = vec4(n, 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DEPTH
     outColor = vec4(vec3(length(frame.cameraPos.xyz - p)), 1.0);
+#elif SVOGI_VIEW == SVOGI_VIEW_INDIRECT_DIFFUSE
+    outColor = vec4(pass.indirect.x > 0.0 ? texelFetch(uIndirect, pix, 0).rgb : vec3(0.0), 1.0);
+#elif SVOGI_VIEW == SVOGI_VIEW_INDIRECT_SPECULAR
+    outColor = vec4(pass.indirect.x > 0.0 ? texelFetch(uIndirectSpecular, pix, 0).rgb : vec3(0.0), 1.0);
+#elif SVOGI_VIEW == SVOGI_VIEW_AO
+    outColor = vec4(vec3(pass.indirect.x > 0.0 ? texelFetch(uIndirect, pix, 0).a : 1.0), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DIRECT_DIFFUSE || SVOGI_VIEW == SVOGI_VIEW_FINAL
     bool diffuseOnly = SVOGI_VIEW == SVOGI_VIEW_DIRECT_DIFFUSE;
     vec3 color = emission;
@@ -63,7 +70,12 @@ void main() {
         if (nl > 0.0) color += e * nl * (diffuseOnly ? albedo / PI : brdf(n, v, l, albedo, rm.x, rm.y));
     }
 #if SVOGI_VIEW == SVOGI_VIEW_FINAL
-    if (pass.indirect.x > 0.0) color += pass.indirect.y * texelFetch(uIndirect, pix, 0).rgb;
+    if (pass.indirect.x > 0.0) {
+        vec4 ind = texelFetch(uIndirect, pix, 0);
+        float ao = mix(1.0, ind.a, pass.indirect.w);
+        color += ao * (pass.indirect.y * (1.0 - rm.y) * ind.rgb +
+                       pass.indirect.z * texelFetch(uIndirectSpecular, pix, 0).rgb);
+    }
 #endif
     outColor = vec4(color, 1.0);
 #else

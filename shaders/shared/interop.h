@@ -46,6 +46,7 @@ SVOGI_CONST(uint, kTexGbufDepth, 7u);
 SVOGI_CONST(uint, kTexHdr, 8u);
 SVOGI_CONST(uint, kTexIndirect, 9u);
 SVOGI_CONST(uint, kTexSpotShadows, 10u);
+SVOGI_CONST(uint, kTexIndirectSpecular, 11u);
 
 // ---- materials -----------------------------------------------------------------------------------------
 SVOGI_CONST(uint, kAlphaOpaque, 0u);
@@ -112,7 +113,7 @@ struct FrameUniforms {
 // ---- per-pass parameters (UBO kUboPass) ------------------------------------------------------------
 struct LightingParams {
     vec4 sky;        // rgb background radiance (final view)
-    vec4 indirect;   // x enabled (0/1), y diffuse strength, z specular strength, w AO strength
+    vec4 indirect;   // x enabled (0/1), y diffuse strength, z specular strength, w AO strength (0..1)
 };
 
 struct ToneMapParams {
@@ -123,7 +124,9 @@ struct ToneMapParams {
 // Nodes live in tiles of 8 siblings (octant i at node 8 * tile + i). Tile 0 holds the root at node 0 (its
 // other 7 slots stay empty), so tile index 0 also means "no children".
 // Child word of a node: bits 0..23 child tile; during the build bit 31 flags "subdivide"; once built,
-// bits 24..31 hold the node's opacity (0..255).
+// bits 24..31 hold the node's opacity along x (0..255). Opacity is directional (Crassin et al. 2011): along
+// each axis it is pre-integrated front to back through the node's children, so a wall stays opaque seen
+// face-on at every level instead of fading by half per level. The y and z opacities live in the aux word.
 SVOGI_CONST(uint, kMaxLevels, 12u);   // levels 0 (root) .. 11 (2048^3 leaves)
 SVOGI_CONST(uint, kMaxBatches, 16u);  // triangle batches per build when the fragment list cannot hold all
 SVOGI_CONST(uint, kTileMask, 0x00FFFFFFu);
@@ -151,6 +154,7 @@ SVOGI_CONST(uint, kSsboTilePos, 23u);
 SVOGI_CONST(uint, kSsboFragNode, 24u);
 SVOGI_CONST(uint, kSsboNodeEmission, 25u);
 SVOGI_CONST(uint, kSsboDrawArgs, 26u);
+SVOGI_CONST(uint, kSsboNodeLobe, 27u);
 
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
@@ -192,6 +196,25 @@ struct OctreeParams {
     uvec4 dims;      // x leaf resolution 2^L, y levels L, z voxelization mode (0 thin, 1 conservative), w alpha test
     vec4 emission;   // x largest emitted radiance in the scene (fragment emission scale)
     uvec4 batch;     // x batch index, y level, z range index (batch * kMaxLevels + level), w max work groups x
+};
+
+// ---- light injection and cone tracing -------------------------------------------------------------
+// Each node holds its outgoing radiance (RGB9E5, kSsboNodeRadiance) and an aux word (kSsboNodeLobe):
+// bits 0..7 opacity along y, 8..15 opacity along z (written by the build), 16..27 the radiance lobe's
+// direction (octahedral, 6 + 6 bits) and 28..31 its strength k (0..15 -> 0..1), written by injection. Seen
+// from direction w a node emits radiance * mix(1, step(dot(lobe, w)), k) (smoothed): a lit wall's voxel is
+// dark from behind, which keeps light from leaking through walls into closed rooms.
+SVOGI_CONST(uint, kMaxCones, 16u);
+
+struct InjectParams {
+    vec4 options;  // x sun shadow (0/1), y punctual shadows (0/1), z normal offset in voxels, w emission scale
+};
+
+struct ConeParams {
+    vec4 diffuse;   // x cone count, y aperture (radians), z max distance (world), w step factor
+    vec4 start;     // x start offset (leaf voxels), y AO distance (world), z specular enabled, w diffuse enabled
+    vec4 strength;  // x diffuse, y specular, z AO, w min specular aperture (radians)
+    vec4 cones[kMaxCones];  // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
 #ifdef __cplusplus

@@ -1,8 +1,10 @@
 // Mipmap, bottom-up one level at a time: an interior node takes the filtered values of its 8 children.
-// Opacity is the mean over all 8 (empty children count as empty); albedo and normal are opacity-weighted
-// means over the children that hold something. Integer arithmetic: the same bits every build.
+// Opacity is directional: along each axis, front to back through each column of two children, averaged over
+// the 4 columns (empty children count as empty). Albedo and normal are means over the children weighted by
+// their opacity. The same bits every build.
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
+#define SVOGI_NEED_AUX
 #include "build_common.glsl"
 layout(local_size_x = kGroupSize) in;
 
@@ -14,26 +16,48 @@ void main() {
     uint tile = childTile(nodeChild[n]);
     if (tile == 0u) {
         nodeChild[n] = 0u;
+        nodeAux[n] = 0u;
         return;
     }
+    // Children one level down; leaves carry one (isotropic) opacity, interior nodes three.
+    bool childrenAreLeaves = octree.batch.y + 1u == octree.dims.y;
+    uvec3 o[8];
+    for (uint c = 0u; c < 8u; ++c) {
+        uint child = tile * 8u + c;
+        uint word = nodeChild[child];
+        o[c] = childrenAreLeaves ? uvec3(word >> kOpacityShift) : directionalOpacity(word, nodeAux[child]);
+    }
+    // Along each axis: front-to-back through the two children of each of the 4 columns, then their mean.
+    vec3 dirOpacity = vec3(0.0);
+    for (uint c = 0u; c < 8u; ++c) {
+        for (uint axis = 0u; axis < 3u; ++axis) {
+            uint bit = 1u << axis;
+            if ((c & bit) != 0u) continue;  // visit each column once, from its near child
+            float a0 = float(o[c][axis]) / 255.0, a1 = float(o[c | bit][axis]) / 255.0;
+            dirOpacity[axis] += 1.0 - (1.0 - a0) * (1.0 - a1);
+        }
+    }
+    uvec3 dq = uvec3(dirOpacity / 4.0 * 255.0 + 0.5);
     uint opacitySum = 0u;
     uvec3 albedoSum = uvec3(0u);
     vec3 normalSum = vec3(0.0);
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;
-        uint o = nodeOpacity(nodeChild[child]);
-        if (o == 0u) continue;
+        uint w = isotropicOpacity(o[c]);
+        if (w == 0u) continue;
         uint a = nodeAlbedo[child];
-        albedoSum += o * ((uvec3(a) >> uvec3(0u, 8u, 16u)) & 255u);
-        normalSum += float(o) * unpackSnorm4x8(nodeNormal[child]).xyz;
-        opacitySum += o;
+        albedoSum += w * ((uvec3(a) >> uvec3(0u, 8u, 16u)) & 255u);
+        normalSum += float(w) * unpackSnorm4x8(nodeNormal[child]).xyz;
+        opacitySum += w;
     }
-    // Rounded mean, but never 0 for a node that holds something (it would vanish from the tree).
-    uint opacity = opacitySum == 0u ? 0u : max(1u, (opacitySum + 4u) / 8u);
+    // Never 0 for a node that holds something (it would vanish from the tree).
+    if (opacitySum > 0u) dq = max(dq, uvec3(1u));
+    uint opacity = isotropicOpacity(dq);
     uvec3 albedo = opacitySum > 0u ? (albedoSum + opacitySum / 2u) / opacitySum : uvec3(0u);
     nodeAlbedo[n] = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (opacity << 24);
     float len = length(normalSum);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? normalSum / len : vec3(0.0),
                                       opacitySum > 0u ? min(len / float(opacitySum), 1.0) : 0.0));
-    nodeChild[n] = tile | (opacity << kOpacityShift);
+    nodeAux[n] = dq.y | (dq.z << 8);
+    nodeChild[n] = tile | (dq.x << kOpacityShift);
 }

@@ -14,6 +14,9 @@ layout(std430, binding = kSsboTilePos) buffer TilePosBlock { uint tilePos[]; };
 #ifdef SVOGI_NEED_RANGES
 layout(std430, binding = kSsboLevelInfo) buffer LevelBlock { LevelRange ranges[]; };
 #endif
+#ifdef SVOGI_NEED_AUX
+layout(std430, binding = kSsboNodeLobe) buffer AuxBlock { uint nodeAux[]; };
+#endif
 #ifdef SVOGI_NEED_VALUES
 layout(std430, binding = kSsboNodeAlbedo) buffer AlbedoBlock { uint nodeAlbedo[]; };
 layout(std430, binding = kSsboNodeNormal) buffer NormalBlock { uint nodeNormal[]; };
@@ -21,7 +24,36 @@ layout(std430, binding = kSsboNodeEmission) buffer EmissionBlock { uint nodeEmis
 #endif
 
 uint childTile(uint word) { return word & kTileMask; }
-uint nodeOpacity(uint word) { return word >> kOpacityShift; }
+uint nodeOpacity(uint word) { return word >> kOpacityShift; }  // along x (leaves: isotropic coverage)
+
+// Directional opacity (0..255 per axis) from the child word and the aux word.
+uvec3 directionalOpacity(uint childWord, uint aux) { return uvec3(childWord >> kOpacityShift, aux & 255u, (aux >> 8) & 255u); }
+uint isotropicOpacity(uvec3 o) { return (o.x + o.y + o.z + 1u) / 3u; }
+
+// Radiance lobe in the aux word's upper half.
+vec2 octEncode(vec3 n) {
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    vec2 p = n.xy;
+    if (n.z < 0.0) p = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return p;
+}
+vec3 octDecode(vec2 p) {
+    vec3 n = vec3(p, 1.0 - abs(p.x) - abs(p.y));
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return normalize(n);
+}
+uint packLobe(vec3 dir, float k) {
+    if (k <= 0.0 || dot(dir, dir) <= 0.0) return 0u;
+    uvec2 q = uvec2(clamp((octEncode(normalize(dir)) * 0.5 + 0.5) * 63.0 + 0.5, 0.0, 63.0));
+    uint kq = uint(clamp(k, 0.0, 1.0) * 15.0 + 0.5);
+    return (q.x << 16) | (q.y << 22) | (kq << 28);
+}
+vec4 unpackLobe(uint aux) {
+    uint kq = aux >> 28;
+    if (kq == 0u) return vec4(0.0);
+    vec2 p = vec2(float((aux >> 16) & 63u), float((aux >> 22) & 63u)) / 63.0 * 2.0 - 1.0;
+    return vec4(octDecode(p), float(kq) / 15.0);
+}
 
 uvec3 unpackPos(uint p) { return uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); }
 uint packPos(uvec3 p) { return p.x | (p.y << 10) | (p.z << 20); }

@@ -1,0 +1,119 @@
+#include "gi/GiPass.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "gl/State.h"
+
+namespace svogi::gi {
+
+namespace {
+constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                                 GL_TEXTURE_FETCH_BARRIER_BIT | GL_COMMAND_BARRIER_BIT;
+constexpr float kPi = 3.14159265358979f;
+}  // namespace
+
+void GiSettings::drawUi() {
+    ImGui::Checkbox("GI", &enabled);
+    ImGui::SameLine();
+    ImGui::Checkbox("specular cone", &specular);
+    ImGui::SliderInt("diffuse cones", &coneCount, 1, static_cast<int>(gpu::kMaxCones));
+    ImGui::SliderFloat("aperture", &apertureDeg, 10.0f, 120.0f, "%.0f deg");
+    ImGui::SliderFloat("max distance", &maxDistance, 0.0f, 100.0f, maxDistance > 0.0f ? "%.2f" : "cube side");
+    ImGui::SliderFloat("step factor", &stepFactor, 0.1f, 2.0f);
+    ImGui::SliderFloat("start offset", &startOffset, 0.0f, 4.0f, "%.2f voxels");
+    ImGui::SliderFloat("AO distance", &aoDistance, 0.0f, 20.0f, aoDistance > 0.0f ? "%.2f" : "cube / 8");
+    ImGui::SliderFloat("min specular aperture", &minSpecularApertureDeg, 1.0f, 60.0f, "%.0f deg");
+    ImGui::SliderFloat("diffuse strength", &diffuseStrength, 0.0f, 4.0f);
+    ImGui::SliderFloat("specular strength", &specularStrength, 0.0f, 4.0f);
+    ImGui::SliderFloat("AO strength", &aoStrength, 0.0f, 1.0f);
+    ImGui::Checkbox("sun shadows in injection", &sunShadowInjection);
+    ImGui::Checkbox("point/spot shadows in injection", &punctualShadowInjection);
+    ImGui::SliderFloat("injection normal offset", &injectionNormalOffset, 0.0f, 3.0f, "%.2f voxels");
+}
+
+GiPass::GiPass(gl::ProgramRegistry& programs)
+    : registry_(programs),
+      inject_({{GL_COMPUTE_SHADER, "gi/inject.comp"}}),
+      radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
+      trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}) {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_}) registry_.add(p);
+}
+
+GiPass::~GiPass() {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_}) registry_.remove(p);
+}
+
+void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
+    count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
+    if (count == 1) {
+        out[0] = glm::vec4(0, 0, 1, kPi);
+        return;
+    }
+    // The centre cone takes the cosine-weighted share of its own half-angle (sin^2); the ring splits the
+    // rest evenly, at the polar angle that halves the ring's cosine-weighted measure.
+    const float half = std::min(0.5f * aperture, 1.2f);
+    const float centreShare = std::sin(half) * std::sin(half);
+    out[0] = glm::vec4(0, 0, 1, kPi * centreShare);
+    const float ringPolar = std::asin(std::sqrt(0.5f * (centreShare + 1.0f)));
+    const float ringWeight = kPi * (1.0f - centreShare) / static_cast<float>(count - 1);
+    for (int i = 1; i < count; ++i) {
+        const float phi = 2.0f * kPi * static_cast<float>(i - 1) / static_cast<float>(count - 1);
+        out[i] = glm::vec4(std::sin(ringPolar) * std::cos(phi), std::sin(ringPolar) * std::sin(phi),
+                           std::cos(ringPolar), ringWeight);
+    }
+}
+
+void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow, platform::Profiler& profiler) {
+    if (!octree.built()) return;
+    const std::uint32_t L = static_cast<std::uint32_t>(octree.stats().levels);
+    {
+        platform::Profiler::Scope scope(profiler, "inject");
+        gpu::InjectParams p{};
+        p.options = glm::vec4(settings.sunShadowInjection ? 1.0f : 0.0f, settings.punctualShadowInjection ? 1.0f : 0.0f,
+                              settings.injectionNormalOffset, 1.0f);
+        injectParams_.update(p);
+        injectParams_.bind(gpu::kUboPass + 1);
+        shadow.map().bind(gpu::kTexShadowMap);
+        shadow.sampler().bind(gpu::kTexShadowMap);
+        octree.dispatchLevel(inject_, L);
+    }
+    {
+        platform::Profiler::Scope scope(profiler, "radiance mipmap");
+        for (int level = static_cast<int>(L) - 1; level >= 0; --level)
+            octree.dispatchLevel(radianceMipmap_, static_cast<std::uint32_t>(level));
+    }
+}
+
+void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer, platform::Profiler& profiler) {
+    platform::Profiler::Scope scope(profiler, "trace");
+    const int w = gbuffer.width(), h = gbuffer.height();
+    if (!diffuse_ || diffuse_.desc().width != w || diffuse_.desc().height != h) {
+        diffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.diffuse");
+        specular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.specular");
+    }
+    const float side = octree.grid().side;
+    gpu::ConeParams c{};
+    const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
+    const float aperture = glm::radians(settings.apertureDeg);
+    c.diffuse = glm::vec4(static_cast<float>(count), aperture, settings.maxDistance > 0.0f ? settings.maxDistance : side,
+                          settings.stepFactor);
+    c.start = glm::vec4(settings.startOffset, settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f,
+                        settings.specular ? 1.0f : 0.0f, 1.0f);
+    c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
+                           glm::radians(settings.minSpecularApertureDeg));
+    coneSet(count, aperture, c.cones);
+    coneParams_.update(c);
+    coneParams_.bind(gpu::kUboPass + 1);
+    octree.bindForReading();
+    gbuffer.bindForReading();
+    glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(1, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    trace_.use();
+    glDispatchCompute(static_cast<GLuint>((w + 7) / 8), static_cast<GLuint>((h + 7) / 8), 1);
+    glMemoryBarrier(kBarriers);
+}
+
+}  // namespace svogi::gi

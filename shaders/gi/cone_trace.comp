@@ -1,0 +1,70 @@
+// Voxel cone tracing from the G-buffer (Crassin et al. 2011): indirect diffuse from a cosine-weighted set of
+// cones over the hemisphere, indirect specular along the reflected direction with an aperture from the
+// roughness, and ambient occlusion from the opacity the diffuse cones gather near the surface.
+#include "../common/frame.glsl"
+#include "../common/brdf.glsl"
+#include "sample.glsl"
+
+layout(std140, binding = kUboPass + 1u) uniform ConeBlock { ConeParams cone; };
+layout(binding = kTexGbufAlbedo) uniform sampler2D uAlbedo;
+layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
+layout(binding = kTexGbufMaterial) uniform sampler2D uMaterial;
+layout(binding = kTexGbufDepth) uniform sampler2D uDepth;
+layout(rgba16f, binding = 0) writeonly uniform image2D uDiffuseOut;   // rgb indirect diffuse, a AO
+layout(rgba16f, binding = 1) writeonly uniform image2D uSpecularOut;  // rgb indirect specular
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+void main() {
+    ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 size = imageSize(uDiffuseOut);
+    if (any(greaterThanEqual(pix, size))) return;
+    float depth = texelFetch(uDepth, pix, 0).r;
+    if (depth >= 1.0) {
+        imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(uSpecularOut, pix, vec4(0.0));
+        return;
+    }
+    vec2 uv = (vec2(pix) + 0.5) / vec2(size);
+    vec4 wp = frame.invViewProj * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
+    vec3 p = wp.xyz / wp.w;
+    vec3 n = normalize(texelFetch(uNormal, pix, 0).xyz);
+    vec3 albedo = texelFetch(uAlbedo, pix, 0).rgb;
+    vec2 rm = texelFetch(uMaterial, pix, 0).rg;
+    vec3 v = normalize(frame.cameraPos.xyz - p);
+
+    float leaf = octree.grid.w / float(octree.dims.x);
+    vec3 origin = p + n * (cone.start.x * leaf);  // keeps the surface from occluding itself
+    float startDist = leaf;
+
+    vec3 t = normalize(cross(n, abs(n.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+    vec3 b = cross(n, t);
+
+    vec3 diffuse = vec3(0.0);
+    float ao = 1.0;
+    if (cone.start.w > 0.0) {
+        vec3 gathered = vec3(0.0);
+        float occlusion = 0.0;
+        int count = int(cone.diffuse.x);
+        for (int i = 0; i < count; ++i) {
+            vec4 c = cone.cones[i];
+            vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
+            ConeResult r = traceCone(origin, dir, n, cone.diffuse.y, cone.diffuse.z, cone.diffuse.w, startDist,
+                                     cone.start.y);
+            gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
+            occlusion += c.w * r.aoOcclusion;
+        }
+        diffuse = albedo / PI * gathered;
+        ao = clamp(1.0 - occlusion / PI, 0.0, 1.0);
+    }
+    vec3 specular = vec3(0.0);
+    if (cone.start.z > 0.0) {
+        vec3 rdir = reflect(-v, n);
+        float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.strength.w, PI * 0.5);
+        ConeResult r = traceCone(origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0);
+        vec3 f0 = mix(vec3(0.04), albedo, rm.y);
+        specular = fresnelSchlick(f0, max(dot(n, v), 0.0)) * r.radiance;
+    }
+    imageStore(uDiffuseOut, pix, vec4(diffuse, ao));
+    imageStore(uSpecularOut, pix, vec4(specular, 1.0));
+}

@@ -1,0 +1,62 @@
+// Light injection, every frame: each leaf's outgoing diffuse radiance, emission + albedo/pi * direct
+// irradiance (the sun through its shadow map; point and spot lights with shadows marched through the octree),
+// and its radiance lobe (the leaf's normal, strength = how much its fragments' normals agree).
+#define SVOGI_OCTREE_WRITER
+#define SVOGI_NEED_TILEPOS
+#define SVOGI_NEED_RANGES
+#define SVOGI_NEED_VALUES
+#include "../voxel/octree.glsl"
+layout(std430, binding = kSsboNodeRadiance) buffer RadianceBlock { uint nodeRadiance[]; };
+layout(std430, binding = kSsboNodeLobe) buffer LobeBlock { uint nodeLobe[]; };
+#include "sample.glsl"
+#include "../common/lights.glsl"
+
+layout(std140, binding = kUboPass + 1u) uniform InjectBlock { InjectParams inject; };
+layout(local_size_x = kGroupSize) in;
+
+uint threadIndex() {
+    return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
+}
+
+void main() {
+    uint r = octree.batch.z;
+    uint i = threadIndex();
+    if (i >= 8u * ranges[r].tileCount) return;
+    uint n = ranges[r].firstTile * 8u + i;
+    uint word = nodeChild[n];
+    if (nodeOpacity(word) == 0u) {
+        nodeRadiance[n] = 0u;
+        nodeLobe[n] = 0u;
+        return;
+    }
+    uint L = octree.dims.y;
+    float leaf = octree.grid.w / float(octree.dims.x);
+    vec3 centre = octree.grid.xyz + (vec3(nodePosition(n, L)) + 0.5) * leaf;
+    vec3 albedo = unpackUnorm4x8(nodeAlbedo[n]).rgb;
+    vec4 nrm = unpackSnorm4x8(nodeNormal[n]);
+    vec3 normal = dot(nrm.xyz, nrm.xyz) > 0.0 ? normalize(nrm.xyz) : vec3(0.0, 1.0, 0.0);
+    // The voxel centre can lie up to a voxel behind its surface: look up shadows from in front of it.
+    vec3 p = centre + normal * (inject.options.z * leaf);
+
+    vec3 irradiance = vec3(0.0);
+    if (frame.sunDirection.w > 0.0) {
+        float nl = max(dot(normal, -frame.sunDirection.xyz), 0.0);
+        if (nl > 0.0) {
+            float v = inject.options.x > 0.0 ? sunVisibility(p, normal) : 1.0;
+            irradiance += frame.sunIlluminance.rgb * nl * v;
+        }
+    }
+    for (uint k = 0u; k < frame.counts.x; ++k) {
+        vec3 l;
+        vec3 e = punctualIrradiance(lights[k], p, l);
+        float nl = max(dot(normal, l), 0.0);
+        if (nl <= 0.0) continue;
+        float v = 1.0;
+        if (inject.options.y > 0.0) v = voxelVisibility(p + l * leaf, lights[k].position.xyz, L);
+        irradiance += e * nl * v;
+    }
+    vec3 emission = unpackRgb9e5(nodeEmission[n]) * inject.options.w;
+    nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
+    uint coverage = nodeOpacity(word);
+    nodeLobe[n] = coverage | (coverage << 8) | packLobe(normal, clamp(nrm.w, 0.0, 1.0));
+}

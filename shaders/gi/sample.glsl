@@ -1,0 +1,140 @@
+#ifndef NORMAL_PUSH
+#define NORMAL_PUSH 0.5
+#endif
+// Reading filtered radiance and opacity from the octree: node lookup from the root, trilinear between the 8
+// nearest nodes of a level, linear between two levels (quadrilinear), and front-to-back cone marching.
+// Readers get read-only blocks; the injection pass (SVOGI_OCTREE_WRITER) declares its own writable ones.
+#ifndef SVOGI_OCTREE_WRITER
+#define SVOGI_NO_CHILD
+#endif
+#include "../voxel/octree.glsl"
+
+#ifndef SVOGI_OCTREE_WRITER
+layout(std430, binding = kSsboNodeChild) readonly buffer ChildBlockR { uint nodeChild[]; };
+layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlockR { uint nodeRadiance[]; };
+layout(std430, binding = kSsboNodeLobe) readonly buffer LobeBlockR { uint nodeLobe[]; };
+#endif
+
+// The node at `level` that contains level-local coordinate c, or kInvalidNode when that space is empty.
+uint lookupNode(ivec3 c, uint level) {
+    int n = 1 << level;
+    if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return kInvalidNode;
+    uvec3 u = uvec3(c);
+    uint node = 0u;
+    for (uint l = 1u; l <= level; ++l) {
+        uint tile = childTile(nodeChild[node]);
+        if (tile == 0u) return kInvalidNode;
+        node = tile * 8u + octantOf(u >> (level - l));
+    }
+    return node;
+}
+
+struct Sample {
+    vec3 radiance;  // premultiplied by opacity, as seen from direction `toViewer`
+    float opacity;
+};
+
+Sample nodeSample(uint node, vec3 toViewer, uint level) {
+    Sample s = Sample(vec3(0.0), 0.0);
+    if (node == kInvalidNode) return s;
+    uint word = nodeChild[node];
+    uint aux = nodeLobe[node];
+    // Leaves hold one opacity; interior nodes one per axis, weighted by the direction's squared components.
+    vec3 o = level == octree.dims.y ? vec3(float(word >> kOpacityShift)) : vec3(directionalOpacity(word, aux));
+    float a = dot(toViewer * toViewer, o) / 255.0;
+    if (a <= 0.0) return s;
+    vec4 lobe = unpackLobe(aux);
+    // A surface's radiance is the same from every direction in front of it and zero behind: the lobe blends
+    // towards that step by its strength (a node whose surfaces face every way stays isotropic).
+    float facing = mix(1.0, smoothstep(-0.2, 0.2, dot(lobe.xyz, toViewer)), lobe.w);
+    s.radiance = a * facing * unpackRgb9e5(nodeRadiance[node]);
+    s.opacity = a;
+    return s;
+}
+
+// Trilinear over the 8 nodes of `level` around world position p.
+Sample sampleLevel(vec3 p, uint level, vec3 toViewer) {
+    float size = octree.grid.w / float(1u << level);
+    vec3 u = (p - octree.grid.xyz) / size - 0.5;
+    vec3 base = floor(u);
+    vec3 f = u - base;
+    ivec3 b = ivec3(base);
+    Sample acc = Sample(vec3(0.0), 0.0);
+    for (int i = 0; i < 8; ++i) {
+        ivec3 o = ivec3(i & 1, (i >> 1) & 1, i >> 2);
+        vec3 w3 = mix(1.0 - f, f, vec3(o));
+        float w = w3.x * w3.y * w3.z;
+        if (w <= 0.0) continue;
+        Sample s = nodeSample(lookupNode(b + o, level), toViewer, level);
+        acc.radiance += w * s.radiance;
+        acc.opacity += w * s.opacity;
+    }
+    return acc;
+}
+
+// Quadrilinear: `level` is continuous (0 root .. L leaves).
+Sample sampleOctree(vec3 p, float level, vec3 toViewer) {
+    float l = clamp(level, 0.0, float(octree.dims.y));
+    uint l0 = uint(floor(l));
+    float t = l - float(l0);
+    Sample a = sampleLevel(p, l0, toViewer);
+    if (t <= 0.001 || l0 >= octree.dims.y) return a;
+    Sample b = sampleLevel(p, l0 + 1u, toViewer);
+    return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
+}
+
+struct ConeResult {
+    vec3 radiance;
+    float occlusion;     // accumulated opacity at the end
+    float aoOcclusion;   // accumulated opacity within aoDistance
+};
+
+// March a cone front to back. The level follows the cone's diameter; opacity is corrected for the step.
+ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, float maxDist, float stepFactor,
+                     float startDist, float aoDist) {
+    float leaf = octree.grid.w / float(octree.dims.x);
+    float L = float(octree.dims.y);
+    float tanHalf = tan(0.5 * aperture);
+    vec3 color = vec3(0.0);
+    float alpha = 0.0, aoAlpha = 0.0;
+    float dist = startDist;
+    for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
+        float diameter = max(leaf, 2.0 * tanHalf * dist);
+        // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)
+        // then stays clear of the surface the cone left, which would otherwise occlude it at coarse levels.
+        float nodeSize = max(leaf, 0.5 * diameter);
+        float level = L - log2(nodeSize / leaf);
+        // Pushed off the surface by the node size too, so coarse samples do not straddle it.
+        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, -dir);
+        float step = max(diameter * stepFactor, 0.5 * leaf);
+        // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
+        float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
+        vec3 c = s.opacity > 0.0 ? s.radiance / s.opacity : vec3(0.0);
+        color += (1.0 - alpha) * a * c;
+        alpha += (1.0 - alpha) * a;
+        if (dist < aoDist) aoAlpha = alpha;
+        dist += step;
+    }
+    if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
+    return ConeResult(color, alpha, aoAlpha);
+}
+
+// Fraction of light that passes from `from` to `to` through the voxels of `level` (nearest node per step).
+float voxelVisibility(vec3 from, vec3 to, uint level) {
+    float size = octree.grid.w / float(1u << level);
+    vec3 d = to - from;
+    float len = length(d);
+    if (len <= 0.0) return 1.0;
+    d /= len;
+    float transmit = 1.0;
+    for (float t = 0.0; t < len && transmit > 0.01; t += size) {
+        ivec3 c = ivec3(floor((from + d * t - octree.grid.xyz) / size));
+        uint node = lookupNode(c, level);
+        if (node != kInvalidNode) {
+            vec3 o = level == octree.dims.y ? vec3(float(nodeOpacity(nodeChild[node])))
+                                            : vec3(directionalOpacity(nodeChild[node], nodeLobe[node]));
+            transmit *= 1.0 - dot(d * d, o) / 255.0;
+        }
+    }
+    return transmit;
+}
