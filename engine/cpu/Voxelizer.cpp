@@ -150,16 +150,18 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
             const glm::uvec3 p = voxel::OctreeSnapshot::position(key);
             const bool childrenAreLeaves = k + 1 == levels;
             glm::uvec3 o[8];
-            std::uint32_t normals[8], albedos[8];
+            std::uint32_t normals[8], albedos[8], weights[8];
             for (std::uint32_t c = 0; c < 8; ++c) {
                 const glm::uvec3 cp = 2u * p + glm::uvec3(c & 1, (c >> 1) & 1, c >> 2);
                 auto it = below.find(voxel::OctreeSnapshot::key(cp));
                 o[c] = glm::uvec3(0);
-                normals[c] = albedos[c] = 0;
+                normals[c] = albedos[c] = weights[c] = 0;
                 if (it == below.end()) continue;
                 const auto& cv = it->second;
-                o[c] = childrenAreLeaves ? glm::uvec3(cv.opacity)
-                                         : glm::uvec3(cv.opacity, cv.opacityYZ & 0xFF, cv.opacityYZ >> 8);
+                o[c] = childrenAreLeaves || !cv.interior
+                           ? glm::uvec3(cv.opacity)
+                           : glm::uvec3(cv.opacityXYZ & 0xFF, (cv.opacityXYZ >> 8) & 0xFF, (cv.opacityXYZ >> 16) & 0xFF);
+                weights[c] = cv.opacity;
                 normals[c] = cv.normal;
                 albedos[c] = cv.albedo;
             }
@@ -179,7 +181,7 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
             glm::uvec3 albedoSum(0);
             glm::vec3 normalSum(0.0f);
             for (std::uint32_t c = 0; c < 8; ++c) {
-                const std::uint32_t w = iso(o[c]);
+                const std::uint32_t w = weights[c];
                 if (w == 0) continue;
                 const std::uint32_t a = albedos[c];
                 albedoSum += w * glm::uvec3(a & 0xFF, (a >> 8) & 0xFF, (a >> 16) & 0xFF);
@@ -189,9 +191,9 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
             if (opacitySum > 0) dq = glm::max(dq, glm::uvec3(1));
             voxel::NodeValue v;
             v.interior = true;
-            v.opacity = dq.x;
-            v.opacityYZ = dq.y | (dq.z << 8);
             const std::uint32_t isoOpacity = iso(dq);
+            v.opacity = isoOpacity;
+            v.opacityXYZ = dq.x | (dq.y << 8) | (dq.z << 16);
             const glm::uvec3 albedo = opacitySum ? (albedoSum + opacitySum / 2) / opacitySum : glm::uvec3(0);
             v.albedo = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (isoOpacity << 24);
             const float len = glm::length(normalSum);

@@ -56,7 +56,8 @@ struct MemoryReport {
     double working = 0;       // every other buffer the build holds (capacity, not use)
 };
 
-inline constexpr std::size_t kResidentBytesPerNode = 12;  // child word (with opacity), RGB9E5 radiance, lobe
+inline constexpr std::size_t kResidentBytesPerNode = 8;  // child word (with opacity) + RGB9E5 radiance
+inline constexpr std::size_t kTileRecordBytes = 28;     // per interior node: 6 directional radiances + opacities
 inline constexpr std::size_t kFragmentBytes = 20;
 
 MemoryReport memoryReport(const OctreeStats& stats, std::size_t workingBytes);
@@ -66,8 +67,8 @@ struct NodeValue {
     std::uint32_t albedo = 0;    // RGBA8, a = opacity
     std::uint32_t normal = 0;    // snorm RGBA8, a = length of the mean normal
     std::uint32_t emission = 0;  // RGB9E5 (leaves)
-    std::uint32_t opacity = 0;   // 0..255 along x (leaves: coverage)
-    std::uint32_t opacityYZ = 0; // along y | z << 8 (interior nodes; leaves: 0)
+    std::uint32_t opacity = 0;     // 0..255: a leaf's coverage, an interior node's mean directional opacity
+    std::uint32_t opacityXYZ = 0;  // interior nodes: along x | y << 8 | z << 16 (leaves: 0)
     bool interior = false;       // has a child tile
     bool operator==(const NodeValue&) const = default;
 };

@@ -96,7 +96,7 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     normal_ = gl::Buffer(bytes, nullptr, 0, "octree.normal");
     emission_ = gl::Buffer(bytes, nullptr, 0, "octree.emission");
     radiance_ = gl::Buffer(bytes, nullptr, 0, "octree.radiance");
-    lobe_ = gl::Buffer(bytes, nullptr, 0, "octree.lobe");
+    tileData_ = gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
     for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
 }
@@ -142,7 +142,7 @@ void OctreeBuilder::bindForReading() const {
     normal_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeNormal);
     emission_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeEmission);
     radiance_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeRadiance);
-    lobe_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeLobe);
+    tileData_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTileData);
 }
 
 void OctreeBuilder::dispatchLevel(gl::Program& program, std::uint32_t level) {
@@ -371,9 +371,10 @@ OctreeSnapshot OctreeBuilder::readBack() const {
     const std::uint32_t tiles = std::min<std::uint32_t>(readCounter(offsetof(gpu::BuildCounters, tileCount)),
                                                         static_cast<std::uint32_t>(nodeCapacity_ / 8));
     const std::size_t n = static_cast<std::size_t>(tiles) * 8;
-    std::vector<std::uint32_t> child(n), albedo(n), normal(n), emission(n), tilePos(tiles), aux(n);
+    std::vector<std::uint32_t> child(n), albedo(n), normal(n), emission(n), tilePos(tiles),
+        tileData(static_cast<std::size_t>(tiles) * gpu::kTileDataWords);
     child_.download(0, n * 4, child.data());
-    lobe_.download(0, n * 4, aux.data());
+    tileData_.download(0, tileData.size() * 4, tileData.data());
     albedo_.download(0, n * 4, albedo.data());
     normal_.download(0, n * 4, normal.data());
     emission_.download(0, n * 4, emission.data());
@@ -389,12 +390,13 @@ OctreeSnapshot OctreeBuilder::readBack() const {
                     const std::uint32_t node = t * 8 + i;
                     if (level == 0 && node != 0) continue;
                     NodeValue v;
-                    v.interior = (child[node] & gpu::kTileMask) != 0;
+                    v.interior = level < L && (child[node] & gpu::kTileMask) != 0;  // leaves: facing bits
                     v.opacity = child[node] >> gpu::kOpacityShift;
                     v.albedo = albedo[node];
                     v.normal = normal[node];
                     v.emission = level == L ? emission[node] : 0;
-                    v.opacityYZ = level == L ? 0 : (aux[node] & 0xFFFFu);
+                    const std::uint32_t ct = child[node] & gpu::kTileMask;
+                    v.opacityXYZ = level == L || ct == 0 ? 0 : tileData[ct * gpu::kTileDataWords + gpu::kTileOpacityWord];
                     if (!v.interior && v.opacity == 0 && v.albedo == 0) continue;
                     const glm::uvec3 pos = level == 0 ? glm::uvec3(0)
                                                       : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);

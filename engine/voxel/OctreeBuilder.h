@@ -82,7 +82,8 @@ private:
     int voxelFboSize_ = 0;
     gl::Buffer fragments_, fragNode_, counters_, ranges_, dispatch_, drawArgs_;
     gl::Buffer child_, tilePos_, albedo_, normal_, emission_;
-    gl::Buffer radiance_, lobe_;  // resident with child_: written by light injection
+    gl::Buffer radiance_;  // resident with child_: leaf radiance from light injection
+    gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
     std::vector<render::DrawRange> batches_;

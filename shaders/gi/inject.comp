@@ -1,13 +1,12 @@
 // Light injection, every frame: each leaf's outgoing diffuse radiance, emission + albedo/pi * direct
-// irradiance (the sun through its shadow map; point and spot lights with shadows marched through the octree),
-// and its radiance lobe (the leaf's normal, strength = how much its fragments' normals agree).
+// irradiance (the sun through its shadow map; point and spot lights with shadows marched through the octree).
 #define SVOGI_OCTREE_WRITER
 #define SVOGI_NEED_TILEPOS
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
 #include "../voxel/octree.glsl"
 layout(std430, binding = kSsboNodeRadiance) buffer RadianceBlock { uint nodeRadiance[]; };
-layout(std430, binding = kSsboNodeLobe) buffer LobeBlock { uint nodeLobe[]; };
+layout(std430, binding = kSsboTileData) readonly buffer TileDataBlock { uint tileData[]; };
 #include "sample.glsl"
 #include "../common/lights.glsl"
 
@@ -26,7 +25,6 @@ void main() {
     uint word = nodeChild[n];
     if (nodeOpacity(word) == 0u) {
         nodeRadiance[n] = 0u;
-        nodeLobe[n] = 0u;
         return;
     }
     uint L = octree.dims.y;
@@ -57,6 +55,4 @@ void main() {
     }
     vec3 emission = unpackRgb9e5(nodeEmission[n]) * inject.options.w;
     nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
-    uint coverage = nodeOpacity(word);
-    nodeLobe[n] = coverage | (coverage << 8) | packLobe(normal, clamp(nrm.w, 0.0, 1.0));
 }

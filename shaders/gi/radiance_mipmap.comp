@@ -1,14 +1,31 @@
-// Radiance to every level, bottom-up: an interior node's radiance is the opacity-weighted mean of its
-// children's, and its lobe the radiance-weighted mean of their lobes (its length is the new strength).
+// Radiance to every level, bottom-up (Crassin et al. 2011's anisotropic mipmap): for each of the 6 axis
+// directions, each column of two children is composited front to back as a ray travelling that way meets
+// them, and the node's directional radiance is the mean over its 4 columns. Written to the node's tile record.
 #define SVOGI_OCTREE_WRITER
 #define SVOGI_NEED_RANGES
+#define SVOGI_NEED_TILEDATA
 #include "../voxel/octree.glsl"
 layout(std430, binding = kSsboNodeRadiance) buffer RadianceBlock { uint nodeRadiance[]; };
-layout(std430, binding = kSsboNodeLobe) buffer LobeBlock { uint nodeLobe[]; };
 layout(local_size_x = kGroupSize) in;
 
 uint threadIndex() {
     return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
+}
+
+// A child as a ray travelling along face direction `face` (0 +x, 1 -x, ...) sees it: premultiplied, opacity.
+vec4 childSeen(uint child, uint face, bool leaf) {
+    uint word = nodeChild[child];
+    if (leaf) {
+        const vec3 kFaces[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0), vec3(0, 0, 1),
+                                       vec3(0, 0, -1));
+        float a = float(nodeOpacity(word)) / 255.0;
+        return vec4(a * leafFacing(word, kFaces[face]) * unpackRgb9e5(nodeRadiance[child]), a);
+    }
+    uint tile = childTile(word);
+    if (tile == 0u) return vec4(0.0);
+    uint base = tile * kTileDataWords;
+    float a = float(unpackOpacity3(tileData[base + kTileOpacityWord])[face / 2u]) / 255.0;
+    return vec4(a * unpackRgb9e5(tileData[base + face]), a);
 }
 
 void main() {
@@ -21,27 +38,23 @@ void main() {
         nodeRadiance[n] = 0u;
         return;
     }
-    bool childrenAreLeaves = octree.batch.y + 1u == octree.dims.y;
-    vec3 radiance = vec3(0.0);
-    vec3 lobe = vec3(0.0);
-    float weight = 0.0, lum = 0.0;
-    for (uint c = 0u; c < 8u; ++c) {
-        uint child = tile * 8u + c;
-        uint word = nodeChild[child];
-        uint aux = nodeLobe[child];
-        float o = childrenAreLeaves ? float(word >> kOpacityShift) : float(isotropicOpacity(directionalOpacity(word, aux)));
-        if (o <= 0.0) continue;
-        vec3 rad = unpackRgb9e5(nodeRadiance[child]);
-        vec4 lb = unpackLobe(aux);
-        float y = o * dot(rad, vec3(0.2126, 0.7152, 0.0722));
-        radiance += o * rad;
-        lobe += y * lb.w * lb.xyz;
-        weight += o;
-        lum += y;
+    bool leaves = octree.batch.y + 1u == octree.dims.y;
+    vec3 mean = vec3(0.0);
+    for (uint face = 0u; face < 6u; ++face) {
+        uint bit = 1u << (face / 2u);
+        bool positive = (face & 1u) == 0u;
+        vec3 c = vec3(0.0);
+        float a = 0.0;
+        for (uint k = 0u; k < 8u; ++k) {
+            if ((k & bit) != 0u) continue;
+            vec4 nearS = childSeen(tile * 8u + (positive ? k : (k | bit)), face, leaves);
+            vec4 farS = childSeen(tile * 8u + (positive ? (k | bit) : k), face, leaves);
+            c += nearS.rgb + (1.0 - nearS.a) * farS.rgb;
+            a += 1.0 - (1.0 - nearS.a) * (1.0 - farS.a);
+        }
+        vec3 radiance = a > 0.0 ? c / a : vec3(0.0);
+        tileData[tile * kTileDataWords + face] = packRgb9e5(radiance);
+        mean += radiance / 6.0;
     }
-    radiance = weight > 0.0 ? radiance / weight : vec3(0.0);
-    float k = lum > 0.0 ? length(lobe) / lum : 0.0;
-    vec3 dir = length(lobe) > 0.0 ? normalize(lobe) : vec3(0.0);
-    nodeRadiance[n] = packRgb9e5(radiance);
-    nodeLobe[n] = (nodeLobe[n] & 0xFFFFu) | packLobe(dir, min(k, 1.0));  // keep the build's opacities
+    nodeRadiance[n] = packRgb9e5(mean);  // for views and tools; tracing reads the directional values
 }

@@ -12,7 +12,7 @@
 #ifndef SVOGI_OCTREE_WRITER
 layout(std430, binding = kSsboNodeChild) readonly buffer ChildBlockR { uint nodeChild[]; };
 layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlockR { uint nodeRadiance[]; };
-layout(std430, binding = kSsboNodeLobe) readonly buffer LobeBlockR { uint nodeLobe[]; };
+layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint tileData[]; };
 #endif
 
 // The node at `level` that contains level-local coordinate c, or kInvalidNode when that space is empty.
@@ -30,30 +30,38 @@ uint lookupNode(ivec3 c, uint level) {
 }
 
 struct Sample {
-    vec3 radiance;  // premultiplied by opacity, as seen from direction `toViewer`
+    vec3 radiance;  // premultiplied by opacity
     float opacity;
 };
 
-Sample nodeSample(uint node, vec3 toViewer, uint level) {
+// A node as seen by a ray travelling along `dir`: leaves are isotropic; interior nodes blend their three
+// facing directional values by the squared components of the direction.
+Sample nodeSample(uint node, vec3 dir, uint level) {
     Sample s = Sample(vec3(0.0), 0.0);
     if (node == kInvalidNode) return s;
     uint word = nodeChild[node];
-    uint aux = nodeLobe[node];
-    // Leaves hold one opacity; interior nodes one per axis, weighted by the direction's squared components.
-    vec3 o = level == octree.dims.y ? vec3(float(word >> kOpacityShift)) : vec3(directionalOpacity(word, aux));
-    float a = dot(toViewer * toViewer, o) / 255.0;
-    if (a <= 0.0) return s;
-    vec4 lobe = unpackLobe(aux);
-    // A surface's radiance is the same from every direction in front of it and zero behind: the lobe blends
-    // towards that step by its strength (a node whose surfaces face every way stays isotropic).
-    float facing = mix(1.0, smoothstep(-0.2, 0.2, dot(lobe.xyz, toViewer)), lobe.w);
-    s.radiance = a * facing * unpackRgb9e5(nodeRadiance[node]);
-    s.opacity = a;
+    uint tile = childTile(word);
+    if (level == octree.dims.y) {
+        float a = float(nodeOpacity(word)) / 255.0;
+        if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
+        return s;
+    }
+    if (tile == 0u) return s;  // an empty interior slot
+    uint base = tile * kTileDataWords;
+    vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
+    vec3 w = dir * dir;
+    for (uint axis = 0u; axis < 3u; ++axis) {
+        float wa = w[axis] * o[axis];
+        if (wa <= 0.0) continue;
+        uint face = 2u * axis + (dir[axis] >= 0.0 ? 0u : 1u);
+        s.radiance += wa * unpackRgb9e5(tileData[base + face]);
+        s.opacity += wa;
+    }
     return s;
 }
 
 // Trilinear over the 8 nodes of `level` around world position p.
-Sample sampleLevel(vec3 p, uint level, vec3 toViewer) {
+Sample sampleLevel(vec3 p, uint level, vec3 dir) {
     float size = octree.grid.w / float(1u << level);
     vec3 u = (p - octree.grid.xyz) / size - 0.5;
     vec3 base = floor(u);
@@ -65,7 +73,7 @@ Sample sampleLevel(vec3 p, uint level, vec3 toViewer) {
         vec3 w3 = mix(1.0 - f, f, vec3(o));
         float w = w3.x * w3.y * w3.z;
         if (w <= 0.0) continue;
-        Sample s = nodeSample(lookupNode(b + o, level), toViewer, level);
+        Sample s = nodeSample(lookupNode(b + o, level), dir, level);
         acc.radiance += w * s.radiance;
         acc.opacity += w * s.opacity;
     }
@@ -73,13 +81,13 @@ Sample sampleLevel(vec3 p, uint level, vec3 toViewer) {
 }
 
 // Quadrilinear: `level` is continuous (0 root .. L leaves).
-Sample sampleOctree(vec3 p, float level, vec3 toViewer) {
+Sample sampleOctree(vec3 p, float level, vec3 dir) {
     float l = clamp(level, 0.0, float(octree.dims.y));
     uint l0 = uint(floor(l));
     float t = l - float(l0);
-    Sample a = sampleLevel(p, l0, toViewer);
+    Sample a = sampleLevel(p, l0, dir);
     if (t <= 0.001 || l0 >= octree.dims.y) return a;
-    Sample b = sampleLevel(p, l0 + 1u, toViewer);
+    Sample b = sampleLevel(p, l0 + 1u, dir);
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
 }
 
@@ -105,7 +113,7 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
         float nodeSize = max(leaf, 0.5 * diameter);
         float level = L - log2(nodeSize / leaf);
         // Pushed off the surface by the node size too, so coarse samples do not straddle it.
-        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, -dir);
+        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, dir);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
@@ -130,11 +138,7 @@ float voxelVisibility(vec3 from, vec3 to, uint level) {
     for (float t = 0.0; t < len && transmit > 0.01; t += size) {
         ivec3 c = ivec3(floor((from + d * t - octree.grid.xyz) / size));
         uint node = lookupNode(c, level);
-        if (node != kInvalidNode) {
-            vec3 o = level == octree.dims.y ? vec3(float(nodeOpacity(nodeChild[node])))
-                                            : vec3(directionalOpacity(nodeChild[node], nodeLobe[node]));
-            transmit *= 1.0 - dot(d * d, o) / 255.0;
-        }
+        transmit *= 1.0 - nodeSample(node, d, level).opacity;
     }
     return transmit;
 }

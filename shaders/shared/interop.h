@@ -124,9 +124,16 @@ struct ToneMapParams {
 // Nodes live in tiles of 8 siblings (octant i at node 8 * tile + i). Tile 0 holds the root at node 0 (its
 // other 7 slots stay empty), so tile index 0 also means "no children".
 // Child word of a node: bits 0..23 child tile; during the build bit 31 flags "subdivide"; once built,
-// bits 24..31 hold the node's opacity along x (0..255). Opacity is directional (Crassin et al. 2011): along
-// each axis it is pre-integrated front to back through the node's children, so a wall stays opaque seen
-// face-on at every level instead of fading by half per level. The y and z opacities live in the aux word.
+// bits 24..31 hold the node's opacity (0..255): a leaf's coverage, an interior node's mean directional opacity.
+// Leaves have no children, so their bits 0..23 hold the surface's facing instead: its normal (octahedral,
+// 8 + 8 bits) and how strongly the leaf's fragments agree on it (8 bits). A leaf is seen lit from the front
+// and dark from behind in proportion to that agreement.
+//
+// Interior nodes are anisotropic (Crassin et al. 2011): opacity along each axis and radiance along each of
+// the 6 axis directions are pre-integrated front to back through the node's children, so a wall stays opaque
+// seen face-on at every level and a wall lit on one side stays dark seen from the other. That data belongs to
+// the interior node, but it is stored in a per-tile record indexed by the node's child tile (kSsboTileData,
+// kTileDataWords words per tile): only interior nodes have a tile, so leaves pay nothing for it.
 SVOGI_CONST(uint, kMaxLevels, 12u);   // levels 0 (root) .. 11 (2048^3 leaves)
 SVOGI_CONST(uint, kMaxBatches, 16u);  // triangle batches per build when the fragment list cannot hold all
 SVOGI_CONST(uint, kTileMask, 0x00FFFFFFu);
@@ -154,7 +161,11 @@ SVOGI_CONST(uint, kSsboTilePos, 23u);
 SVOGI_CONST(uint, kSsboFragNode, 24u);
 SVOGI_CONST(uint, kSsboNodeEmission, 25u);
 SVOGI_CONST(uint, kSsboDrawArgs, 26u);
-SVOGI_CONST(uint, kSsboNodeLobe, 27u);
+SVOGI_CONST(uint, kSsboTileData, 27u);
+// Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
+// along x | y << 8 | z << 16 (the same both ways along an axis).
+SVOGI_CONST(uint, kTileDataWords, 7u);
+SVOGI_CONST(uint, kTileOpacityWord, 6u);
 
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
@@ -199,11 +210,8 @@ struct OctreeParams {
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------
-// Each node holds its outgoing radiance (RGB9E5, kSsboNodeRadiance) and an aux word (kSsboNodeLobe):
-// bits 0..7 opacity along y, 8..15 opacity along z (written by the build), 16..27 the radiance lobe's
-// direction (octahedral, 6 + 6 bits) and 28..31 its strength k (0..15 -> 0..1), written by injection. Seen
-// from direction w a node emits radiance * mix(1, step(dot(lobe, w)), k) (smoothed): a lit wall's voxel is
-// dark from behind, which keeps light from leaking through walls into closed rooms.
+// Leaves hold their outgoing radiance (RGB9E5, kSsboNodeRadiance); interior nodes their directional radiance
+// in the tile record (above).
 SVOGI_CONST(uint, kMaxCones, 16u);
 
 struct InjectParams {

@@ -27,5 +27,5 @@ void main() {
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));
     vec3 e = vec3(accEmissionR[n], accEmissionG[n], accEmissionB[n]) / (float(count) * float(kEmissionQuant));
     nodeEmission[n] = packRgb9e5(e * octree.emission.x);
-    nodeChild[n] = a.w << kOpacityShift;
+    nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
 }

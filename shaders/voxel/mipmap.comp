@@ -4,7 +4,7 @@
 // their opacity. The same bits every build.
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
-#define SVOGI_NEED_AUX
+#define SVOGI_NEED_TILEDATA
 #include "build_common.glsl"
 layout(local_size_x = kGroupSize) in;
 
@@ -16,7 +16,6 @@ void main() {
     uint tile = childTile(nodeChild[n]);
     if (tile == 0u) {
         nodeChild[n] = 0u;
-        nodeAux[n] = 0u;
         return;
     }
     // Children one level down; leaves carry one (isotropic) opacity, interior nodes three.
@@ -25,7 +24,10 @@ void main() {
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;
         uint word = nodeChild[child];
-        o[c] = childrenAreLeaves ? uvec3(word >> kOpacityShift) : directionalOpacity(word, nodeAux[child]);
+        uint childTileIndex = childrenAreLeaves ? 0u : childTile(word);  // leaves keep their facing there
+        o[c] = childTileIndex == 0u
+                   ? uvec3(word >> kOpacityShift)
+                   : unpackOpacity3(tileData[childTileIndex * kTileDataWords + kTileOpacityWord]);
     }
     // Along each axis: front-to-back through the two children of each of the 4 columns, then their mean.
     vec3 dirOpacity = vec3(0.0);
@@ -43,7 +45,7 @@ void main() {
     vec3 normalSum = vec3(0.0);
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;
-        uint w = isotropicOpacity(o[c]);
+        uint w = nodeOpacity(nodeChild[child]);
         if (w == 0u) continue;
         uint a = nodeAlbedo[child];
         albedoSum += w * ((uvec3(a) >> uvec3(0u, 8u, 16u)) & 255u);
@@ -52,12 +54,12 @@ void main() {
     }
     // Never 0 for a node that holds something (it would vanish from the tree).
     if (opacitySum > 0u) dq = max(dq, uvec3(1u));
-    uint opacity = isotropicOpacity(dq);
+    uint opacity = (dq.x + dq.y + dq.z + 1u) / 3u;
     uvec3 albedo = opacitySum > 0u ? (albedoSum + opacitySum / 2u) / opacitySum : uvec3(0u);
     nodeAlbedo[n] = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (opacity << 24);
     float len = length(normalSum);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? normalSum / len : vec3(0.0),
                                       opacitySum > 0u ? min(len / float(opacitySum), 1.0) : 0.0));
-    nodeAux[n] = dq.y | (dq.z << 8);
-    nodeChild[n] = tile | (dq.x << kOpacityShift);
+    tileData[tile * kTileDataWords + kTileOpacityWord] = dq.x | (dq.y << 8) | (dq.z << 16);
+    nodeChild[n] = tile | (opacity << kOpacityShift);
 }

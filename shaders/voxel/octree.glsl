@@ -14,8 +14,8 @@ layout(std430, binding = kSsboTilePos) buffer TilePosBlock { uint tilePos[]; };
 #ifdef SVOGI_NEED_RANGES
 layout(std430, binding = kSsboLevelInfo) buffer LevelBlock { LevelRange ranges[]; };
 #endif
-#ifdef SVOGI_NEED_AUX
-layout(std430, binding = kSsboNodeLobe) buffer AuxBlock { uint nodeAux[]; };
+#ifdef SVOGI_NEED_TILEDATA
+layout(std430, binding = kSsboTileData) buffer TileDataBlock { uint tileData[]; };
 #endif
 #ifdef SVOGI_NEED_VALUES
 layout(std430, binding = kSsboNodeAlbedo) buffer AlbedoBlock { uint nodeAlbedo[]; };
@@ -24,13 +24,12 @@ layout(std430, binding = kSsboNodeEmission) buffer EmissionBlock { uint nodeEmis
 #endif
 
 uint childTile(uint word) { return word & kTileMask; }
-uint nodeOpacity(uint word) { return word >> kOpacityShift; }  // along x (leaves: isotropic coverage)
+uint nodeOpacity(uint word) { return word >> kOpacityShift; }
 
-// Directional opacity (0..255 per axis) from the child word and the aux word.
-uvec3 directionalOpacity(uint childWord, uint aux) { return uvec3(childWord >> kOpacityShift, aux & 255u, (aux >> 8) & 255u); }
-uint isotropicOpacity(uvec3 o) { return (o.x + o.y + o.z + 1u) / 3u; }
+// Directional opacity (0..255 per axis) of an interior node from its tile record's opacity word.
+uvec3 unpackOpacity3(uint w) { return uvec3(w & 255u, (w >> 8) & 255u, (w >> 16) & 255u); }
 
-// Radiance lobe in the aux word's upper half.
+// A leaf's facing in its child word's low 24 bits.
 vec2 octEncode(vec3 n) {
     n /= abs(n.x) + abs(n.y) + abs(n.z);
     vec2 p = n.xy;
@@ -42,17 +41,17 @@ vec3 octDecode(vec2 p) {
     if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
     return normalize(n);
 }
-uint packLobe(vec3 dir, float k) {
-    if (k <= 0.0 || dot(dir, dir) <= 0.0) return 0u;
-    uvec2 q = uvec2(clamp((octEncode(normalize(dir)) * 0.5 + 0.5) * 63.0 + 0.5, 0.0, 63.0));
-    uint kq = uint(clamp(k, 0.0, 1.0) * 15.0 + 0.5);
-    return (q.x << 16) | (q.y << 22) | (kq << 28);
+uint packFacing(vec3 normal, float agreement) {
+    if (dot(normal, normal) <= 0.0) return 0u;
+    uvec2 q = uvec2(clamp((octEncode(normalize(normal)) * 0.5 + 0.5) * 255.0 + 0.5, 0.0, 255.0));
+    return q.x | (q.y << 8) | (uint(clamp(agreement, 0.0, 1.0) * 255.0 + 0.5) << 16);
 }
-vec4 unpackLobe(uint aux) {
-    uint kq = aux >> 28;
-    if (kq == 0u) return vec4(0.0);
-    vec2 p = vec2(float((aux >> 16) & 63u), float((aux >> 22) & 63u)) / 63.0 * 2.0 - 1.0;
-    return vec4(octDecode(p), float(kq) / 15.0);
+// How much of a leaf's radiance a ray travelling along `dir` sees (1 from the front, 0 from behind).
+float leafFacing(uint word, vec3 dir) {
+    float k = float((word >> 16) & 255u) / 255.0;
+    if (k <= 0.0) return 1.0;
+    vec3 n = octDecode(vec2(float(word & 255u), float((word >> 8) & 255u)) / 255.0 * 2.0 - 1.0);
+    return mix(1.0, smoothstep(-0.2, 0.2, -dot(n, dir)), k);
 }
 
 uvec3 unpackPos(uint p) { return uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); }

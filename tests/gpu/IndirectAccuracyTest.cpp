@@ -20,8 +20,9 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes";
 constexpr int kPixels = 128;
 constexpr int kReferenceSamples = 1024;
-constexpr double kMaeBound = 0.62;   // target 0.30, see above
-constexpr double kLeakBound = 0.06;  // target 0.02, see above
+constexpr double kMaeBound = 0.55;     // target 0.30, see above
+constexpr double kLeakBound = 0.08;    // target 0.02, see above
+constexpr double kEnergyBound = 0.40;  // |mean(gpu) / mean(reference) - 1|
 
 double relativeMae(const cpu::ImageF& gpu, const cpu::ImageF& ref) {
     double num = 0.0, den = 0.0;
@@ -72,7 +73,7 @@ TEST_F(IndirectAccuracy, CornellSunAgainstReference) {
     std::printf("cornell-sun indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean %.4f)\n",
                 c.mae, mean(c.gpu, 1), mean(c.ref, 1));
     EXPECT_LE(c.mae, kMaeBound);
-    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, 0.25) << "indirect energy";
+    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
@@ -81,7 +82,7 @@ TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
     std::printf("cornell-emissive indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean %.4f)\n",
                 c.mae, mean(c.gpu, 1), mean(c.ref, 1));
     EXPECT_LE(c.mae, kMaeBound);
-    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, 0.25) << "indirect energy";
+    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {

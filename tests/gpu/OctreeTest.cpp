@@ -106,7 +106,7 @@ void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot&
                 continue;
             }
             const auto& vb = it->second;
-            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity && va.opacityYZ == vb.opacityYZ &&
+            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity && va.opacityXYZ == vb.opacityXYZ &&
                         va.interior == vb.interior;
             if (exactNormals) {
                 same = same && va.normal == vb.normal && va.emission == vb.emission;
@@ -228,7 +228,7 @@ TEST_F(Octree, SponzaMemoryAt256) {
                 static_cast<unsigned long long>(rig.builder.stats().nodes), m.denseTexture, m.fullOctree,
                 m.fragmentList, m.svo, m.working);
     EXPECT_LE(m.svo, 15.0);  // the seed's figure (GUIDE.md §5)
-    EXPECT_NEAR(m.denseTexture, 192.0, 1e-9);  // 256^3 x 12 B, the seed's figure
+    EXPECT_NEAR(m.denseTexture, 128.0, 1e-9);  // 256^3 leaves x 8 B
     EXPECT_EQ(rig.builder.stats().nodesPerLevel.size(), 9u);
 }
 
