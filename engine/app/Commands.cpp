@@ -92,6 +92,7 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
 void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.octree().settings.levels = levelsForResolution(o.resolution);
     r.octree().settings.mode = o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
+    r.gi().settings.enabled = o.gi == "on";
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;
@@ -238,7 +239,7 @@ int runBench(const BenchOptions& o) {
         double total = 0.0, rebuild = 0.0;
         for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
             total += ms;
-            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap") rebuild += ms;
+            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap") rebuild += ms;  // the octree
         }
         frameMs.push_back(total);
         rebuildMs.push_back(rebuild);

@@ -20,6 +20,7 @@ struct CommonOptions {
     std::string sunOverride;           // "azimuth,elevation,lux"
     int resolution = 256;              // octree leaf voxels per side of its cube (power of two, 32..2048)
     std::string voxelization = "conservative";  // or "thin"
+    std::string gi = "on";                      // global illumination: on or off
 };
 
 struct RenderOptions {

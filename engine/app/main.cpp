@@ -29,6 +29,8 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
         ->default_val(256);
     cmd->add_option("--voxelization", o.voxelization, "conservative (every voxel a triangle touches) or thin")
         ->check(CLI::IsMember({"conservative", "thin"}));
+    cmd->add_option("--gi", o.gi, "global illumination (voxel cone tracing): on or off")
+        ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }

@@ -81,7 +81,7 @@ void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shad
         octree.dispatchLevel(inject_, L);
     }
     {
-        platform::Profiler::Scope scope(profiler, "radiance mipmap");
+        platform::Profiler::Scope scope(profiler, "radiance_mipmap");
         for (int level = static_cast<int>(L) - 1; level >= 0; --level)
             octree.dispatchLevel(radianceMipmap_, static_cast<std::uint32_t>(level));
     }

@@ -3,6 +3,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace svogi::scene {
 
@@ -24,9 +25,11 @@ Light defaultSun(const Bounds&) {
     sun.type = LightType::Directional;
     // Steep and slightly across the long axis, so that Sponza's atrium gets a sunlit floor patch and
     // sunlit walls that bounce light into the arcades.
-    sun.direction = glm::normalize(glm::vec3(0.28f, -1.0f, 0.18f));
+    const float azimuth = glm::radians(57.0f), elevation = glm::radians(70.0f);
+    sun.direction = glm::vec3(std::cos(elevation) * std::sin(azimuth), -std::sin(elevation),
+                              std::cos(elevation) * std::cos(azimuth));
     sun.color = glm::vec3(1.0f, 0.96f, 0.9f);
-    sun.intensity = 8.0f;
+    sun.intensity = 14.0f;
     return sun;
 }
 
@@ -37,14 +40,14 @@ Camera defaultCamera(const Bounds& b) {
     const bool alongX = size.x >= size.z;
     glm::vec3 eye = center, target = center;
     if (alongX) {
-        eye.x = center.x + 0.38f * size.x;
+        eye.x = center.x + 0.3f * size.x;
         target.x = center.x - 0.2f * size.x;
     } else {
-        eye.z = center.z + 0.38f * size.z;
+        eye.z = center.z + 0.3f * size.z;
         target.z = center.z - 0.2f * size.z;
     }
-    eye.y = b.min.y + 0.2f * size.y;
-    target.y = b.min.y + 0.3f * size.y;
+    eye.y = b.min.y + 0.225f * size.y;
+    target.y = b.min.y + 0.34f * size.y;
     c.position = eye;
     const glm::mat4 view = glm::lookAt(eye, target, glm::vec3(0, 1, 0));
     c.orientation = glm::quat_cast(glm::mat3(glm::inverse(view)));

@@ -32,7 +32,7 @@ VoxelDebugPass::~VoxelDebugPass() { registry_.remove(&program_); }
 
 void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target,
                             const gl::Texture& sceneDepth, const glm::mat4& viewProj, platform::Profiler& profiler) {
-    platform::Profiler::Scope scope(profiler, "voxel debug");
+    platform::Profiler::Scope scope(profiler, "voxel_debug");
     const int w = target.desc().width, h = target.desc().height;
     if (!depth_ || depth_.desc().width != w || depth_.desc().height != h || fboColor_ != target.id() ||
         depthSourceId_ != sceneDepth.id()) {
