@@ -57,7 +57,7 @@ scene::Scene loadReported(const std::string& file) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     spdlog::info("{}: {} triangles, {} materials, {} images, {} lights, {} cameras ({:.0f} ms)", file,
                  s.triangleCount(), s.materials.size(), s.images.size(), s.lights.size(), s.cameras.size(), ms);
-    if (!s.sun() && s.lights.empty()) spdlog::info("{}: no light in the scene, a default sun is used", file);
+    if (scene::needsDefaultSun(s)) spdlog::info("{}: nothing lights the scene, a default sun is used", file);
     return s;
 }
 

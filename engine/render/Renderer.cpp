@@ -69,13 +69,17 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       octree_(programs_, scene),
       voxelDebug_(programs_),
       gi_(programs_) {
+    // A scene that nothing lights (Sponza) gets a default sun; one lit by its own lamps or emitters keeps
+    // exactly its lights (cornell-emissive is lit by its panel alone).
     const scene::Light* s = scene.sun();
     sun = SunSettings::fromLight(s ? *s : scene::defaultSun(scene.bounds));
+    if (!s && !scene::needsDefaultSun(scene)) sun.enabled = false;
 }
 
 void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     profiler_.beginFrame();
-    octree_.update(sceneGpu_, profiler_);
+    const bool debugView = in.view.kind == ViewKind::Voxels || in.view.kind == ViewKind::Fragments;
+    if (gi_.settings.enabled || debugView) octree_.update(sceneGpu_, profiler_);  // GI off: direct light only
     const glm::vec3 sunDir = sun.direction();
     shadow_.render(sceneGpu_, sunDir, profiler_);
 
@@ -96,7 +100,6 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     frameBlock_.bind(gpu::kUboFrame);
 
     gbuffer_.render(sceneGpu_, f.viewProj, in.width, in.height, profiler_);
-    const bool debugView = in.view.kind == ViewKind::Voxels || in.view.kind == ViewKind::Fragments;
     IndirectInput indirect;
     if (gi_.settings.enabled) {
         gi_.inject(octree_, shadow_, profiler_);

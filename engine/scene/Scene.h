@@ -119,6 +119,8 @@ Scene loadScene(const std::filesystem::path& file);
 
 // A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
 Light defaultSun(const Bounds& bounds);
+// True when nothing in the scene emits light: no punctual light and no emissive material.
+bool needsDefaultSun(const Scene& scene);
 
 // A camera for scenes that bring none: inside the bounds, looking along the longest horizontal axis.
 Camera defaultCamera(const Bounds& bounds);

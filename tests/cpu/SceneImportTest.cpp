@@ -88,6 +88,12 @@ TEST(SceneImport, AnalyticScenes) {
     EXPECT_NE(sealed.findCamera("outside"), nullptr);
 }
 
+TEST(SceneImport, DefaultSunOnlyWhenNothingLightsTheScene) {
+    EXPECT_TRUE(scene::needsDefaultSun(scene::loadScene(kAssets / "sponza/Sponza.gltf")));
+    EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-sun.gltf")));
+    EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-emissive.gltf")));  // its panel
+}
+
 TEST(SceneImport, GeneratesFlatNormalsAndTangents) {
     test::GltfWriter w;
     const int m = w.addMaterial({});

@@ -1,0 +1,68 @@
+// The figures in docs/quality.md: indirect-diffuse error against the CPU reference and the sealed-room leak
+// for several voxel resolutions and cone settings. Slow, so disabled in the suite; run it with
+//   build/tests/svogi_gpu_tests --gtest_also_run_disabled_tests --gtest_filter='*QualitySweep*'
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cpu/RayTracer.h"
+#include "support/GpuTest.h"
+
+using namespace svogi;
+
+namespace {
+const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes";
+
+double relativeMae(const cpu::ImageF& gpu, const cpu::ImageF& ref) {
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < ref.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        num += std::abs(gpu.rgba[i] - ref.rgba[i]);
+        den += ref.rgba[i];
+    }
+    return num / den;
+}
+
+double meanRgb(const cpu::ImageF& img) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < img.rgba.size(); ++i)
+        if (i % 4 != 3) s += img.rgba[i];
+    return s / (img.rgba.size() / 4 * 3);
+}
+
+struct Config {
+    int levels, cones;
+    float aperture;
+};
+}  // namespace
+
+TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
+    const int N = 128;
+    const Config configs[] = {{6, 6, 60}, {7, 6, 60}, {8, 6, 60}, {7, 16, 35}, {7, 4, 90}};
+    for (const char* name : {"cornell-sun", "cornell-emissive"}) {
+        const scene::Scene s = scene::loadScene(kScenes / (std::string(name) + ".gltf"));
+        const scene::Camera& cam = *s.findCamera("front");
+        cpu::RayTracer rt(s);
+        const auto ref = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, N, N), N, N, {1024, 1});
+        for (const auto& c : configs) {
+            render::Renderer r(test::glContext().info(), s);
+            r.octree().settings.levels = c.levels;
+            r.gi().settings.coneCount = c.cones;
+            r.gi().settings.apertureDeg = c.aperture;
+            const auto out = test::renderView(r, cam, N, N, "indirect-diffuse");
+            std::printf("| %s | %d^3 | %d x %.0f deg | %.3f | %.2f |\n", name, 1 << c.levels, c.cones, c.aperture,
+                        relativeMae(out.hdr, ref), meanRgb(out.hdr) / meanRgb(ref));
+        }
+    }
+    const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
+    for (const auto& c : configs) {
+        render::Renderer r(test::glContext().info(), s);
+        r.octree().settings.levels = c.levels;
+        r.gi().settings.coneCount = c.cones;
+        r.gi().settings.apertureDeg = c.aperture;
+        const auto in = test::renderView(r, *s.findCamera("inside"), N, N, "indirect-diffuse");
+        const auto outside = test::renderView(r, *s.findCamera("outside"), N, N, "direct-diffuse");
+        std::printf("| sealed-room leak | %d^3 | %d x %.0f deg | %.2f %% |\n", 1 << c.levels, c.cones, c.aperture,
+                    100.0 * meanRgb(in.hdr) / meanRgb(outside.hdr));
+    }
+}
