@@ -186,13 +186,13 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
     paramValues_.emission = glm::vec4(maxEmission_, 0.0f, 0.0f, 0.0f);
 
     for (int attempt = 0; attempt < 16; ++attempt) {
+        const bool atLimit = nodeCapacity_ >= maxNodes;
         if (buildOnce(scene, profiler)) {
             built_ = true;
             builtWith_ = settings;
-            if (!stats_.lastEvent.empty()) spdlog::info("octree: {}", stats_.lastEvent);
             return;
         }
-        if (nodeCapacity_ >= maxNodes) break;
+        if (atLimit) break;  // it overflowed with the largest pool a storage block allows
     }
     throw std::runtime_error("octree: the scene needs more nodes than one storage block holds at " +
                              std::to_string(grid_.resolution()) + "^3 (" + std::to_string(maxNodes) + " nodes)");
@@ -266,6 +266,7 @@ bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler&
                                    std::to_string(grown) + " (batch needed " + std::to_string(count) + ")";
                 ensureFragmentCapacity(grown);
                 ++stats_.fragmentGrows;
+                spdlog::info("octree: {}", stats_.lastEvent);
             } else {
                 const render::DrawRange r = batches_[b];
                 const std::uint32_t tris = r.indexCount / 3;
@@ -278,6 +279,7 @@ bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler&
                 ++stats_.batchSplits;
                 stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
                                    " fragments: triangles split into " + std::to_string(batches_.size()) + " batches";
+                spdlog::info("octree: {}", stats_.lastEvent);
             }
             --b;  // redo this batch; the tree built by earlier batches stays
             continue;
