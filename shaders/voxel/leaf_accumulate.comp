@@ -25,8 +25,10 @@ void main() {
     atomicAdd(accNormalX[leaf], uint(n.x));
     atomicAdd(accNormalY[leaf], uint(n.y));
     atomicAdd(accNormalZ[leaf], uint(n.z));
-    atomicAdd(accEmissionR[leaf], e.x);
-    atomicAdd(accEmissionG[leaf], e.y);
-    atomicAdd(accEmissionB[leaf], e.z);
+    if (e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
+        atomicAdd(accEmissionR[leaf], e.x);
+        atomicAdd(accEmissionG[leaf], e.y);
+        atomicAdd(accEmissionB[leaf], e.z);
+    }
     atomicAdd(accCount[leaf], 1u);
 }

@@ -22,5 +22,6 @@ void main() {
         node = tile * 8u + octantOf(p);
     }
     fragNode[i] = node;
-    atomicOr(nodeChild[node], kNodeFlag);
+    // Near the root thousands of fragments share a node: look before taking the atomic.
+    if ((nodeChild[node] & kNodeFlag) == 0u) atomicOr(nodeChild[node], kNodeFlag);
 }
