@@ -1,6 +1,8 @@
 // glTF import: the shipped scenes, Sponza's known figures, and every error path (files broken on purpose).
 #include <gtest/gtest.h>
 
+#include <tiny_gltf.h>
+
 #include <fstream>
 
 #include "scene/Scene.h"
@@ -92,6 +94,21 @@ TEST(SceneImport, DefaultSunOnlyWhenNothingLightsTheScene) {
     EXPECT_TRUE(scene::needsDefaultSun(scene::loadScene(kAssets / "sponza/Sponza.gltf")));
     EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-sun.gltf")));
     EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-emissive.gltf")));  // its panel
+}
+
+TEST(SceneImport, BinaryGlbLoadsLikeTheGltf) {
+    tinygltf::TinyGLTF io;
+    tinygltf::Model model;
+    std::string err, warn;
+    ASSERT_TRUE(io.LoadASCIIFromFile(&model, &err, &warn, (kAssets / "scenes/cornell-sun.gltf").string())) << err;
+    const auto glb = test::testOutputDir("import") / "cornell-sun.glb";
+    ASSERT_TRUE(io.WriteGltfSceneToFile(&model, glb.string(), true, true, false, true));
+    const scene::Scene a = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
+    const scene::Scene b = scene::loadScene(glb);
+    EXPECT_EQ(a.triangleCount(), b.triangleCount());
+    EXPECT_EQ(a.cameras.size(), b.cameras.size());
+    ASSERT_EQ(a.lights.size(), b.lights.size());
+    EXPECT_NEAR(a.bounds.max.y, b.bounds.max.y, 1e-6f);
 }
 
 TEST(SceneImport, GeneratesFlatNormalsAndTangents) {

@@ -149,3 +149,40 @@ TEST_F(DirectLighting, AlphaMaskCutsHolesInImageAndShadow) {
     EXPECT_GT(floorLitUnderHole, 50);
     EXPECT_GT(floorShadowed, 50);
 }
+
+TEST_F(DirectLighting, PointAndSpotLightsMatchTheReference) {
+    // A floor under a point light and a spot light, nothing in between: the direct-diffuse view must equal
+    // albedo/pi * I cos(theta) / d^2 (with the spot's KHR_lights_punctual cone falloff) at every pixel.
+    test::GltfWriter w;
+    test::TestMaterial floorMat;
+    floorMat.baseColor = glm::vec4(0.8f, 0.7f, 0.6f, 1.0f);
+    const int m = w.addMaterial(floorMat);
+    w.addQuad({-2, 0, 2}, {2, 0, 2}, {2, 0, -2}, {-2, 0, -2}, m);
+    w.addPointLight({0.6f, 1.2f, 0.4f}, 3.0f);
+    w.addSpotLight({-0.8f, 1.6f, -0.5f}, {0.1f, -1.0f, 0.05f}, 6.0f, 0.25f, 0.5f);
+    w.addCamera("top", {0.0f, 4.0f, 0.01f}, {0, 0, 0}, 0.9f);
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("punctual"), "floor-lights"));
+    ASSERT_EQ(s.lights.size(), 2u);
+    render::Renderer r(test::glContext().info(), s);
+    const scene::Camera& cam = *s.findCamera("top");
+    const int N = 96;
+    const auto gpu = test::renderView(r, cam, N, N, "direct-diffuse");
+    cpu::RayTracer rt(s);
+    const cpu::ImageF ref = cpu::renderDirectDiffuse(rt, cpu::ReferenceCamera::from(cam, N, N), N, N);
+    double worst = 0.0;
+    int checked = 0;
+    for (int y = 0; y < N; ++y)
+        for (int x = 0; x < N; ++x)
+            for (int k = 0; k < 3; ++k) {
+                const float g = gpu.hdr.at(x, y)[k], c = ref.at(x, y)[k];
+                if (c > 0.02f) {
+                    worst = std::max(worst, std::abs(g - c) / static_cast<double>(c));
+                    ++checked;
+                    EXPECT_NEAR(g, c, 0.02f * c) << x << "," << y;
+                } else {
+                    EXPECT_NEAR(g, c, 0.002f) << x << "," << y;  // the spot's penumbra edge and beyond
+                }
+            }
+    std::printf("point + spot: %d channel values checked, worst relative error %.4f\n", checked, worst);
+    EXPECT_GT(checked, 3 * N * N / 2);
+}

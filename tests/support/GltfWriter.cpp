@@ -110,11 +110,32 @@ glm::quat orientTowards(const glm::vec3& dir, const glm::vec3& upHint) {
 
 void GltfWriter::addSun(const glm::vec3& direction, float lux) {
     gltf_["extensionsUsed"].push_back("KHR_lights_punctual");
-    gltf_["extensions"]["KHR_lights_punctual"]["lights"].push_back(
-        {{"type", "directional"}, {"color", {1, 1, 1}}, {"intensity", lux}});
+    auto& lights = gltf_["extensions"]["KHR_lights_punctual"]["lights"];
+    lights.push_back({{"type", "directional"}, {"color", {1, 1, 1}}, {"intensity", lux}});
     const glm::quat q = orientTowards(direction, glm::vec3(0, 1, 0));
     gltf_["nodes"].push_back({{"rotation", {q.x, q.y, q.z, q.w}},
-                              {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+                              {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}});
+    gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
+}
+
+void GltfWriter::addPointLight(const glm::vec3& position, float candela) {
+    gltf_["extensionsUsed"].push_back("KHR_lights_punctual");
+    auto& lights = gltf_["extensions"]["KHR_lights_punctual"]["lights"];
+    lights.push_back({{"type", "point"}, {"color", {1, 1, 1}}, {"intensity", candela}});
+    gltf_["nodes"].push_back({{"translation", {position.x, position.y, position.z}},
+                              {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}});
+    gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
+}
+
+void GltfWriter::addSpotLight(const glm::vec3& position, const glm::vec3& direction, float candela, float innerCone,
+                              float outerCone) {
+    gltf_["extensionsUsed"].push_back("KHR_lights_punctual");
+    auto& lights = gltf_["extensions"]["KHR_lights_punctual"]["lights"];
+    lights.push_back({{"type", "spot"}, {"color", {1, 1, 1}}, {"intensity", candela},
+                      {"spot", {{"innerConeAngle", innerCone}, {"outerConeAngle", outerCone}}}});
+    const glm::quat q = orientTowards(direction, glm::vec3(0, 0, 1));
+    gltf_["nodes"].push_back({{"translation", {position.x, position.y, position.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
+                              {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}});
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
 }
 

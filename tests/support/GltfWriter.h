@@ -29,6 +29,9 @@ public:
     void addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, int material);
     int addMaterial(const TestMaterial& m);
     void addSun(const glm::vec3& direction, float lux);
+    void addPointLight(const glm::vec3& position, float candela);
+    void addSpotLight(const glm::vec3& position, const glm::vec3& direction, float candela, float innerCone,
+                      float outerCone);
     void addCamera(const std::string& name, const glm::vec3& eye, const glm::vec3& target, float yfov);
 
     nlohmann::json& json() { return gltf_; }
