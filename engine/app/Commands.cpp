@@ -26,7 +26,8 @@ void parseSize(const std::string& s, int& width, int& height) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
     std::istringstream in(s);
-    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 ||
+        h > 16384)
         throw std::invalid_argument("--size '" + s + "' is not WxH with 1..16384 pixels per side");
     width = w;
     height = h;
@@ -43,8 +44,8 @@ glm::vec3 parseVec3(const std::string& s, const char* what) {
     glm::vec3 v;
     char c1 = 0, c2 = 0, extra = 0;
     std::istringstream in(s);
-    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> extra) || !std::isfinite(v.x) ||
-        !std::isfinite(v.y) || !std::isfinite(v.z))
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> extra) ||
+        !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
         throw std::invalid_argument(std::string(what) + " '" + s + "' is not X,Y,Z");
     return v;
 }
@@ -54,9 +55,11 @@ namespace {
 scene::Scene loadReported(const std::string& file) {
     const auto t0 = std::chrono::steady_clock::now();
     scene::Scene s = scene::loadScene(file);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     spdlog::info("{}: {} triangles, {} materials, {} images, {} lights, {} cameras ({:.0f} ms)", file,
-                 s.triangleCount(), s.materials.size(), s.images.size(), s.lights.size(), s.cameras.size(), ms);
+                 s.triangleCount(), s.materials.size(), s.images.size(), s.lights.size(), s.cameras.size(),
+                 ms);
     if (scene::needsDefaultSun(s)) spdlog::info("{}: nothing lights the scene, a default sun is used", file);
     return s;
 }
@@ -69,8 +72,8 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
         if (!c) {
             std::string names;
             for (const auto& sc : s.cameras) names += (names.empty() ? "" : ", ") + sc.name;
-            throw std::invalid_argument(o.scene + ": no camera named '" + o.camera + "' (cameras: " +
-                                        (names.empty() ? "none" : names) + ")");
+            throw std::invalid_argument(o.scene + ": no camera named '" + o.camera +
+                                        "' (cameras: " + (names.empty() ? "none" : names) + ")");
         }
         cam = *c;
     } else if (!s.cameras.empty()) {
@@ -80,8 +83,10 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
     }
     if (o.eye) {
         cam.position = *o.eye;
-        const glm::mat4 view = glm::lookAt(*o.eye, *o.target, std::abs(glm::normalize(*o.target - *o.eye).y) > 0.999f
-                                                                 ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0));
+        const glm::mat4 view =
+            glm::lookAt(*o.eye, *o.target,
+                        std::abs(glm::normalize(*o.target - *o.eye).y) > 0.999f ? glm::vec3(0, 0, 1)
+                                                                                : glm::vec3(0, 1, 0));
         cam.orientation = glm::quat_cast(glm::mat3(glm::inverse(view)));
         cam.zfar = 0.0f;
     }
@@ -91,7 +96,8 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
 
 void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.octree().settings.levels = levelsForResolution(o.resolution);
-    r.octree().settings.mode = o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
+    r.octree().settings.mode =
+        o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
     r.gi().settings.enabled = o.gi == "on";
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
@@ -122,7 +128,8 @@ void checkGlErrors(platform::DebugOutput& debug) {
 
 int runRender(const RenderOptions& o) {
     const std::string ext = std::filesystem::path(o.out).extension().string();
-    if (ext != ".png" && ext != ".hdr") throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
+    if (ext != ".png" && ext != ".hdr")
+        throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
     const render::View view = *render::parseView(o.view);
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
@@ -160,7 +167,8 @@ int runRender(const RenderOptions& o) {
 
 int runView(const ViewOptions& o) {
     scene::Scene s = loadReported(o.common.scene);
-    platform::Window window(o.common.width, o.common.height, "svogi - " + std::filesystem::path(o.common.scene).filename().string());
+    platform::Window window(o.common.width, o.common.height,
+                            "svogi - " + std::filesystem::path(o.common.scene).filename().string());
     render::Renderer renderer(window.info(), s);
     applySunOverride(o.common, renderer);
     ui::ImGuiLayer ui(window.handle());
@@ -192,8 +200,9 @@ int runView(const ViewOptions& o) {
         const bool f5 = glfwGetKey(window.handle(), GLFW_KEY_F5) == GLFW_PRESS;
         if ((f5 && !f5Down) || panel.reloadRequested) {
             const int failed = renderer.programs().reloadAll();
-            panel.lastShaderMessage = failed ? std::to_string(failed) + " program(s) failed; kept the last good ones (see log)"
-                                             : "shaders reloaded";
+            panel.lastShaderMessage =
+                failed ? std::to_string(failed) + " program(s) failed; kept the last good ones (see log)"
+                       : "shaders reloaded";
             panel.reloadRequested = false;
         }
         f5Down = f5;
@@ -202,7 +211,8 @@ int runView(const ViewOptions& o) {
         window.framebufferSize(w, h);
         if (w <= 0 || h <= 0) continue;  // minimised
         render::FrameInput in;
-        in.camera = render::lookAtView(fly.position, fly.position + fly.forward(), fly.yfov, w, h, start.znear);
+        in.camera =
+            render::lookAtView(fly.position, fly.position + fly.forward(), fly.yfov, w, h, start.znear);
         in.width = w;
         in.height = h;
         in.view = panel.view;
@@ -212,7 +222,8 @@ int runView(const ViewOptions& o) {
             drawPanel(renderer, panel);
             ui.render(fbo, fw, fh);
         });
-        glBlitNamedFramebuffer(renderer.outputFramebuffer(), 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitNamedFramebuffer(renderer.outputFramebuffer(), 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT,
+                               GL_NEAREST);
         if (!o.screenshot.empty() && o.frames > 0 && frame + 1 == o.frames)
             cpu::writePng(o.screenshot, render::readRgba8(renderer.output()));
         window.swapBuffers();
@@ -239,7 +250,8 @@ int runBench(const BenchOptions& o) {
         double total = 0.0, rebuild = 0.0;
         for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
             total += ms;
-            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap") rebuild += ms;  // the octree
+            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap")
+                rebuild += ms;  // the octree
         }
         frameMs.push_back(total);
         rebuildMs.push_back(rebuild);
@@ -262,14 +274,18 @@ int runBench(const BenchOptions& o) {
     j["batches"] = st.batches;
     j["nodes"] = st.nodes;
     j["nodes_per_level"] = st.nodesPerLevel;
-    j["memory_mb"] = {{"dense_texture", mem.denseTexture}, {"full_octree", mem.fullOctree},
-                      {"fragment_list", mem.fragmentList}, {"svo", mem.svo}, {"working", mem.working}};
+    j["memory_mb"] = {{"dense_texture", mem.denseTexture},
+                      {"full_octree", mem.fullOctree},
+                      {"fragment_list", mem.fragmentList},
+                      {"svo", mem.svo},
+                      {"working", mem.working}};
     j["timer"] = renderer.profiler().usesTimerQueries() ? "GL_TIME_ELAPSED" : "glFinish + wall clock";
-    std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n", o.common.scene.c_str(),
-                o.common.resolution, ctx.info().renderer.c_str(), s.triangleCount(),
-                static_cast<unsigned long long>(st.fragments), st.batches, static_cast<unsigned long long>(st.nodes));
-    std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n", mem.denseTexture,
-                mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
+    std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n",
+                o.common.scene.c_str(), o.common.resolution, ctx.info().renderer.c_str(), s.triangleCount(),
+                static_cast<unsigned long long>(st.fragments), st.batches,
+                static_cast<unsigned long long>(st.nodes));
+    std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n",
+                mem.denseTexture, mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
     std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
     auto row = [&](const std::string& name, const platform::TimingStats& stats) {
         std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), stats.median, stats.min, stats.max);

@@ -11,14 +11,14 @@
 namespace svogi::app {
 
 struct CommonOptions {
-    std::string scene;                 // glTF file
+    std::string scene;  // glTF file
     int width = 1280, height = 720;
-    std::string camera;                // glTF camera name; empty: the scene's first, else a default
+    std::string camera;  // glTF camera name; empty: the scene's first, else a default
     std::optional<glm::vec3> eye, target;
-    float fovDeg = 0.0f;               // 0: the camera's own
+    float fovDeg = 0.0f;  // 0: the camera's own
     std::string egl = "auto";
-    std::string sunOverride;           // "azimuth,elevation,lux"
-    int resolution = 256;              // octree leaf voxels per side of its cube (power of two, 32..2048)
+    std::string sunOverride;  // "azimuth,elevation,lux"
+    int resolution = 256;     // octree leaf voxels per side of its cube (power of two, 32..2048)
     std::string voxelization = "conservative";  // or "thin"
     std::string gi = "on";                      // global illumination: on or off
 };

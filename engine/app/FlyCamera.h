@@ -21,7 +21,7 @@ struct FlyCamera {
     // Returns true when the camera moved.
     bool update(GLFWwindow* window, float dt, bool mouseFree, bool keysFree);
 
-private:
+  private:
     double lastX_ = 0.0, lastY_ = 0.0;
     bool dragging_ = false;
 };

@@ -9,12 +9,14 @@ namespace svogi::app {
 void drawPanel(render::Renderer& r, PanelState& s) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     // A fixed size: an auto-fitting window is hidden on its first frame, and headless renders have only one.
-    ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16)),
+                             ImGuiCond_FirstUseEver);
     ImGui::Begin("svogi");
     const auto& prof = r.profiler();
     double total = 0.0;
     for (const auto& [name, ms] : prof.lastFrame()) total += ms;
-    ImGui::Text("frame %.2f ms (%s)", total, prof.usesTimerQueries() ? "GPU timer queries" : "glFinish + wall clock");
+    ImGui::Text("frame %.2f ms (%s)", total,
+                prof.usesTimerQueries() ? "GPU timer queries" : "glFinish + wall clock");
     if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_SizingStretchProp)) {
         ImGui::TableSetupColumn("pass");
         ImGui::TableSetupColumn("last ms");
@@ -34,16 +36,19 @@ void drawPanel(render::Renderer& r, PanelState& s) {
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
         const auto& sc = r.scene();
         ImGui::Text("%s", sc.path.filename().string().c_str());
-        ImGui::Text("%zu triangles, %zu primitives, %zu materials", sc.triangleCount(), sc.primitiveCount, sc.materials.size());
+        ImGui::Text("%zu triangles, %zu primitives, %zu materials", sc.triangleCount(), sc.primitiveCount,
+                    sc.materials.size());
         ImGui::Text("%zu images (%.0f MiB on GPU), %zu lights, %zu cameras", sc.images.size(),
                     r.sceneGpu().textureBytes() / 1048576.0, sc.lights.size(), sc.cameras.size());
         const auto b = sc.bounds;
-        ImGui::Text("bounds (%.2f %.2f %.2f)..(%.2f %.2f %.2f)", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);
+        ImGui::Text("bounds (%.2f %.2f %.2f)..(%.2f %.2f %.2f)", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y,
+                    b.max.z);
     }
     if (ImGui::CollapsingHeader("Camera & view", ImGuiTreeNodeFlags_DefaultOpen)) {
         std::vector<const char*> names;
         for (const auto& n : s.cameraNames) names.push_back(n.c_str());
-        if (!names.empty() && ImGui::Combo("camera", &s.cameraIndex, names.data(), static_cast<int>(names.size())))
+        if (!names.empty() &&
+            ImGui::Combo("camera", &s.cameraIndex, names.data(), static_cast<int>(names.size())))
             s.cameraChanged = true;
         ImGui::Text("position %.2f %.2f %.2f", s.cameraPosition.x, s.cameraPosition.y, s.cameraPosition.z);
         const auto views = render::viewNames();

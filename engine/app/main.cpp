@@ -11,21 +11,25 @@ using namespace svogi;
 
 namespace {
 
-std::string defaultScene() { return std::string(SVOGI_SOURCE_DIR) + "/assets/sponza/Sponza.gltf"; }
+std::string defaultScene() {
+    return std::string(SVOGI_SOURCE_DIR) + "/assets/sponza/Sponza.gltf";
+}
 
 struct CommonStrings {
     std::string size, eye, target;
 };
 
 void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
-    cmd->add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->default_str("assets/sponza/Sponza.gltf");
+    cmd->add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")
+        ->default_str("assets/sponza/Sponza.gltf");
     cmd->add_option("--size", s.size, "output size WxH");
     cmd->add_option("--camera", o.camera, "name of a glTF camera in the scene");
     cmd->add_option("--eye", s.eye, "camera position X,Y,Z (with --target)");
     cmd->add_option("--target", s.target, "point the camera looks at X,Y,Z (with --eye)");
     cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)");
     cmd->add_option("--sun", o.sunOverride, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
-    cmd->add_option("--resolution", o.resolution, "octree leaf voxels per side of the scene's cube (32 .. 2048)")
+    cmd->add_option("--resolution", o.resolution,
+                    "octree leaf voxels per side of the scene's cube (32 .. 2048)")
         ->default_val(256);
     cmd->add_option("--voxelization", o.voxelization, "conservative (every voxel a triangle touches) or thin")
         ->check(CLI::IsMember({"conservative", "thin"}));
@@ -40,8 +44,10 @@ void finishCommon(app::CommonOptions& o, const CommonStrings& s) {
     if (!s.size.empty()) app::parseSize(s.size, o.width, o.height);
     if (!s.eye.empty()) o.eye = app::parseVec3(s.eye, "--eye");
     if (!s.target.empty()) o.target = app::parseVec3(s.target, "--target");
-    if (o.eye.has_value() != o.target.has_value()) throw std::invalid_argument("--eye and --target go together");
-    if (o.eye && !o.camera.empty()) throw std::invalid_argument("--camera cannot be combined with --eye/--target");
+    if (o.eye.has_value() != o.target.has_value())
+        throw std::invalid_argument("--eye and --target go together");
+    if (o.eye && !o.camera.empty())
+        throw std::invalid_argument("--camera cannot be combined with --eye/--target");
     app::levelsForResolution(o.resolution);
 }
 
@@ -57,27 +63,34 @@ int main(int argc, char** argv) {
 
     app::RenderOptions render;
     CommonStrings renderStrings;
-    CLI::App* renderCmd = cli.add_subcommand("render", "render one view headless (EGL) to a PNG or Radiance HDR file");
+    CLI::App* renderCmd =
+        cli.add_subcommand("render", "render one view headless (EGL) to a PNG or Radiance HDR file");
     addCommon(renderCmd, render.common, renderStrings);
-    renderCmd->add_option("--out", render.out, "output file: .png (tone mapped, sRGB) or .hdr (linear, exposure 1)")
+    renderCmd
+        ->add_option("--out", render.out,
+                     "output file: .png (tone mapped, sRGB) or .hdr (linear, exposure 1)")
         ->required();
     std::string viewHelp = "what to show:";
     for (const auto& n : render::viewNames()) viewHelp += " " + n;
     viewHelp += "[:K] (octree level K as boxes)";
     renderCmd->add_option("--view", render.view, viewHelp);
-    renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")->check(CLI::Range(1, 100000));
+    renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")
+        ->check(CLI::Range(1, 100000));
     renderCmd->add_flag("--ui", render.ui, "draw the ImGui panel into the image");
 
     app::ViewOptions view;
     CommonStrings viewStrings;
-    CLI::App* viewCmd = cli.add_subcommand("view", "interactive window: WASD + right mouse to fly, F5 reloads shaders");
+    CLI::App* viewCmd =
+        cli.add_subcommand("view", "interactive window: WASD + right mouse to fly, F5 reloads shaders");
     addCommon(viewCmd, view.common, viewStrings);
-    viewCmd->add_option("--frames", view.frames, "close after this many frames (0: run until closed)")->check(CLI::NonNegativeNumber);
+    viewCmd->add_option("--frames", view.frames, "close after this many frames (0: run until closed)")
+        ->check(CLI::NonNegativeNumber);
     viewCmd->add_option("--screenshot", view.screenshot, "PNG written after the last frame");
 
     app::BenchOptions bench;
     CommonStrings benchStrings;
-    CLI::App* benchCmd = cli.add_subcommand("bench", "time every pass over many frames; prints a table, writes JSON");
+    CLI::App* benchCmd =
+        cli.add_subcommand("bench", "time every pass over many frames; prints a table, writes JSON");
     addCommon(benchCmd, bench.common, benchStrings);
     benchCmd->add_option("--frames", bench.frames, "timed frames")->check(CLI::Range(1, 100000));
     benchCmd->add_option("--warmup", bench.warmup, "untimed frames first")->check(CLI::Range(0, 1000));
@@ -98,7 +111,8 @@ int main(int argc, char** argv) {
     try {
         if (*renderCmd) {
             finishCommon(render.common, renderStrings);
-            if (!render::parseView(render.view)) throw std::invalid_argument("unknown view '" + render.view + "'");
+            if (!render::parseView(render.view))
+                throw std::invalid_argument("unknown view '" + render.view + "'");
             return app::runRender(render);
         }
         if (*viewCmd) {

@@ -12,7 +12,8 @@ namespace svogi::cpu {
 
 void writePng(const std::filesystem::path& file, const Image8& image) {
     if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    if (!stbi_write_png(file.string().c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4))
+    if (!stbi_write_png(file.string().c_str(), image.width, image.height, 4, image.rgba.data(),
+                        image.width * 4))
         throw std::runtime_error(file.string() + ": cannot write PNG");
 }
 
@@ -65,6 +66,29 @@ ImageDiff compareImages(const Image8& a, const Image8& b, int threshold) {
     d.meanAbs = pixels ? sum / (pixels * 3.0 * 255.0) : 0.0;
     d.fractionOver = pixels ? static_cast<double>(over) / pixels : 0.0;
     return d;
+}
+
+double relativeMeanAbsoluteError(const ImageF& a, const ImageF& ref) {
+    if (a.rgba.size() != ref.rgba.size()) throw std::runtime_error("images differ in size");
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < ref.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;
+        num += std::abs(a.rgba[i] - ref.rgba[i]);
+        den += ref.rgba[i];
+    }
+    return den > 0.0 ? num / den : 0.0;
+}
+
+double meanValue(const ImageF& image, int channel) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < image.rgba.size(); ++i) {
+        const int c = static_cast<int>(i % 4);
+        if (channel < 0 ? c == 3 : c != channel) continue;
+        sum += image.rgba[i];
+        ++n;
+    }
+    return n ? sum / static_cast<double>(n) : 0.0;
 }
 
 }  // namespace svogi::cpu

@@ -27,11 +27,16 @@ Image8 readPng(const std::filesystem::path& file);
 ImageF readHdr(const std::filesystem::path& file);
 
 struct ImageDiff {
-    double meanAbs = 0.0;     // mean over pixels and RGB of |a - b| / 255
-    double maxAbs = 0.0;      // largest channel difference / 255
+    double meanAbs = 0.0;       // mean over pixels and RGB of |a - b| / 255
+    double maxAbs = 0.0;        // largest channel difference / 255
     double fractionOver = 0.0;  // fraction of pixels whose largest channel difference exceeds the threshold
-    Image8 visual;            // |a - b| scaled x4, for people
+    Image8 visual;              // |a - b| scaled x4, for people
 };
 ImageDiff compareImages(const Image8& a, const Image8& b, int threshold);
+
+// sum |a - ref| / sum ref over all pixels and RGB: the accuracy metric of docs/quality.md.
+double relativeMeanAbsoluteError(const ImageF& a, const ImageF& ref);
+// Mean of one channel (0..3), or of RGB when channel < 0.
+double meanValue(const ImageF& image, int channel = -1);
 
 }  // namespace svogi::cpu

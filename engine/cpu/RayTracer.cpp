@@ -70,7 +70,8 @@ RayTracer::RayTracer(const scene::Scene& s) : scene_(s) {
     centroids_.resize(tris);
     for (std::uint32_t t = 0; t < tris; ++t)
         centroids_[t] = (s.vertices[s.indices[3 * t]].position + s.vertices[s.indices[3 * t + 1]].position +
-                         s.vertices[s.indices[3 * t + 2]].position) / 3.0f;
+                         s.vertices[s.indices[3 * t + 2]].position) /
+                        3.0f;
     nodes_.reserve(2 * tris / 2 + 1);
     nodes_.push_back({});
     build(0, 0, tris, 0);
@@ -81,7 +82,8 @@ void RayTracer::build(std::uint32_t node, std::uint32_t first, std::uint32_t cou
     for (std::uint32_t i = first; i < first + count; ++i) {
         const std::uint32_t t = order_[i];
         for (int k = 0; k < 3; ++k) {
-            const glm::vec3& p = scene_.vertices[scene_.indices[3 * t + static_cast<std::uint32_t>(k)]].position;
+            const glm::vec3& p =
+                scene_.vertices[scene_.indices[3 * t + static_cast<std::uint32_t>(k)]].position;
             mn = glm::min(mn, p);
             mx = glm::max(mx, p);
         }
@@ -98,8 +100,9 @@ void RayTracer::build(std::uint32_t node, std::uint32_t first, std::uint32_t cou
     const glm::vec3 ext = cmx - cmn;
     const int axis = ext.x > ext.y && ext.x > ext.z ? 0 : (ext.y > ext.z ? 1 : 2);
     const std::uint32_t mid = first + count / 2;
-    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
-                     [&](std::uint32_t a, std::uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
+    std::nth_element(
+        order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
+        [&](std::uint32_t a, std::uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
     const std::uint32_t left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.push_back({});
     nodes_.push_back({});
@@ -111,8 +114,8 @@ void RayTracer::build(std::uint32_t node, std::uint32_t first, std::uint32_t cou
 
 template <bool AnyHit>
 bool RayTracer::traverse(const glm::vec3& o, const glm::vec3& d, float tMax, Hit* hit) const {
-    const glm::vec3 invD = 1.0f / glm::vec3(d.x == 0.0f ? 1e-30f : d.x, d.y == 0.0f ? 1e-30f : d.y,
-                                            d.z == 0.0f ? 1e-30f : d.z);
+    const glm::vec3 invD =
+        1.0f / glm::vec3(d.x == 0.0f ? 1e-30f : d.x, d.y == 0.0f ? 1e-30f : d.y, d.z == 0.0f ? 1e-30f : d.z);
     std::uint32_t stack[96];
     int sp = 0;
     stack[sp++] = 0;
@@ -127,8 +130,8 @@ bool RayTracer::traverse(const glm::vec3& o, const glm::vec3& d, float tMax, Hit
                 float tt, u, v;
                 const auto& V = scene_.vertices;
                 const auto& I = scene_.indices;
-                if (rayTriangle(o, d, V[I[3 * t]].position, V[I[3 * t + 1]].position, V[I[3 * t + 2]].position, best,
-                                tt, u, v)) {
+                if (rayTriangle(o, d, V[I[3 * t]].position, V[I[3 * t + 1]].position,
+                                V[I[3 * t + 2]].position, best, tt, u, v)) {
                     if (AnyHit) return true;
                     best = tt;
                     found = true;
@@ -154,7 +157,8 @@ bool RayTracer::occluded(const glm::vec3& o, const glm::vec3& d, float tMax) con
 RayTracer::Surface RayTracer::surface(const Hit& h, const glm::vec3& rayDir) const {
     const auto& V = scene_.vertices;
     const auto& I = scene_.indices;
-    const scene::Vertex &a = V[I[3 * h.triangle]], &b = V[I[3 * h.triangle + 1]], &c = V[I[3 * h.triangle + 2]];
+    const scene::Vertex &a = V[I[3 * h.triangle]], &b = V[I[3 * h.triangle + 1]],
+                        &c = V[I[3 * h.triangle + 2]];
     Surface s;
     const float w = 1.0f - h.u - h.v;
     s.position = w * a.position + h.u * b.position + h.v * c.position;
@@ -203,7 +207,8 @@ glm::vec3 RayTracer::directDiffuse(const Surface& s) const {
             if (l.type == scene::LightType::Spot) {
                 const float cosOuter = std::cos(l.outerConeAngle), cosInner = std::cos(l.innerConeAngle);
                 const float k = std::clamp((glm::dot(glm::normalize(l.direction), -d) - cosOuter) /
-                                               std::max(0.001f, cosInner - cosOuter), 0.0f, 1.0f);
+                                               std::max(0.001f, cosInner - cosOuter),
+                                           0.0f, 1.0f);
                 att *= k * k;
             }
             e += l.color * l.intensity * att * c;
@@ -238,7 +243,10 @@ ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int 
             glm::vec3 L(0.0f);
             if (rt.closestHit(cam.position, d, 1e30f, h)) L = rt.directDiffuse(rt.surface(h, d));
             float* p = img.at(x, y);
-            p[0] = L.x; p[1] = L.y; p[2] = L.z; p[3] = 1.0f;
+            p[0] = L.x;
+            p[1] = L.y;
+            p[2] = L.z;
+            p[3] = 1.0f;
         }
     });
     return img;
@@ -360,7 +368,10 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
                 L = s.albedo / kPi * glm::vec3(irradiance);
             }
             float* p = img.at(x, y);
-            p[0] = L.x; p[1] = L.y; p[2] = L.z; p[3] = 1.0f;
+            p[0] = L.x;
+            p[1] = L.y;
+            p[2] = L.z;
+            p[3] = 1.0f;
         }
     });
     return img;

@@ -19,7 +19,7 @@ struct Hit {
 };
 
 class RayTracer {
-public:
+  public:
     explicit RayTracer(const scene::Scene& scene);
 
     bool closestHit(const glm::vec3& origin, const glm::vec3& dir, float tMax, Hit& hit) const;
@@ -37,7 +37,7 @@ public:
 
     const scene::Scene& scene() const { return scene_; }
 
-private:
+  private:
     struct Node {
         glm::vec3 min, max;
         std::uint32_t left = 0, count = 0;  // leaf: first triangle index into order_, count > 0

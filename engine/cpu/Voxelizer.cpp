@@ -32,7 +32,9 @@ std::uint32_t snorm4x8(const glm::vec4& v) {
 
 glm::vec4 unsnorm4x8(std::uint32_t p) {
     glm::vec4 v;
-    for (int i = 0; i < 4; ++i) v[i] = std::clamp(static_cast<float>(static_cast<std::int8_t>((p >> (8 * i)) & 0xFF)) / 127.0f, -1.0f, 1.0f);
+    for (int i = 0; i < 4; ++i)
+        v[i] = std::clamp(static_cast<float>(static_cast<std::int8_t>((p >> (8 * i)) & 0xFF)) / 127.0f, -1.0f,
+                          1.0f);
     return v;
 }
 
@@ -60,8 +62,8 @@ struct LeafSums {
 
 }  // namespace
 
-bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& centre,
-                         const glm::dvec3& h) {
+bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                         const glm::dvec3& centre, const glm::dvec3& h) {
     const glm::dvec3 v0 = a - centre, v1 = b - centre, v2 = c - centre;
     for (int k = 0; k < 3; ++k)
         if (std::min({v0[k], v1[k], v2[k]}) > h[k] || std::max({v0[k], v1[k], v2[k]}) < -h[k]) return false;
@@ -76,7 +78,8 @@ bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
     return true;
 }
 
-std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const voxel::Grid& grid, bool skipMasked) {
+std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const voxel::Grid& grid,
+                                              bool skipMasked) {
     std::unordered_set<std::uint64_t> out;
     const double res = grid.resolution();
     auto toGrid = [&](const glm::vec3& p) {
@@ -142,7 +145,8 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
         }
     s.nodesPerLevel.assign(static_cast<std::size_t>(levels) + 1, 0);
     s.nodesPerLevel[0] = 1;
-    for (int k = 0; k < levels; ++k) s.nodesPerLevel[static_cast<std::size_t>(k) + 1] = 8 * occupied[static_cast<std::size_t>(k)].size();
+    for (int k = 0; k < levels; ++k)
+        s.nodesPerLevel[static_cast<std::size_t>(k) + 1] = 8 * occupied[static_cast<std::size_t>(k)].size();
     // Mipmap with the GPU's integer rules.
     for (int k = levels - 1; k >= 0; --k) {
         const auto& below = s.nodes[static_cast<std::size_t>(k) + 1];
@@ -160,7 +164,8 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
                 const auto& cv = it->second;
                 o[c] = childrenAreLeaves || !cv.interior
                            ? glm::uvec3(cv.opacity)
-                           : glm::uvec3(cv.opacityXYZ & 0xFF, (cv.opacityXYZ >> 8) & 0xFF, (cv.opacityXYZ >> 16) & 0xFF);
+                           : glm::uvec3(cv.opacityXYZ & 0xFF, (cv.opacityXYZ >> 8) & 0xFF,
+                                        (cv.opacityXYZ >> 16) & 0xFF);
                 weights[c] = cv.opacity;
                 normals[c] = cv.normal;
                 albedos[c] = cv.albedo;
@@ -197,8 +202,9 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
             const glm::uvec3 albedo = opacitySum ? (albedoSum + opacitySum / 2) / opacitySum : glm::uvec3(0);
             v.albedo = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (isoOpacity << 24);
             const float len = glm::length(normalSum);
-            v.normal = snorm4x8(glm::vec4(len > 0.0f ? normalSum / len : glm::vec3(0.0f),
-                                          opacitySum ? std::min(len / static_cast<float>(opacitySum), 1.0f) : 0.0f));
+            v.normal =
+                snorm4x8(glm::vec4(len > 0.0f ? normalSum / len : glm::vec3(0.0f),
+                                   opacitySum ? std::min(len / static_cast<float>(opacitySum), 1.0f) : 0.0f));
             s.nodes[static_cast<std::size_t>(k)][key] = v;
         }
     }

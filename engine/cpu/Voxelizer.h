@@ -14,8 +14,8 @@
 
 namespace svogi::cpu {
 
-bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& centre,
-                         const glm::dvec3& halfSize);
+bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                         const glm::dvec3& centre, const glm::dvec3& halfSize);
 
 // Keys as voxel::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked.
 std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const voxel::Grid& grid,

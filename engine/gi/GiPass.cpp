@@ -66,14 +66,16 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
     }
 }
 
-void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow, platform::Profiler& profiler) {
+void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow,
+                    platform::Profiler& profiler) {
     if (!octree.built()) return;
     const std::uint32_t L = static_cast<std::uint32_t>(octree.stats().levels);
     {
         platform::Profiler::Scope scope(profiler, "inject");
         gpu::InjectParams p{};
-        p.options = glm::vec4(settings.sunShadowInjection ? 1.0f : 0.0f, settings.punctualShadowInjection ? 1.0f : 0.0f,
-                              settings.injectionNormalOffset, 1.0f);
+        p.options =
+            glm::vec4(settings.sunShadowInjection ? 1.0f : 0.0f,
+                      settings.punctualShadowInjection ? 1.0f : 0.0f, settings.injectionNormalOffset, 1.0f);
         injectParams_.update(p);
         injectParams_.bind(gpu::kUboPass + 1);
         shadow.map().bind(gpu::kTexShadowMap);
@@ -87,7 +89,8 @@ void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shad
     }
 }
 
-void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer, platform::Profiler& profiler) {
+void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer,
+                   platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "trace");
     const int w = gbuffer.width(), h = gbuffer.height();
     if (!diffuse_ || diffuse_.desc().width != w || diffuse_.desc().height != h) {
@@ -98,8 +101,8 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
     gpu::ConeParams c{};
     const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
     const float aperture = glm::radians(settings.apertureDeg);
-    c.diffuse = glm::vec4(static_cast<float>(count), aperture, settings.maxDistance > 0.0f ? settings.maxDistance : side,
-                          settings.stepFactor);
+    c.diffuse = glm::vec4(static_cast<float>(count), aperture,
+                          settings.maxDistance > 0.0f ? settings.maxDistance : side, settings.stepFactor);
     c.start = glm::vec4(settings.startOffset, settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f,
                         settings.specular ? 1.0f : 0.0f, 1.0f);
     c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,

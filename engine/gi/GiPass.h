@@ -15,18 +15,18 @@
 namespace svogi::gi {
 
 struct GiSettings {
-    bool enabled = true;          //!< GI on/off (off: direct light only)
-    int coneCount = 6;            //!< diffuse cones over the hemisphere, 1..16
-    float apertureDeg = 60.0f;    //!< diffuse cone aperture (full angle), degrees 10..120
-    float maxDistance = 0.0f;     //!< how far cones march, world units (0: the octree cube's side)
-    float stepFactor = 0.5f;      //!< march step as a fraction of the cone diameter, 0.1..2
-    float startOffset = 1.5f;     //!< cone origin off the surface along its normal, in leaf voxels, 0..4
-    float aoDistance = 0.0f;      //!< distance over which AO gathers opacity, world (0: 1/8 of the cube side)
-    bool specular = true;         //!< trace the specular cone
+    bool enabled = true;        //!< GI on/off (off: direct light only)
+    int coneCount = 6;          //!< diffuse cones over the hemisphere, 1..16
+    float apertureDeg = 60.0f;  //!< diffuse cone aperture (full angle), degrees 10..120
+    float maxDistance = 0.0f;   //!< how far cones march, world units (0: the octree cube's side)
+    float stepFactor = 0.5f;    //!< march step as a fraction of the cone diameter, 0.1..2
+    float startOffset = 1.5f;   //!< cone origin off the surface along its normal, in leaf voxels, 0..4
+    float aoDistance = 0.0f;    //!< distance over which AO gathers opacity, world (0: 1/8 of the cube side)
+    bool specular = true;       //!< trace the specular cone
     float minSpecularApertureDeg = 6.0f;  //!< narrowest specular cone, degrees 1..60
-    float diffuseStrength = 1.0f;  //!< indirect diffuse multiplier in the final view, 0..4
-    float specularStrength = 1.0f; //!< indirect specular multiplier in the final view, 0..4
-    float aoStrength = 0.5f;       //!< how much AO darkens the indirect terms in the final view, 0..1
+    float diffuseStrength = 1.0f;         //!< indirect diffuse multiplier in the final view, 0..4
+    float specularStrength = 1.0f;        //!< indirect specular multiplier in the final view, 0..4
+    float aoStrength = 0.5f;              //!< how much AO darkens the indirect terms in the final view, 0..1
     bool sunShadowInjection = true;       //!< inject the sun through its shadow map (off: unshadowed)
     bool punctualShadowInjection = true;  //!< march point/spot light shadows through the octree
     float injectionNormalOffset = 1.0f;   //!< shadow lookup offset off the voxel centre, leaf voxels, 0..3
@@ -34,7 +34,7 @@ struct GiSettings {
 };
 
 class GiPass {
-public:
+  public:
     explicit GiPass(gl::ProgramRegistry& programs);
     ~GiPass();
     GiSettings settings;
@@ -42,7 +42,8 @@ public:
     // Light injection and radiance mipmap (needs the frame UBO and the shadow map).
     void inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow, platform::Profiler& profiler);
     // Cone tracing for every G-buffer pixel.
-    void trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer, platform::Profiler& profiler);
+    void trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer,
+               platform::Profiler& profiler);
 
     const gl::Texture& diffuse() const { return diffuse_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return specular_; }  // rgb indirect specular
@@ -51,7 +52,7 @@ public:
     // The cosine-weighted cone set: directions in the normal's frame (z = normal), weights summing to pi.
     static void coneSet(int count, float apertureRad, glm::vec4* out);
 
-private:
+  private:
     gl::ProgramRegistry& registry_;
     gl::Program inject_, radianceMipmap_, trace_;
     gl::UniformBlock<gpu::InjectParams> injectParams_;

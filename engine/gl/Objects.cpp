@@ -21,7 +21,8 @@ Buffer::Buffer(std::size_t bytes, const void* data, GLbitfield flags, std::strin
 }
 
 void Buffer::upload(std::size_t offset, std::size_t bytes, const void* data) {
-    if (bytes) glNamedBufferSubData(id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+    if (bytes)
+        glNamedBufferSubData(id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
 }
 
 void Buffer::download(std::size_t offset, std::size_t bytes, void* out) const {
@@ -39,8 +40,8 @@ Texture::Texture(const TextureDesc& desc, std::string_view label) : desc_(desc) 
     glCreateTextures(desc.target, 1, &id);
     name_ = Name<TextureTraits>(id);
     if (desc_.levels == 0) {
-        const int largest = std::max(desc.width, desc.target == GL_TEXTURE_3D ? std::max(desc.height, desc.depth)
-                                                                              : desc.height);
+        const int largest = std::max(
+            desc.width, desc.target == GL_TEXTURE_3D ? std::max(desc.height, desc.depth) : desc.height);
         desc_.levels = 1 + static_cast<int>(std::floor(std::log2(std::max(largest, 1))));
     }
     switch (desc.target) {
@@ -92,7 +93,8 @@ Framebuffer::Framebuffer(std::initializer_list<const Texture*> colors, const Tex
         glNamedFramebufferDrawBuffers(id, static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
     const GLenum status = glCheckNamedFramebufferStatus(id, GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("framebuffer '" + std::string(label) + "' incomplete: 0x" + std::to_string(status));
+        throw std::runtime_error("framebuffer '" + std::string(label) + "' incomplete: 0x" +
+                                 std::to_string(status));
     setLabel(GL_FRAMEBUFFER, id, label);
 }
 

@@ -11,7 +11,7 @@ namespace svogi::gl {
 
 template <class Traits>
 class Name {
-public:
+  public:
     Name() = default;
     explicit Name(GLuint id) : id_(id) {}
     ~Name() { reset(); }
@@ -33,18 +33,34 @@ public:
         id_ = 0;
     }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 
-struct BufferTraits { static void destroy(GLuint n) { glDeleteBuffers(1, &n); } };
-struct TextureTraits { static void destroy(GLuint n) { glDeleteTextures(1, &n); } };
-struct SamplerTraits { static void destroy(GLuint n) { glDeleteSamplers(1, &n); } };
-struct FramebufferTraits { static void destroy(GLuint n) { glDeleteFramebuffers(1, &n); } };
-struct VertexArrayTraits { static void destroy(GLuint n) { glDeleteVertexArrays(1, &n); } };
-struct QueryTraits { static void destroy(GLuint n) { glDeleteQueries(1, &n); } };
-struct ProgramTraits { static void destroy(GLuint n) { glDeleteProgram(n); } };
-struct ShaderTraits { static void destroy(GLuint n) { glDeleteShader(n); } };
+struct BufferTraits {
+    static void destroy(GLuint n) { glDeleteBuffers(1, &n); }
+};
+struct TextureTraits {
+    static void destroy(GLuint n) { glDeleteTextures(1, &n); }
+};
+struct SamplerTraits {
+    static void destroy(GLuint n) { glDeleteSamplers(1, &n); }
+};
+struct FramebufferTraits {
+    static void destroy(GLuint n) { glDeleteFramebuffers(1, &n); }
+};
+struct VertexArrayTraits {
+    static void destroy(GLuint n) { glDeleteVertexArrays(1, &n); }
+};
+struct QueryTraits {
+    static void destroy(GLuint n) { glDeleteQueries(1, &n); }
+};
+struct ProgramTraits {
+    static void destroy(GLuint n) { glDeleteProgram(n); }
+};
+struct ShaderTraits {
+    static void destroy(GLuint n) { glDeleteShader(n); }
+};
 
 using SamplerName = Name<SamplerTraits>;
 using VertexArray = Name<VertexArrayTraits>;
@@ -54,7 +70,7 @@ using ShaderName = Name<ShaderTraits>;
 
 // Immutable-storage buffer. Growing means making a new one (see voxel/OctreeBuilder for the policy).
 class Buffer {
-public:
+  public:
     Buffer() = default;
     Buffer(std::size_t bytes, const void* data = nullptr, GLbitfield flags = GL_DYNAMIC_STORAGE_BIT,
            std::string_view label = {});
@@ -69,7 +85,7 @@ public:
         glBindBufferRange(target, index, id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
     }
 
-private:
+  private:
     Name<BufferTraits> name_;
     std::size_t size_ = 0;
 };
@@ -82,7 +98,7 @@ struct TextureDesc {
 };
 
 class Texture {
-public:
+  public:
     Texture() = default;
     explicit Texture(const TextureDesc& desc, std::string_view label = {});
     GLuint id() const { return name_.id(); }
@@ -90,7 +106,7 @@ public:
     explicit operator bool() const { return bool(name_); }
     void bind(GLuint unit) const { glBindTextureUnit(unit, id()); }
 
-private:
+  private:
     Name<TextureTraits> name_;
     TextureDesc desc_;
 };
@@ -105,26 +121,27 @@ struct SamplerDesc {
 };
 
 class Sampler {
-public:
+  public:
     Sampler() = default;
     explicit Sampler(const SamplerDesc& desc);
     GLuint id() const { return name_.id(); }
     void bind(GLuint unit) const { glBindSampler(unit, id()); }
 
-private:
+  private:
     SamplerName name_;
 };
 
 // A framebuffer with the given colour attachments (in order) and an optional depth attachment.
 class Framebuffer {
-public:
+  public:
     Framebuffer() = default;
-    Framebuffer(std::initializer_list<const Texture*> colors, const Texture* depth, std::string_view label = {});
+    Framebuffer(std::initializer_list<const Texture*> colors, const Texture* depth,
+                std::string_view label = {});
     // An attachment-less framebuffer of the given size (voxelization rasterizes into one).
     static Framebuffer empty(int width, int height, std::string_view label = {});
     GLuint id() const { return name_.id(); }
 
-private:
+  private:
     Name<FramebufferTraits> name_;
 };
 

@@ -45,7 +45,8 @@ struct Expander {
         const std::string key = fs::weakly_canonical(full).string();
         if (!included.insert(key).second) return;
         if (!fs::is_regular_file(full))
-            throw ShaderError("shaders/" + file + ": cannot open" + (from.empty() ? "" : " (included from " + from + ")"));
+            throw ShaderError("shaders/" + file + ": cannot open" +
+                              (from.empty() ? "" : " (included from " + from + ")"));
         const std::string text = readFile(full);
         const int id = static_cast<int>(files.size());
         files.push_back("shaders/" + file);
@@ -62,7 +63,8 @@ struct Expander {
                 // Relative to the including file first, then to the shader root.
                 fs::path rel = fs::path(file).parent_path() / m[1].str();
                 if (!fs::exists(root / rel)) rel = m[1].str();
-                expand(rel.lexically_normal().string(), "shaders/" + file + ":" + std::to_string(lineNo), depth + 1);
+                expand(rel.lexically_normal().string(), "shaders/" + file + ":" + std::to_string(lineNo),
+                       depth + 1);
                 out += "#line " + std::to_string(lineNo + 1) + " " + std::to_string(id) + "\n";
             } else if (std::regex_match(line, systemIncludeRe)) {
                 out += "\n";  // C++-only includes inside the shared headers
@@ -76,8 +78,8 @@ struct Expander {
 
 }  // namespace
 
-std::string preprocessShader(const fs::path& root, const std::string& file, const std::vector<std::string>& defines,
-                             std::vector<std::string>& files) {
+std::string preprocessShader(const fs::path& root, const std::string& file,
+                             const std::vector<std::string>& defines, std::vector<std::string>& files) {
     Expander e{root, files, {}, {}};
     e.out = "#version 450 core\n";
     for (const auto& d : defines) {
@@ -162,7 +164,9 @@ bool Program::reload(std::string* error) {
     }
 }
 
-void ProgramRegistry::remove(Program* p) { programs_.erase(std::remove(programs_.begin(), programs_.end(), p), programs_.end()); }
+void ProgramRegistry::remove(Program* p) {
+    programs_.erase(std::remove(programs_.begin(), programs_.end(), p), programs_.end());
+}
 
 int ProgramRegistry::reloadAll() {
     int failed = 0;

@@ -13,7 +13,7 @@
 namespace svogi::gl {
 
 class ShaderError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -33,7 +33,7 @@ std::string preprocessShader(const std::filesystem::path& root, const std::strin
 std::string translateShaderLog(const std::string& log, const std::vector<std::string>& files);
 
 class Program {
-public:
+  public:
     Program() = default;
     // Builds at once; throws ShaderError naming the file and line on failure.
     Program(std::vector<ShaderStage> stages, std::vector<std::string> defines = {},
@@ -47,7 +47,7 @@ public:
     void use() const { glUseProgram(program_.id()); }
     const std::string& label() const { return label_; }
 
-private:
+  private:
     ProgramName build() const;
 
     std::vector<ShaderStage> stages_;
@@ -59,13 +59,13 @@ private:
 
 // One place to ask every program to reload (F5 in the window).
 class ProgramRegistry {
-public:
+  public:
     void add(Program* p) { programs_.push_back(p); }
     void remove(Program* p);
     // Returns the number of programs that failed; their errors are logged.
     int reloadAll();
 
-private:
+  private:
     std::vector<Program*> programs_;
 };
 

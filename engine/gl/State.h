@@ -18,7 +18,10 @@ struct RasterState {
 };
 
 inline void apply(const RasterState& s) {
-    if (s.depthTest) glEnable(GL_DEPTH_TEST); else glDisable(GL_DEPTH_TEST);
+    if (s.depthTest)
+        glEnable(GL_DEPTH_TEST);
+    else
+        glDisable(GL_DEPTH_TEST);
     glDepthMask(s.depthWrite ? GL_TRUE : GL_FALSE);
     glDepthFunc(s.depthFunc);
     if (s.cullBackFaces) {
@@ -44,7 +47,10 @@ inline void apply(const RasterState& s) {
     }
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
-    if (s.srgbEncode) glEnable(GL_FRAMEBUFFER_SRGB); else glDisable(GL_FRAMEBUFFER_SRGB);
+    if (s.srgbEncode)
+        glEnable(GL_FRAMEBUFFER_SRGB);
+    else
+        glDisable(GL_FRAMEBUFFER_SRGB);
     glViewport(0, 0, s.viewportWidth, s.viewportHeight);
 }
 

@@ -6,12 +6,12 @@ namespace svogi::gl {
 
 template <class T>
 class UniformBlock {
-public:
+  public:
     UniformBlock() : buffer_(sizeof(T), nullptr, GL_DYNAMIC_STORAGE_BIT) {}
     void update(const T& value) { buffer_.upload(0, sizeof(T), &value); }
     void bind(GLuint binding) const { buffer_.bindBase(GL_UNIFORM_BUFFER, binding); }
 
-private:
+  private:
     Buffer buffer_;
 };
 

@@ -59,8 +59,8 @@ ContextInfo queryContextInfo() {
     info.renderer = str(GL_RENDERER);
     info.version = str(GL_VERSION);
     const std::string r = lower(info.renderer);
-    info.softwareRenderer = r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
-                            r.find("swrast") != std::string::npos;
+    info.softwareRenderer = r.find("llvmpipe") != std::string::npos ||
+                            r.find("softpipe") != std::string::npos || r.find("swrast") != std::string::npos;
     info.timerQueriesTrusted = !info.softwareRenderer;
     return info;
 }

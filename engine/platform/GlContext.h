@@ -16,7 +16,7 @@ struct ContextInfo {
 
 // Receives KHR_debug messages for one context and counts the errors, so tests can fail on any GL error.
 class DebugOutput {
-public:
+  public:
     DebugOutput() = default;
     DebugOutput(const DebugOutput&) = delete;
     DebugOutput& operator=(const DebugOutput&) = delete;
@@ -24,10 +24,13 @@ public:
     void install();  // needs a current context; the object must outlive it
     std::uint64_t errorCount() const { return errors_; }
     const std::string& lastError() const { return lastError_; }
-    void resetErrors() { errors_ = 0; lastError_.clear(); }
+    void resetErrors() {
+        errors_ = 0;
+        lastError_.clear();
+    }
     void handle(unsigned source, unsigned type, unsigned id, unsigned severity, const char* message);
 
-private:
+  private:
     std::uint64_t errors_ = 0;
     std::string lastError_;
 };

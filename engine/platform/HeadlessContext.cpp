@@ -81,22 +81,28 @@ HeadlessContext::HeadlessContext(EglPlatform platform) : debug_(std::make_unique
     const char* displayExts = eglQueryString(display, EGL_EXTENSIONS);
     EGLConfig config = EGL_NO_CONFIG_KHR;
     if (!hasExtension(displayExts, "EGL_KHR_no_config_context")) {
-        const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                        EGL_NONE};
+        const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT, EGL_NONE};
         EGLint n = 0;
         if (!eglChooseConfig(display, configAttribs, &config, 1, &n) || n == 0)
             throw std::runtime_error("EGL: no OpenGL-renderable config");
     }
-    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                     EGL_CONTEXT_MINOR_VERSION, 5,
-                                     EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                     EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE,
+    const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                     4,
+                                     EGL_CONTEXT_MINOR_VERSION,
+                                     5,
+                                     EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                     EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                     EGL_CONTEXT_OPENGL_DEBUG,
+                                     EGL_TRUE,
                                      EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-    if (context == EGL_NO_CONTEXT) throw std::runtime_error("EGL: could not create an OpenGL 4.5 core context");
+    if (context == EGL_NO_CONTEXT)
+        throw std::runtime_error("EGL: could not create an OpenGL 4.5 core context");
     context_ = context;
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-        throw std::runtime_error("EGL: eglMakeCurrent without a surface failed (EGL_KHR_surfaceless_context)");
+        throw std::runtime_error(
+            "EGL: eglMakeCurrent without a surface failed (EGL_KHR_surfaceless_context)");
 
     info_ = queryContextInfo();
     debug_->install();

@@ -14,7 +14,7 @@ enum class EglPlatform { Auto, Surfaceless, Device };
 EglPlatform parseEglPlatform(const std::string& name);
 
 class HeadlessContext {
-public:
+  public:
     // Auto picks a hardware EGL device when there is one, else the surfaceless platform. The environment
     // variable SVOGI_EGL_PLATFORM overrides Auto. Throws std::runtime_error with the reason on failure.
     explicit HeadlessContext(EglPlatform platform = EglPlatform::Auto);
@@ -26,7 +26,7 @@ public:
     DebugOutput& debug() { return *debug_; }
     const std::string& platformName() const { return platformName_; }
 
-private:
+  private:
     void* display_ = nullptr;
     void* context_ = nullptr;
     std::string platformName_;

@@ -17,8 +17,12 @@ double nowMs() {
 Profiler::Profiler(bool useTimerQueries, std::size_t historyLength)
     : useQueries_(useTimerQueries), historyLength_(historyLength) {}
 
-Profiler::Scope::Scope(Profiler& p, const char* name) : p_(p) { p_.begin(name); }
-Profiler::Scope::~Scope() { p_.end(); }
+Profiler::Scope::Scope(Profiler& p, const char* name) : p_(p) {
+    p_.begin(name);
+}
+Profiler::Scope::~Scope() {
+    p_.end();
+}
 
 void Profiler::beginFrame() {
     pending_.clear();
@@ -69,8 +73,10 @@ void Profiler::endFrame() {
             p.ms = static_cast<double>(ns) * 1e-6;
         }
         auto it = std::find_if(last_.begin(), last_.end(), [&](auto& e) { return e.first == p.name; });
-        if (it == last_.end()) last_.emplace_back(p.name, p.ms);
-        else it->second += p.ms;
+        if (it == last_.end())
+            last_.emplace_back(p.name, p.ms);
+        else
+            it->second += p.ms;
     }
     for (const auto& [name, ms] : last_) {
         auto& h = history_[name];

@@ -18,17 +18,17 @@ struct TimingStats {
 };
 
 class Profiler {
-public:
+  public:
     explicit Profiler(bool useTimerQueries, std::size_t historyLength = 120);
 
     class Scope {
-    public:
+      public:
         Scope(Profiler& p, const char* name);
         ~Scope();
         Scope(const Scope&) = delete;
         Scope& operator=(const Scope&) = delete;
 
-    private:
+      private:
         Profiler& p_;
     };
 
@@ -42,7 +42,7 @@ public:
     bool usesTimerQueries() const { return useQueries_; }
     void clearHistory() { history_.clear(); }
 
-private:
+  private:
     void begin(const char* name);
     void end();
 

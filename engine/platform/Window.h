@@ -10,7 +10,7 @@ struct GLFWwindow;
 namespace svogi::platform {
 
 class Window {
-public:
+  public:
     // Throws std::runtime_error when GLFW cannot start (no display) or the context cannot be made.
     Window(int width, int height, const std::string& title);
     ~Window();
@@ -25,7 +25,7 @@ public:
     void swapBuffers();
     void framebufferSize(int& width, int& height) const;
 
-private:
+  private:
     GLFWwindow* window_ = nullptr;
     ContextInfo info_;
     std::unique_ptr<DebugOutput> debug_;

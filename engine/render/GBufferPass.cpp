@@ -13,7 +13,9 @@ GBufferPass::GBufferPass(gl::ProgramRegistry& programs)
     registry_.add(&program_);
 }
 
-GBufferPass::~GBufferPass() { registry_.remove(&program_); }
+GBufferPass::~GBufferPass() {
+    registry_.remove(&program_);
+}
 
 void GBufferPass::render(const SceneGpu& scene, const glm::mat4& viewProj, int width, int height,
                          platform::Profiler& profiler) {

@@ -12,7 +12,7 @@
 namespace svogi::render {
 
 class GBufferPass {
-public:
+  public:
     explicit GBufferPass(gl::ProgramRegistry& programs);
     ~GBufferPass();
 
@@ -26,7 +26,7 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
-private:
+  private:
     gl::ProgramRegistry& registry_;
     gl::Program program_;
     gl::Texture albedo_, normal_, material_, emission_, depth_;

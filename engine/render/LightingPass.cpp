@@ -9,7 +9,8 @@
 namespace svogi::render {
 
 void LightingSettings::drawUi() {
-    ImGui::ColorEdit3("sky radiance", glm::value_ptr(skyRadiance), ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+    ImGui::ColorEdit3("sky radiance", glm::value_ptr(skyRadiance),
+                      ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
 }
 
 LightingPass::LightingPass(gl::ProgramRegistry& programs) : registry_(programs) {
@@ -53,15 +54,16 @@ void LightingPass::render(const GBufferPass& gbuffer, const ShadowPass& shadow, 
     shadow.sampler().bind(gpu::kTexShadowMap);
     // Without GI the slots hold any texture: the shader does not read them (indirect.x = 0).
     glBindTextureUnit(gpu::kTexIndirect, indirect.diffuse ? indirect.diffuse->id() : gbuffer.albedo().id());
-    glBindTextureUnit(gpu::kTexIndirectSpecular, indirect.specular ? indirect.specular->id() : gbuffer.albedo().id());
+    glBindTextureUnit(gpu::kTexIndirectSpecular,
+                      indirect.specular ? indirect.specular->id() : gbuffer.albedo().id());
     glBindSampler(gpu::kTexIndirect, 0);
     glBindSampler(gpu::kTexIndirectSpecular, 0);
     gl::Program& p = program(view.kind);
     p.use();
     gpu::LightingParams params{};
     params.sky = glm::vec4(settings.skyRadiance, 0.0f);
-    params.indirect = glm::vec4(indirect.diffuse ? 1.0f : 0.0f, indirect.diffuseStrength, indirect.specularStrength,
-                                indirect.aoStrength);
+    params.indirect = glm::vec4(indirect.diffuse ? 1.0f : 0.0f, indirect.diffuseStrength,
+                                indirect.specularStrength, indirect.aoStrength);
     params_.update(params);
     params_.bind(gpu::kUboPass);
     glBindVertexArray(emptyVao_.id());

@@ -17,7 +17,8 @@
 namespace svogi::render {
 
 struct LightingSettings {
-    glm::vec3 skyRadiance{0.35f, 0.5f, 0.8f};  //!< background radiance behind the scene (final view only), 0..10
+    glm::vec3 skyRadiance{0.35f, 0.5f,
+                          0.8f};  //!< background radiance behind the scene (final view only), 0..10
     void drawUi();
 };
 
@@ -28,17 +29,17 @@ struct IndirectInput {
 };
 
 class LightingPass {
-public:
+  public:
     explicit LightingPass(gl::ProgramRegistry& programs);
     ~LightingPass();
     LightingSettings settings;
 
-    void render(const GBufferPass& gbuffer, const ShadowPass& shadow, const IndirectInput& indirect, View view,
-                platform::Profiler& profiler);
+    void render(const GBufferPass& gbuffer, const ShadowPass& shadow, const IndirectInput& indirect,
+                View view, platform::Profiler& profiler);
     const gl::Texture& hdr() const { return hdr_; }
     void drawUi() { settings.drawUi(); }
 
-private:
+  private:
     gl::Program& program(ViewKind kind);
 
     gl::ProgramRegistry& registry_;

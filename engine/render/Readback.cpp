@@ -19,7 +19,8 @@ cpu::Image8 readRgba8(const gl::Texture& t) {
     cpu::Image8 img{t.desc().width, t.desc().height, {}};
     img.rgba.resize(static_cast<size_t>(img.width) * img.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(t.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(img.rgba.size()), img.rgba.data());
+    glGetTextureImage(t.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(img.rgba.size()),
+                      img.rgba.data());
     flipRows(img.rgba, img.width, img.height);
     return img;
 }

@@ -10,7 +10,8 @@ namespace svogi::render {
 
 namespace {
 glm::mat4 perspective(float yfov, float aspect, float znear, float zfar) {
-    return zfar > 0.0f ? glm::perspective(yfov, aspect, znear, zfar) : glm::infinitePerspective(yfov, aspect, znear);
+    return zfar > 0.0f ? glm::perspective(yfov, aspect, znear, zfar)
+                       : glm::infinitePerspective(yfov, aspect, znear);
 }
 }  // namespace
 
@@ -93,8 +94,8 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     f.sunDirection = glm::vec4(sunDir, sun.enabled ? 1.0f : 0.0f);
     f.sunIlluminance = glm::vec4(sun.color * sun.illuminance, 0.0f);
     f.viewport = glm::vec4(in.width, in.height, 1.0f / in.width, 1.0f / in.height);
-    f.shadowParams = glm::vec4(shadow_.texelWorldSize(), shadow_.settings.pcfRadius, shadow_.settings.normalOffset,
-                               shadow_.settings.depthBias);
+    f.shadowParams = glm::vec4(shadow_.texelWorldSize(), shadow_.settings.pcfRadius,
+                               shadow_.settings.normalOffset, shadow_.settings.depthBias);
     f.counts = glm::uvec4(sceneGpu_.punctualLightCount(), frameIndex_, 0, 0);
     frameBlock_.update(f);
     frameBlock_.bind(gpu::kUboFrame);
@@ -104,14 +105,15 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     if (gi_.settings.enabled) {
         gi_.inject(octree_, shadow_, profiler_);
         gi_.trace(octree_, gbuffer_, profiler_);
-        indirect = {&gi_.diffuse(), &gi_.specular(), gi_.settings.diffuseStrength, gi_.settings.specularStrength,
-                    gi_.settings.aoStrength};
+        indirect = {&gi_.diffuse(), &gi_.specular(), gi_.settings.diffuseStrength,
+                    gi_.settings.specularStrength, gi_.settings.aoStrength};
     }
     lighting_.render(gbuffer_, shadow_, indirect, debugView ? View{ViewKind::Final, -1} : in.view, profiler_);
     if (debugView) {
-        if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0) voxelDebug_.settings.level = in.view.voxelLevel;
-        voxelDebug_.render(octree_, in.view.kind == ViewKind::Fragments, lighting_.hdr(), gbuffer_.depth(), f.viewProj,
-                           profiler_);
+        if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0)
+            voxelDebug_.settings.level = in.view.voxelLevel;
+        voxelDebug_.render(octree_, in.view.kind == ViewKind::Fragments, lighting_.hdr(), gbuffer_.depth(),
+                           f.viewProj, profiler_);
     }
     toneMap_.render(lighting_.hdr(), in.view, profiler_);
     if (overlay) {

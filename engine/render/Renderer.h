@@ -37,10 +37,10 @@ CameraView lookAtView(const glm::vec3& eye, const glm::vec3& target, float yfov,
 
 struct SunSettings {
     bool enabled = true;
-    float azimuthDeg = 0.0f;    //!< direction the sunlight travels, around +Y, degrees 0..360
-    float elevationDeg = 60.0f; //!< height of the sun above the horizon, degrees 0..90
-    glm::vec3 color{1.0f};      //!< linear colour, 0..1
-    float illuminance = 3.0f;   //!< E in lux on a surface facing the sun, 0..100
+    float azimuthDeg = 0.0f;      //!< direction the sunlight travels, around +Y, degrees 0..360
+    float elevationDeg = 60.0f;   //!< height of the sun above the horizon, degrees 0..90
+    glm::vec3 color{1.0f};        //!< linear colour, 0..1
+    float illuminance = 3.0f;     //!< E in lux on a surface facing the sun, 0..100
     glm::vec3 direction() const;  // the way sunlight travels (unit)
     static SunSettings fromLight(const scene::Light& l);
     void drawUi();
@@ -53,7 +53,7 @@ struct FrameInput {
 };
 
 class Renderer {
-public:
+  public:
     Renderer(const platform::ContextInfo& context, const scene::Scene& scene);
 
     // Draws on top of the tone-mapped image (ImGui): framebuffer, width, height.
@@ -81,7 +81,7 @@ public:
     gi::GiPass& gi() { return gi_; }
     std::uint32_t frameIndex() const { return frameIndex_; }
 
-private:
+  private:
     const scene::Scene& scene_;
     platform::Profiler profiler_;
     gl::ProgramRegistry programs_;

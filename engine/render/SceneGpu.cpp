@@ -59,7 +59,8 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
                 const auto& img = s.images[static_cast<size_t>(t->image)];
                 largest = std::max({largest, img.width, img.height});
             }
-    const int layerSize = std::min(1 << static_cast<int>(std::ceil(std::log2(largest))), settings.maxTextureSize);
+    const int layerSize =
+        std::min(1 << static_cast<int>(std::ceil(std::log2(largest))), settings.maxTextureSize);
     LayerBuilder srgb{layerSize, {}, {}, true}, linear{layerSize, {}, {}, false};
 
     std::vector<gpu::GpuMaterial> mats;
@@ -81,7 +82,8 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         const int layers = std::max<int>(1, static_cast<int>(b.layerOfImage.size()));
         gl::Texture t({GL_TEXTURE_2D_ARRAY, format, b.size, b.size, layers, 0}, label);
         if (!b.layerOfImage.empty())
-            glTextureSubImage3D(t.id(), 0, 0, 0, 0, b.size, b.size, layers, GL_RGBA, GL_UNSIGNED_BYTE, b.pixels.data());
+            glTextureSubImage3D(t.id(), 0, 0, 0, 0, b.size, b.size, layers, GL_RGBA, GL_UNSIGNED_BYTE,
+                                b.pixels.data());
         glGenerateTextureMipmap(t.id());
         textureBytes_ += static_cast<size_t>(b.size) * b.size * 4 * layers * 4 / 3;
         return t;
@@ -136,7 +138,8 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         if (l.type == scene::LightType::Directional) continue;  // the sun travels in FrameUniforms
         gpu::GpuLight g{};
         g.position = glm::vec4(l.position, l.range);
-        const float type = l.type == scene::LightType::Point ? float(gpu::kLightPoint) : float(gpu::kLightSpot);
+        const float type =
+            l.type == scene::LightType::Point ? float(gpu::kLightPoint) : float(gpu::kLightSpot);
         g.direction = glm::vec4(l.direction, type);
         g.radiant = glm::vec4(l.color * l.intensity, 0.0f);
         // KHR_lights_punctual's recommended smooth cone falloff, as scale and offset on cos(angle).
@@ -148,12 +151,13 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         lights.push_back(g);
     }
     punctualLights_ = static_cast<std::uint32_t>(lights.size());
-    lights_ = gl::Buffer(std::max<size_t>(1, lights.size()) * sizeof(gpu::GpuLight), lights.empty() ? nullptr : lights.data(), 0,
-                         "lights");
-    spdlog::info("scene on GPU: {} triangles ({} culled, {} double-sided, {} alpha-masked), {} materials, "
-                 "texture layers {}+{} at {}px",
-                 triangleCount(), opaqueSingleSided.indexCount / 3, opaqueDoubleSided.indexCount / 3,
-                 masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
+    lights_ = gl::Buffer(std::max<size_t>(1, lights.size()) * sizeof(gpu::GpuLight),
+                         lights.empty() ? nullptr : lights.data(), 0, "lights");
+    spdlog::info(
+        "scene on GPU: {} triangles ({} culled, {} double-sided, {} alpha-masked), {} materials, "
+        "texture layers {}+{} at {}px",
+        triangleCount(), opaqueSingleSided.indexCount / 3, opaqueDoubleSided.indexCount / 3,
+        masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
 }
 
 void SceneGpu::bind() const {
@@ -168,10 +172,13 @@ void SceneGpu::bind() const {
 
 void SceneGpu::draw(const DrawRange& r) const {
     if (r.indexCount == 0) return;
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.indexCount), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(static_cast<uintptr_t>(r.firstIndex) * sizeof(std::uint32_t)));
+    glDrawElements(
+        GL_TRIANGLES, static_cast<GLsizei>(r.indexCount), GL_UNSIGNED_INT,
+        reinterpret_cast<const void*>(static_cast<uintptr_t>(r.firstIndex) * sizeof(std::uint32_t)));
 }
 
-void SceneGpu::drawAll() const { draw(all()); }
+void SceneGpu::drawAll() const {
+    draw(all());
+}
 
 }  // namespace svogi::render

@@ -17,11 +17,12 @@ struct DrawRange {
 
 struct SceneGpuSettings {
     int maxTextureSize = 1024;  //!< texture array layer size in texels, 64..4096 (larger images are reduced)
-    float anisotropy = 8.0f;    //!< max anisotropic filtering, 1..16 (llvmpipe: 1, its anisotropic path costs ~200x)
+    float anisotropy =
+        8.0f;  //!< max anisotropic filtering, 1..16 (llvmpipe: 1, its anisotropic path costs ~200x)
 };
 
 class SceneGpu {
-public:
+  public:
     SceneGpu(const scene::Scene& scene, const SceneGpuSettings& settings = {});
 
     // Binds vertex array, materials, lights and textures (the complete input set of a scene draw).
@@ -38,7 +39,7 @@ public:
     std::uint32_t punctualLightCount() const { return punctualLights_; }
     std::size_t textureBytes() const { return textureBytes_; }
 
-private:
+  private:
     gl::VertexArray vao_;
     gl::Buffer vertices_, indices_, materials_, lights_;
     gl::Texture srgbArray_, linearArray_;

@@ -14,7 +14,14 @@ void ShadowSettings::drawUi() {
     int current = 0;
     for (int i = 0; i < 6; ++i)
         if (sizes[i] == resolution) current = i;
-    if (ImGui::Combo("shadow map", &current, "256\0" "512\0" "1024\0" "2048\0" "4096\0" "8192\0")) resolution = sizes[current];
+    if (ImGui::Combo("shadow map", &current,
+                     "256\0"
+                     "512\0"
+                     "1024\0"
+                     "2048\0"
+                     "4096\0"
+                     "8192\0"))
+        resolution = sizes[current];
     ImGui::SliderFloat("PCF radius", &pcfRadius, 0.0f, 3.0f, "%.0f texels");
     ImGui::SliderFloat("normal offset", &normalOffset, 0.0f, 5.0f, "%.2f texels");
     ImGui::SliderFloat("depth bias", &depthBias, 0.0f, 0.01f, "%.5f", ImGuiSliderFlags_Logarithmic);
@@ -41,8 +48,9 @@ ShadowPass::~ShadowPass() {
 void ShadowPass::render(const SceneGpu& scene, const glm::vec3& sunDirection, platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "shadow");
     if (!map_ || map_.desc().width != settings.resolution) {
-        map_ = gl::Texture({GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, settings.resolution, settings.resolution, 1, 1},
-                           "shadow.map");
+        map_ = gl::Texture(
+            {GL_TEXTURE_2D, GL_DEPTH_COMPONENT32F, settings.resolution, settings.resolution, 1, 1},
+            "shadow.map");
         fbo_ = gl::Framebuffer({}, &map_, "shadow.fbo");
     }
     const glm::vec3 center = scene.bounds().center();

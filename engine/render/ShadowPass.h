@@ -20,7 +20,7 @@ struct ShadowSettings {
 };
 
 class ShadowPass {
-public:
+  public:
     explicit ShadowPass(gl::ProgramRegistry& programs);
     ~ShadowPass();
     ShadowSettings settings;
@@ -33,7 +33,7 @@ public:
     float texelWorldSize() const { return texelWorld_; }
     void drawUi() { settings.drawUi(); }
 
-private:
+  private:
     gl::ProgramRegistry& registry_;
     gl::Program opaque_, masked_;
     gl::Texture map_;

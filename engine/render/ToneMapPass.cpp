@@ -55,7 +55,8 @@ void ToneMapPass::render(const gl::Texture& hdr, View view, platform::Profiler& 
     glBindSampler(gpu::kTexHdr, 0);
     gl::Program& p = program(view.kind);
     p.use();
-    params_.update({glm::vec4(std::exp2(settings.exposureEv), static_cast<float>(settings.op), settings.depthScale, 0.0f)});
+    params_.update({glm::vec4(std::exp2(settings.exposureEv), static_cast<float>(settings.op),
+                              settings.depthScale, 0.0f)});
     params_.bind(gpu::kUboPass);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -15,14 +15,14 @@ namespace svogi::render {
 enum class ToneOperator : int { None = 0, Reinhard = 1, Aces = 2 };
 
 struct ToneMapSettings {
-    float exposureEv = 0.0f;                 //!< exposure in stops (x 2^EV) for radiance views, -10..10
-    ToneOperator op = ToneOperator::Aces;    //!< tone curve for radiance views
-    float depthScale = 5.0f;                 //!< depth view shows s / (s + d), metres, 0.1..100
+    float exposureEv = 0.0f;               //!< exposure in stops (x 2^EV) for radiance views, -10..10
+    ToneOperator op = ToneOperator::Aces;  //!< tone curve for radiance views
+    float depthScale = 5.0f;               //!< depth view shows s / (s + d), metres, 0.1..100
     void drawUi();
 };
 
 class ToneMapPass {
-public:
+  public:
     explicit ToneMapPass(gl::ProgramRegistry& programs);
     ~ToneMapPass();
     ToneMapSettings settings;
@@ -32,7 +32,7 @@ public:
     GLuint framebuffer() const { return fbo_.id(); }
     void drawUi() { settings.drawUi(); }
 
-private:
+  private:
     gl::Program& program(ViewKind kind);
     gl::ProgramRegistry& registry_;
     std::map<ViewKind, std::unique_ptr<gl::Program>> programs_;

@@ -28,7 +28,8 @@ std::optional<View> parseView(const std::string& name) {
             try {
                 size_t used = 0;
                 const int level = std::stoi(name.substr(7), &used);
-                if (used == name.size() - 7 && level >= 0 && level <= 12) return View{ViewKind::Voxels, level};
+                if (used == name.size() - 7 && level >= 0 && level <= 12)
+                    return View{ViewKind::Voxels, level};
             } catch (...) {
             }
         }
@@ -37,7 +38,8 @@ std::optional<View> parseView(const std::string& name) {
 }
 
 std::string viewName(const View& v) {
-    if (v.kind == ViewKind::Voxels) return v.voxelLevel < 0 ? "voxels" : "voxels:" + std::to_string(v.voxelLevel);
+    if (v.kind == ViewKind::Voxels)
+        return v.voxelLevel < 0 ? "voxels" : "voxels:" + std::to_string(v.voxelLevel);
     for (const auto& [n, k] : kNames)
         if (k == v.kind) return n;
     return "unknown";

@@ -61,24 +61,34 @@ bool decodeImage(tinygltf::Image* image, const int index, std::string* /*err*/, 
 
 int componentCount(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        case TINYGLTF_TYPE_MAT4: return 16;
-        default: return 0;
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
     }
 }
 
 int componentSize(int componentType) {
     switch (componentType) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
         case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0;
     }
 }
 
@@ -94,13 +104,35 @@ struct AccessorView {
     double component(size_t i, int c) const {
         const unsigned char* p = data + i * stride + static_cast<size_t>(c) * componentSize(componentType);
         switch (componentType) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT: { float v; std::memcpy(&v, p, 4); return v; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { uint32_t v; std::memcpy(&v, p, 4); return normalized ? v / 4294967295.0 : v; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, p, 2); return normalized ? v / 65535.0 : v; }
-            case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, p, 2); return normalized ? std::max(v / 32767.0, -1.0) : v; }
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? p[0] / 255.0 : p[0];
-            case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, p, 1); return normalized ? std::max(v / 127.0, -1.0) : v; }
-            default: return 0.0;
+            case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                float v;
+                std::memcpy(&v, p, 4);
+                return v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+                uint32_t v;
+                std::memcpy(&v, p, 4);
+                return normalized ? v / 4294967295.0 : v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                uint16_t v;
+                std::memcpy(&v, p, 2);
+                return normalized ? v / 65535.0 : v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                int16_t v;
+                std::memcpy(&v, p, 2);
+                return normalized ? std::max(v / 32767.0, -1.0) : v;
+            }
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                return normalized ? p[0] / 255.0 : p[0];
+            case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                int8_t v;
+                std::memcpy(&v, p, 1);
+                return normalized ? std::max(v / 127.0, -1.0) : v;
+            }
+            default:
+                return 0.0;
         }
     }
     glm::vec4 vec(size_t i) const {
@@ -146,7 +178,8 @@ AccessorView viewAccessor(const Context& ctx, int index, const std::string& what
 glm::mat4 localTransform(const tinygltf::Node& n) {
     if (n.matrix.size() == 16) {
         glm::mat4 m;
-        for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<size_t>(i)]);
+        for (int i = 0; i < 16; ++i)
+            glm::value_ptr(m)[i] = static_cast<float>(n.matrix[static_cast<size_t>(i)]);
         return m;
     }
     glm::mat4 t(1.0f), r(1.0f), s(1.0f);
@@ -161,9 +194,12 @@ glm::mat4 localTransform(const tinygltf::Node& n) {
 
 Wrap toWrap(int mode) {
     switch (mode) {
-        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE: return Wrap::Clamp;
-        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT: return Wrap::Mirror;
-        default: return Wrap::Repeat;
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+            return Wrap::Clamp;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+            return Wrap::Mirror;
+        default:
+            return Wrap::Repeat;
     }
 }
 
@@ -173,10 +209,12 @@ TextureRef textureRef(const Context& ctx, int textureIndex, int texCoord, const 
     const auto& m = ctx.model;
     if (static_cast<size_t>(textureIndex) >= m.textures.size())
         ctx.fail(what + " refers to texture " + std::to_string(textureIndex) + ", which does not exist");
-    if (texCoord != 0) ctx.warn(what + " uses TEXCOORD_" + std::to_string(texCoord) + "; TEXCOORD_0 is used instead");
+    if (texCoord != 0)
+        ctx.warn(what + " uses TEXCOORD_" + std::to_string(texCoord) + "; TEXCOORD_0 is used instead");
     const auto& tex = m.textures[static_cast<size_t>(textureIndex)];
     if (tex.source < 0 || static_cast<size_t>(tex.source) >= m.images.size()) {
-        ctx.warn(what + ": texture " + std::to_string(textureIndex) + " has no image; a neutral value is used");
+        ctx.warn(what + ": texture " + std::to_string(textureIndex) +
+                 " has no image; a neutral value is used");
         return ref;
     }
     const auto& img = m.images[static_cast<size_t>(tex.source)];
@@ -201,26 +239,33 @@ void loadMaterials(const Context& ctx) {
         const std::string what = "material '" + mat.name + "'";
         const auto& pbr = src.pbrMetallicRoughness;
         if (pbr.baseColorFactor.size() == 4)
-            mat.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
-                                            pbr.baseColorFactor[3]);
+            mat.baseColorFactor = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1],
+                                            pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
         mat.metallic = static_cast<float>(pbr.metallicFactor);
         mat.roughness = static_cast<float>(pbr.roughnessFactor);
         if (src.emissiveFactor.size() == 3)
-            mat.emissiveFactor = glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
+            mat.emissiveFactor =
+                glm::vec3(src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]);
         if (auto it = src.extensions.find("KHR_materials_emissive_strength"); it != src.extensions.end()) {
             const auto& v = it->second.Get("emissiveStrength");
             if (v.IsNumber()) mat.emissiveStrength = static_cast<float>(v.GetNumberAsDouble());
         }
         mat.alphaCutoff = static_cast<float>(src.alphaCutoff);
-        if (src.alphaMode == "MASK") mat.alphaMode = AlphaMode::Mask;
-        else if (src.alphaMode == "BLEND") mat.alphaMode = AlphaMode::Blend;
+        if (src.alphaMode == "MASK")
+            mat.alphaMode = AlphaMode::Mask;
+        else if (src.alphaMode == "BLEND")
+            mat.alphaMode = AlphaMode::Blend;
         mat.doubleSided = src.doubleSided;
         mat.normalScale = static_cast<float>(src.normalTexture.scale);
-        mat.baseColor = textureRef(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, what + " baseColorTexture");
-        mat.metallicRoughness = textureRef(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                                           what + " metallicRoughnessTexture");
-        mat.normal = textureRef(ctx, src.normalTexture.index, src.normalTexture.texCoord, what + " normalTexture");
-        mat.emissive = textureRef(ctx, src.emissiveTexture.index, src.emissiveTexture.texCoord, what + " emissiveTexture");
+        mat.baseColor = textureRef(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                                   what + " baseColorTexture");
+        mat.metallicRoughness =
+            textureRef(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                       what + " metallicRoughnessTexture");
+        mat.normal =
+            textureRef(ctx, src.normalTexture.index, src.normalTexture.texCoord, what + " normalTexture");
+        mat.emissive = textureRef(ctx, src.emissiveTexture.index, src.emissiveTexture.texCoord,
+                                  what + " emissiveTexture");
         ctx.scene.materials.push_back(std::move(mat));
     }
 }
@@ -277,7 +322,8 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
                    const std::string& what) {
     Scene& scene = ctx.scene;
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         ctx.warn(what + ": points and lines are not rendered");
         return;
     }
@@ -293,8 +339,11 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     auto optional = [&](const char* name, int comps) -> std::optional<AccessorView> {
         if (attr(name) < 0) return std::nullopt;
         AccessorView v = viewAccessor(ctx, attr(name), what + " " + name);
-        if (v.components != comps) ctx.fail(what + ": " + name + " must have " + std::to_string(comps) + " components");
-        if (v.count != n) ctx.fail(what + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION has " + std::to_string(n));
+        if (v.components != comps)
+            ctx.fail(what + ": " + name + " must have " + std::to_string(comps) + " components");
+        if (v.count != n)
+            ctx.fail(what + ": " + name + " has " + std::to_string(v.count) + " elements, POSITION has " +
+                     std::to_string(n));
         return v;
     };
     const auto normals = optional("NORMAL", 3);
@@ -303,7 +352,8 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
 
     int material = prim.material;
     if (material < 0 || static_cast<size_t>(material) >= ctx.model.materials.size()) {
-        if (material >= 0) ctx.fail(what + " refers to material " + std::to_string(material) + ", which does not exist");
+        if (material >= 0)
+            ctx.fail(what + " refers to material " + std::to_string(material) + ", which does not exist");
         material = -1;  // resolved to the default material below
     }
 
@@ -341,8 +391,10 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
         std::vector<uint32_t> list;
         for (size_t i = 2; i < idx.size(); ++i) {
             if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-                if (i % 2 == 0) list.insert(list.end(), {idx[i - 2], idx[i - 1], idx[i]});
-                else list.insert(list.end(), {idx[i - 1], idx[i - 2], idx[i]});
+                if (i % 2 == 0)
+                    list.insert(list.end(), {idx[i - 2], idx[i - 1], idx[i]});
+                else
+                    list.insert(list.end(), {idx[i - 1], idx[i - 2], idx[i]});
             } else {
                 list.insert(list.end(), {idx[0], idx[i - 1], idx[i]});
             }
@@ -390,10 +442,14 @@ void loadLight(const Context& ctx, int index, const glm::mat4& world) {
     const auto& src = lights[static_cast<size_t>(index)];
     Light l;
     l.name = src.name;
-    if (src.type == "directional") l.type = LightType::Directional;
-    else if (src.type == "point") l.type = LightType::Point;
-    else if (src.type == "spot") l.type = LightType::Spot;
-    else ctx.fail("light " + std::to_string(index) + " has unknown type '" + src.type + "'");
+    if (src.type == "directional")
+        l.type = LightType::Directional;
+    else if (src.type == "point")
+        l.type = LightType::Point;
+    else if (src.type == "spot")
+        l.type = LightType::Spot;
+    else
+        ctx.fail("light " + std::to_string(index) + " has unknown type '" + src.type + "'");
     if (src.color.size() == 3) l.color = glm::vec3(src.color[0], src.color[1], src.color[2]);
     l.intensity = static_cast<float>(src.intensity);
     l.range = static_cast<float>(src.range);
@@ -407,7 +463,8 @@ void loadLight(const Context& ctx, int index, const glm::mat4& world) {
 void loadCamera(const Context& ctx, int index, const glm::mat4& world, const std::string& nodeName) {
     const auto& cams = ctx.model.cameras;
     if (index < 0 || static_cast<size_t>(index) >= cams.size())
-        ctx.fail("node '" + nodeName + "' refers to camera " + std::to_string(index) + ", which does not exist");
+        ctx.fail("node '" + nodeName + "' refers to camera " + std::to_string(index) +
+                 ", which does not exist");
     const auto& src = cams[static_cast<size_t>(index)];
     if (src.type != "perspective") {
         ctx.warn("camera '" + src.name + "' is orthographic, which is not supported; skipped");
@@ -423,7 +480,8 @@ void loadCamera(const Context& ctx, int index, const glm::mat4& world, const std
     c.aspectRatio = static_cast<float>(src.perspective.aspectRatio);
     c.znear = static_cast<float>(src.perspective.znear);
     c.zfar = static_cast<float>(src.perspective.zfar);
-    if (c.yfov <= 0.0f || c.znear <= 0.0f) ctx.fail("camera '" + c.name + "' has a non-positive yfov or znear");
+    if (c.yfov <= 0.0f || c.znear <= 0.0f)
+        ctx.fail("camera '" + c.name + "' has a non-positive yfov or znear");
     ctx.scene.cameras.push_back(c);
 }
 
@@ -436,7 +494,8 @@ void visitNode(const Context& ctx, int index, const glm::mat4& parent, std::set<
     const glm::mat4 world = parent * localTransform(node);
     if (node.mesh >= 0) {
         if (static_cast<size_t>(node.mesh) >= ctx.model.meshes.size())
-            ctx.fail("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+            ctx.fail("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) +
+                     ", which does not exist");
         const auto& mesh = ctx.model.meshes[static_cast<size_t>(node.mesh)];
         for (size_t p = 0; p < mesh.primitives.size(); ++p)
             loadPrimitive(ctx, mesh.primitives[p], world,
@@ -485,14 +544,16 @@ Scene loadScene(const std::filesystem::path& file) {
             if (!line.empty()) ctx.warn(line);
     }
     for (const auto& req : model.extensionsRequired)
-        if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), req) == kSupportedExtensions.end())
+        if (std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), req) ==
+            kSupportedExtensions.end())
             ctx.fail("requires extension " + req + ", which is not supported");
 
     loadMaterials(ctx);
     std::vector<int> roots;
     if (!model.scenes.empty()) {
         const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
-        if (static_cast<size_t>(s) >= model.scenes.size()) ctx.fail("default scene " + std::to_string(s) + " does not exist");
+        if (static_cast<size_t>(s) >= model.scenes.size())
+            ctx.fail("default scene " + std::to_string(s) + " does not exist");
         roots = model.scenes[static_cast<size_t>(s)].nodes;
     } else {  // no scene: every node that is nobody's child
         std::vector<bool> isChild(model.nodes.size(), false);

@@ -36,7 +36,8 @@ Light defaultSun(const Bounds&) {
 bool needsDefaultSun(const Scene& scene) {
     if (!scene.lights.empty()) return false;
     return std::none_of(scene.materials.begin(), scene.materials.end(), [](const Material& m) {
-        return m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y, m.emissiveFactor.z}) > 0.0f;
+        return m.emissiveStrength * std::max({m.emissiveFactor.x, m.emissiveFactor.y, m.emissiveFactor.z}) >
+               0.0f;
     });
 }
 

@@ -15,7 +15,7 @@ namespace svogi::scene {
 
 // "file: problem" errors for anything that makes the file unusable.
 class SceneError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -15,8 +15,10 @@ ImGuiLayer::ImGuiLayer(GLFWwindow* window) : window_(window) {
     io.IniFilename = nullptr;  // no imgui.ini littering the working directory
     ImGui::StyleColorsDark();
     ImGui::GetStyle().Alpha = 0.92f;
-    if (window_ && !ImGui_ImplGlfw_InitForOpenGL(window_, true)) throw std::runtime_error("ImGui: GLFW backend failed");
-    if (!ImGui_ImplOpenGL3_Init("#version 450 core")) throw std::runtime_error("ImGui: OpenGL3 backend failed");
+    if (window_ && !ImGui_ImplGlfw_InitForOpenGL(window_, true))
+        throw std::runtime_error("ImGui: GLFW backend failed");
+    if (!ImGui_ImplOpenGL3_Init("#version 450 core"))
+        throw std::runtime_error("ImGui: OpenGL3 backend failed");
 }
 
 ImGuiLayer::~ImGuiLayer() {
@@ -45,7 +47,11 @@ void ImGuiLayer::render(GLuint framebuffer, int width, int height) {
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
-bool ImGuiLayer::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
-bool ImGuiLayer::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+bool ImGuiLayer::wantsMouse() const {
+    return ImGui::GetIO().WantCaptureMouse;
+}
+bool ImGuiLayer::wantsKeyboard() const {
+    return ImGui::GetIO().WantCaptureKeyboard;
+}
 
 }  // namespace svogi::ui

@@ -8,7 +8,7 @@ struct GLFWwindow;
 namespace svogi::ui {
 
 class ImGuiLayer {
-public:
+  public:
     explicit ImGuiLayer(GLFWwindow* window);  // null: headless
     ~ImGuiLayer();
     ImGuiLayer(const ImGuiLayer&) = delete;
@@ -19,7 +19,7 @@ public:
     bool wantsMouse() const;
     bool wantsKeyboard() const;
 
-private:
+  private:
     GLFWwindow* window_;
 };
 

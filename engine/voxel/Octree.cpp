@@ -21,7 +21,8 @@ MemoryReport memoryReport(const OctreeStats& s, std::size_t workingBytes) {
     const double res = std::ldexp(1.0, s.levels);
     // The dense texture holds the leaves' payload; a full octree's interior nodes also carry their records.
     m.denseTexture = res * res * res * kResidentBytesPerNode / MB;
-    const double fullNodes = (std::pow(8.0, s.levels + 1) - 1.0) / 7.0, fullInterior = (fullNodes - 1.0) / 8.0;
+    const double fullNodes = (std::pow(8.0, s.levels + 1) - 1.0) / 7.0,
+                 fullInterior = (fullNodes - 1.0) / 8.0;
     m.fullOctree = (fullNodes * kResidentBytesPerNode + fullInterior * kTileRecordBytes) / MB;
     m.fragmentList = static_cast<double>(s.fragments) * kFragmentBytes / MB;
     const double interior = s.nodes > 0 ? static_cast<double>(s.nodes - 1) / 8.0 : 0.0;  // one tile each

@@ -26,19 +26,19 @@ struct Grid {
 enum class VoxelizationMode : int { Thin = 0, Conservative = 1 };
 
 struct OctreeSettings {
-    int levels = 8;                                      //!< leaf resolution 2^levels per side, 5..11
+    int levels = 8;                                          //!< leaf resolution 2^levels per side, 5..11
     VoxelizationMode mode = VoxelizationMode::Conservative;  //!< conservative: every voxel a triangle touches
-    bool alphaTest = true;                               //!< cut out alpha-masked materials while voxelizing
-    bool rebuildEveryFrame = true;                       //!< false freezes the octree at the last build
-    std::size_t initialFragmentCapacity = 1u << 20;      //!< fragments; the list grows when a count overflows
-    std::size_t initialNodeCapacity = 1u << 20;          //!< nodes; the pool grows when the counter overflows
-    std::size_t maxFragmentCapacity = 0;                 //!< 0: the GL storage-block limit; past it, batches split
+    bool alphaTest = true;                           //!< cut out alpha-masked materials while voxelizing
+    bool rebuildEveryFrame = true;                   //!< false freezes the octree at the last build
+    std::size_t initialFragmentCapacity = 1u << 20;  //!< fragments; the list grows when a count overflows
+    std::size_t initialNodeCapacity = 1u << 20;      //!< nodes; the pool grows when the counter overflows
+    std::size_t maxFragmentCapacity = 0;  //!< 0: the GL storage-block limit; past it, batches split
     void drawUi();
 };
 
 struct OctreeStats {
     int levels = 0;
-    std::uint64_t fragments = 0;              // appended over all batches
+    std::uint64_t fragments = 0;  // appended over all batches
     int batches = 0;
     int fragmentGrows = 0, nodeGrows = 0, batchSplits = 0;  // this build's recoveries from overflow
     std::vector<std::uint64_t> nodesPerLevel;  // allocated node slots per level (level 0: the root)
@@ -57,19 +57,19 @@ struct MemoryReport {
 };
 
 inline constexpr std::size_t kResidentBytesPerNode = 8;  // child word (with opacity) + RGB9E5 radiance
-inline constexpr std::size_t kTileRecordBytes = 28;     // per interior node: 6 directional radiances + opacities
+inline constexpr std::size_t kTileRecordBytes = 28;  // per interior node: 6 directional radiances + opacities
 inline constexpr std::size_t kFragmentBytes = 20;
 
 MemoryReport memoryReport(const OctreeStats& stats, std::size_t workingBytes);
 
 // A node as read back: values in their stored encodings.
 struct NodeValue {
-    std::uint32_t albedo = 0;    // RGBA8, a = opacity
-    std::uint32_t normal = 0;    // snorm RGBA8, a = length of the mean normal
-    std::uint32_t emission = 0;  // RGB9E5 (leaves)
+    std::uint32_t albedo = 0;      // RGBA8, a = opacity
+    std::uint32_t normal = 0;      // snorm RGBA8, a = length of the mean normal
+    std::uint32_t emission = 0;    // RGB9E5 (leaves)
     std::uint32_t opacity = 0;     // 0..255: a leaf's coverage, an interior node's mean directional opacity
     std::uint32_t opacityXYZ = 0;  // interior nodes: along x | y << 8 | z << 16 (leaves: 0)
-    bool interior = false;       // has a child tile
+    bool interior = false;         // has a child tile
     bool operator==(const NodeValue&) const = default;
 };
 

@@ -15,8 +15,12 @@ namespace {
 
 constexpr std::uint32_t kRanges = gpu::kMaxBatches * gpu::kMaxLevels;
 constexpr std::uint32_t kSlotFragments = 0;
-std::uint32_t slotNodes(std::uint32_t r) { return 1 + r; }
-std::uint32_t rangeIndex(std::uint32_t batch, std::uint32_t level) { return batch * gpu::kMaxLevels + level; }
+std::uint32_t slotNodes(std::uint32_t r) {
+    return 1 + r;
+}
+std::uint32_t rangeIndex(std::uint32_t batch, std::uint32_t level) {
+    return batch * gpu::kMaxLevels + level;
+}
 
 std::size_t nextPow2(std::size_t v) {
     std::size_t p = 1;
@@ -24,10 +28,12 @@ std::size_t nextPow2(std::size_t v) {
     return p;
 }
 
-gl::Program compute(const char* file) { return gl::Program({{GL_COMPUTE_SHADER, file}}); }
+gl::Program compute(const char* file) {
+    return gl::Program({{GL_COMPUTE_SHADER, file}});
+}
 
-constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT | GL_UNIFORM_BARRIER_BIT |
-                                 GL_BUFFER_UPDATE_BARRIER_BIT;
+constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
+                                 GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
 
 }  // namespace
 
@@ -70,7 +76,8 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
     ranges_ = gl::Buffer(kRanges * sizeof(gpu::LevelRange), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.ranges");
     dispatch_ = gl::Buffer((1 + kRanges) * sizeof(gpu::DispatchArgs), nullptr, GL_DYNAMIC_STORAGE_BIT,
                            "octree.dispatch");
-    drawArgs_ = gl::Buffer(kRanges * sizeof(gpu::DrawArgs), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.drawArgs");
+    drawArgs_ =
+        gl::Buffer(kRanges * sizeof(gpu::DrawArgs), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.drawArgs");
 }
 
 OctreeBuilder::~OctreeBuilder() {
@@ -96,19 +103,23 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     normal_ = gl::Buffer(bytes, nullptr, 0, "octree.normal");
     emission_ = gl::Buffer(bytes, nullptr, 0, "octree.emission");
     radiance_ = gl::Buffer(bytes, nullptr, 0, "octree.radiance");
-    tileData_ = gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
+    tileData_ =
+        gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
     for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
 }
 
 std::size_t OctreeBuilder::workingBytes() const {
-    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() + dispatch_.size() +
-                    drawArgs_.size() + tilePos_.size() + albedo_.size() + normal_.size() + emission_.size();
+    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() +
+                    dispatch_.size() + drawArgs_.size() + tilePos_.size() + albedo_.size() + normal_.size() +
+                    emission_.size();
     for (const auto& a : accum_) b += a.size();
     return b;
 }
 
-MemoryReport OctreeBuilder::memory() const { return memoryReport(stats_, workingBytes()); }
+MemoryReport OctreeBuilder::memory() const {
+    return memoryReport(stats_, workingBytes());
+}
 
 void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range) {
     paramValues_.batch = glm::uvec4(batch, level, range, maxGroupsX_);
@@ -156,8 +167,8 @@ void OctreeBuilder::dispatchLevel(gl::Program& program, std::uint32_t level) {
 }
 
 void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& profiler) {
-    const bool changed = !built_ || builtWith_.levels != settings.levels || builtWith_.mode != settings.mode ||
-                         builtWith_.alphaTest != settings.alphaTest;
+    const bool changed = !built_ || builtWith_.levels != settings.levels ||
+                         builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest;
     if (settings.rebuildEveryFrame || changed) build(scene, profiler);
 }
 
@@ -170,10 +181,12 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
         voxelFbo_ = gl::Framebuffer::empty(grid_.resolution(), grid_.resolution(), "octree.voxelize");
         voxelFboSize_ = grid_.resolution();
     }
-    const std::size_t maxFragments = std::min(
-        settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX, maxBlockBytes_ / sizeof(gpu::VoxelFragment));
+    const std::size_t maxFragments =
+        std::min(settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX,
+                 maxBlockBytes_ / sizeof(gpu::VoxelFragment));
     const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
-    ensureFragmentCapacity(std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
+    ensureFragmentCapacity(
+        std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
     ensureNodeCapacity(std::max(nodeCapacity_, settings.initialNodeCapacity));
     if (batches_.empty() || batches_.front().firstIndex != 0 || settings.maxFragmentCapacity)
         batches_ = {scene.all()};
@@ -181,8 +194,9 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
     stats_ = OctreeStats{};
     stats_.levels = L;
     paramValues_.grid = glm::vec4(grid_.origin, grid_.side);
-    paramValues_.dims = glm::uvec4(static_cast<std::uint32_t>(grid_.resolution()), static_cast<std::uint32_t>(L),
-                                   static_cast<std::uint32_t>(settings.mode), settings.alphaTest ? 1u : 0u);
+    paramValues_.dims =
+        glm::uvec4(static_cast<std::uint32_t>(grid_.resolution()), static_cast<std::uint32_t>(L),
+                   static_cast<std::uint32_t>(settings.mode), settings.alphaTest ? 1u : 0u);
     paramValues_.emission = glm::vec4(maxEmission_, 0.0f, 0.0f, 0.0f);
 
     for (int attempt = 0; attempt < 16; ++attempt) {
@@ -195,14 +209,16 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
         if (atLimit) break;  // it overflowed with the largest pool a storage block allows
     }
     throw std::runtime_error("octree: the scene needs more nodes than one storage block holds at " +
-                             std::to_string(grid_.resolution()) + "^3 (" + std::to_string(maxNodes) + " nodes)");
+                             std::to_string(grid_.resolution()) + "^3 (" + std::to_string(maxNodes) +
+                             " nodes)");
 }
 
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).
 bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler& profiler) {
     const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
-    const std::size_t maxFragments = std::min(
-        settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX, maxBlockBytes_ / sizeof(gpu::VoxelFragment));
+    const std::size_t maxFragments =
+        std::min(settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX,
+                 maxBlockBytes_ / sizeof(gpu::VoxelFragment));
     const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
 
     auto bindBuild = [&] {
@@ -271,14 +287,17 @@ bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler&
                 const render::DrawRange r = batches_[b];
                 const std::uint32_t tris = r.indexCount / 3;
                 if (tris < 2)
-                    throw std::runtime_error("octree: one triangle makes more fragments than the list can hold");
+                    throw std::runtime_error(
+                        "octree: one triangle makes more fragments than the list can hold");
                 const render::DrawRange first{r.firstIndex, (tris / 2) * 3};
-                const render::DrawRange second{r.firstIndex + first.indexCount, r.indexCount - first.indexCount};
+                const render::DrawRange second{r.firstIndex + first.indexCount,
+                                               r.indexCount - first.indexCount};
                 batches_[b] = first;
                 batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, second);
                 ++stats_.batchSplits;
                 stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
-                                   " fragments: triangles split into " + std::to_string(batches_.size()) + " batches";
+                                   " fragments: triangles split into " + std::to_string(batches_.size()) +
+                                   " batches";
                 spdlog::info("octree: {}", stats_.lastEvent);
             }
             --b;  // redo this batch; the tree built by earlier batches stays
@@ -320,9 +339,11 @@ bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler&
     stats_.batches = static_cast<int>(batches_.size());
     stats_.fragmentCapacity = fragmentCapacity_;
     if (static_cast<std::size_t>(tiles) * 8 > nodeCapacity_) {
-        const std::size_t grown = std::min(maxNodes, nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
-        stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " + std::to_string(grown) +
-                           " nodes (build needed " + std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
+        const std::size_t grown =
+            std::min(maxNodes, nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
+        stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " +
+                           std::to_string(grown) + " nodes (build needed " +
+                           std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
         spdlog::info("octree: {}", stats_.lastEvent);
         ++stats_.nodeGrows;
         const int grows = stats_.nodeGrows;
@@ -398,10 +419,13 @@ OctreeSnapshot OctreeBuilder::readBack() const {
                     v.normal = normal[node];
                     v.emission = level == L ? emission[node] : 0;
                     const std::uint32_t ct = child[node] & gpu::kTileMask;
-                    v.opacityXYZ = level == L || ct == 0 ? 0 : tileData[ct * gpu::kTileDataWords + gpu::kTileOpacityWord];
+                    v.opacityXYZ = level == L || ct == 0
+                                       ? 0
+                                       : tileData[ct * gpu::kTileDataWords + gpu::kTileOpacityWord];
                     if (!v.interior && v.opacity == 0 && v.albedo == 0) continue;
-                    const glm::uvec3 pos = level == 0 ? glm::uvec3(0)
-                                                      : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);
+                    const glm::uvec3 pos =
+                        level == 0 ? glm::uvec3(0)
+                                   : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);
                     s.nodes[level][OctreeSnapshot::key(pos)] = v;
                 }
         }
@@ -424,11 +448,12 @@ void OctreeBuilder::drawUi() {
     settings.drawUi();
     const auto& s = stats_;
     ImGui::Text("%d^3 leaves, cube side %.2f, voxel %.4f", grid_.resolution(), grid_.side, grid_.voxelSize());
-    ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments), s.batches,
-                static_cast<unsigned long long>(s.fragmentCapacity));
-    ImGui::Text("%llu nodes; pool %llu (%.0f%% used)", static_cast<unsigned long long>(s.nodes),
-                static_cast<unsigned long long>(s.nodeCapacity),
-                s.nodeCapacity ? 100.0 * static_cast<double>(s.nodes) / static_cast<double>(s.nodeCapacity) : 0.0);
+    ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments),
+                s.batches, static_cast<unsigned long long>(s.fragmentCapacity));
+    ImGui::Text(
+        "%llu nodes; pool %llu (%.0f%% used)", static_cast<unsigned long long>(s.nodes),
+        static_cast<unsigned long long>(s.nodeCapacity),
+        s.nodeCapacity ? 100.0 * static_cast<double>(s.nodes) / static_cast<double>(s.nodeCapacity) : 0.0);
     if (!s.lastEvent.empty()) ImGui::TextWrapped("last: %s", s.lastEvent.c_str());
     if (ImGui::BeginTable("levels", 2, ImGuiTableFlags_SizingStretchProp)) {
         for (std::size_t l = 0; l < s.nodesPerLevel.size(); ++l) {

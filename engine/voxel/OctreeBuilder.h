@@ -21,7 +21,7 @@
 namespace svogi::voxel {
 
 class OctreeBuilder {
-public:
+  public:
     OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene);
     ~OctreeBuilder();
     OctreeBuilder(const OctreeBuilder&) = delete;
@@ -60,7 +60,7 @@ public:
     void dispatchLevel(gl::Program& program, std::uint32_t level);
     std::uint32_t nodeCapacity() const { return static_cast<std::uint32_t>(nodeCapacity_); }
 
-private:
+  private:
     void ensureFragmentCapacity(std::size_t fragments);
     void ensureNodeCapacity(std::size_t nodes);
     void setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range);

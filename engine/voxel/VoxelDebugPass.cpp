@@ -21,17 +21,21 @@ void VoxelDebugSettings::drawUi(int maxLevel) {
 
 VoxelDebugPass::VoxelDebugPass(gl::ProgramRegistry& programs)
     : registry_(programs),
-      program_({{GL_VERTEX_SHADER, "voxel/debug_boxes.vert"}, {GL_FRAGMENT_SHADER, "voxel/debug_boxes.frag"}}) {
+      program_(
+          {{GL_VERTEX_SHADER, "voxel/debug_boxes.vert"}, {GL_FRAGMENT_SHADER, "voxel/debug_boxes.frag"}}) {
     registry_.add(&program_);
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
     vao_ = gl::VertexArray(vao);
 }
 
-VoxelDebugPass::~VoxelDebugPass() { registry_.remove(&program_); }
+VoxelDebugPass::~VoxelDebugPass() {
+    registry_.remove(&program_);
+}
 
 void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target,
-                            const gl::Texture& sceneDepth, const glm::mat4& viewProj, platform::Profiler& profiler) {
+                            const gl::Texture& sceneDepth, const glm::mat4& viewProj,
+                            platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "voxel_debug");
     const int w = target.desc().width, h = target.desc().height;
     if (!depth_ || depth_.desc().width != w || depth_.desc().height != h || fboColor_ != target.id() ||
@@ -52,7 +56,8 @@ void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const g
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
     gl::apply(state);  // before clearing: clears obey the depth and colour masks
     if (settings.overScene) {
-        glBlitNamedFramebuffer(depthSource_.id(), fbo_.id(), 0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBlitNamedFramebuffer(depthSource_.id(), fbo_.id(), 0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT,
+                               GL_NEAREST);
     } else {
         const float black[4] = {0, 0, 0, 1};
         glClearNamedFramebufferfv(fbo_.id(), GL_COLOR, 0, black);
@@ -72,13 +77,15 @@ void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const g
         glProgramUniform4ui(program_.id(), 0, 0, static_cast<std::uint32_t>(L), color, 2);
         glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(octree.readFragmentCount()));
     } else {
-        const std::uint32_t level = static_cast<std::uint32_t>(settings.level < 0 ? L : std::min(settings.level, L));
+        const std::uint32_t level =
+            static_cast<std::uint32_t>(settings.level < 0 ? L : std::min(settings.level, L));
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, octree.drawArgs().id());
         for (int b = 0; b < octree.stats().batches; ++b) {
             const std::uint32_t range = static_cast<std::uint32_t>(b) * gpu::kMaxLevels + level;
             glProgramUniform4ui(program_.id(), 0, range, level, color, settings.wireframe ? 1u : 0u);
-            glDrawArraysIndirect(settings.wireframe ? GL_LINES : GL_TRIANGLES,
-                                 reinterpret_cast<const void*>(static_cast<uintptr_t>(range * sizeof(gpu::DrawArgs))));
+            glDrawArraysIndirect(
+                settings.wireframe ? GL_LINES : GL_TRIANGLES,
+                reinterpret_cast<const void*>(static_cast<uintptr_t>(range * sizeof(gpu::DrawArgs))));
         }
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
     }

@@ -14,25 +14,25 @@ namespace svogi::voxel {
 enum class DebugColor : int { Albedo = 0, Normal = 1, Level = 2 };
 
 struct VoxelDebugSettings {
-    int level = -1;                       //!< octree level shown, 0..L (-1: the leaves)
+    int level = -1;  //!< octree level shown, 0..L (-1: the leaves)
     DebugColor color = DebugColor::Albedo;
     bool wireframe = false;
-    bool overScene = false;               //!< draw over the lit scene instead of on black
+    bool overScene = false;  //!< draw over the lit scene instead of on black
     void drawUi(int maxLevel);
 };
 
 class VoxelDebugPass {
-public:
+  public:
     explicit VoxelDebugPass(gl::ProgramRegistry& programs);
     ~VoxelDebugPass();
     VoxelDebugSettings settings;
 
     // `fragments`: draw the fragment list instead of a level. `sceneDepth`: the G-buffer depth for overScene.
-    void render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target, const gl::Texture& sceneDepth,
-                const glm::mat4& viewProj, platform::Profiler& profiler);
+    void render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target,
+                const gl::Texture& sceneDepth, const glm::mat4& viewProj, platform::Profiler& profiler);
     void drawUi(int maxLevel) { settings.drawUi(maxLevel); }
 
-private:
+  private:
     gl::ProgramRegistry& registry_;
     gl::Program program_;
     gl::Texture depth_;

@@ -39,7 +39,7 @@ TEST(RayTracer, IndirectUnderUniformEmissiveSkyIsAlbedoTimesRadiance) {
     const int e = w.addMaterial(sky);
     w.addQuad({-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}, f);
     const float h = 50.0f;
-    w.addQuad({-h, h, -h}, {h, h, -h}, {h, h, h}, {-h, h, h}, e);      // ceiling
+    w.addQuad({-h, h, -h}, {h, h, -h}, {h, h, h}, {-h, h, h}, e);  // ceiling
     w.addQuad({-h, -0.01f, h}, {h, -0.01f, h}, {h, h, h}, {-h, h, h}, e);
     w.addQuad({h, -0.01f, -h}, {-h, -0.01f, -h}, {-h, h, -h}, {h, h, -h}, e);
     w.addQuad({-h, -0.01f, -h}, {-h, -0.01f, h}, {-h, h, h}, {-h, h, -h}, e);

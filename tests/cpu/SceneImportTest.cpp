@@ -93,14 +93,16 @@ TEST(SceneImport, AnalyticScenes) {
 TEST(SceneImport, DefaultSunOnlyWhenNothingLightsTheScene) {
     EXPECT_TRUE(scene::needsDefaultSun(scene::loadScene(kAssets / "sponza/Sponza.gltf")));
     EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-sun.gltf")));
-    EXPECT_FALSE(scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-emissive.gltf")));  // its panel
+    EXPECT_FALSE(
+        scene::needsDefaultSun(scene::loadScene(kAssets / "scenes/cornell-emissive.gltf")));  // its panel
 }
 
 TEST(SceneImport, BinaryGlbLoadsLikeTheGltf) {
     tinygltf::TinyGLTF io;
     tinygltf::Model model;
     std::string err, warn;
-    ASSERT_TRUE(io.LoadASCIIFromFile(&model, &err, &warn, (kAssets / "scenes/cornell-sun.gltf").string())) << err;
+    ASSERT_TRUE(io.LoadASCIIFromFile(&model, &err, &warn, (kAssets / "scenes/cornell-sun.gltf").string()))
+        << err;
     const auto glb = test::testOutputDir("import") / "cornell-sun.glb";
     ASSERT_TRUE(io.WriteGltfSceneToFile(&model, glb.string(), true, true, false, true));
     const scene::Scene a = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
@@ -147,10 +149,12 @@ TEST(SceneImport, EveryIndexType) {
         const size_t elem = type == 5121 ? 1 : type == 5123 ? 2 : 4;
         bin.resize(offset + 3 * elem);
         for (size_t i = 0; i < 3; ++i)
-            for (size_t b = 0; b < elem; ++b) bin[offset + i * elem + b] = b == 0 ? static_cast<unsigned char>(2 - i) : 0;
+            for (size_t b = 0; b < elem; ++b)
+                bin[offset + i * elem + b] = b == 0 ? static_cast<unsigned char>(2 - i) : 0;
         j["bufferViews"][view]["byteLength"] = 3 * elem;
         j["accessors"][indexAccessor]["componentType"] = type;
-        const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "index" + std::to_string(type)));
+        const scene::Scene s =
+            scene::loadScene(w.write(test::testOutputDir("import"), "index" + std::to_string(type)));
         ASSERT_EQ(s.indices.size(), 3u) << type;
         EXPECT_EQ(s.indices[0], 2u) << type;
     }
@@ -207,48 +211,54 @@ TEST_P(BrokenFile, GivesAClearErrorNamingTheFile) {
 
 INSTANTIATE_TEST_SUITE_P(
     Errors, BrokenFile,
-    ::testing::Values(
-        BrokenCase{"malformed-json",
-                   [](test::GltfWriter&, const std::filesystem::path& d) {
-                       std::ofstream(d / "malformed-json.gltf") << "{ \"asset\": { \"version\": \"2.0\" ";
-                   },
-                   "parse"},
-        BrokenCase{"accessor-out-of-range",
-                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["accessors"][0]["count"] = 1000; },
-                   "out of range"},
-        BrokenCase{"index-out-of-range",
-                   [](test::GltfWriter& w, const std::filesystem::path&) {
-                       const int ia = w.json()["meshes"][0]["primitives"][0]["indices"];
-                       const int view = w.json()["accessors"][ia]["bufferView"];
-                       const size_t off = w.json()["bufferViews"][view]["byteOffset"];
-                       w.bin()[off] = 200;  // index 200 of 3 vertices
-                   },
-                   "index 200"},
-        BrokenCase{"unsupported-required-extension",
-                   [](test::GltfWriter& w, const std::filesystem::path&) {
-                       w.json()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-                       w.json()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-                   },
-                   "KHR_draco_mesh_compression"},
-        BrokenCase{"missing-accessor",
-                   [](test::GltfWriter& w, const std::filesystem::path&) {
-                       w.json()["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;
-                   },
-                   "accessor 42"},
-        BrokenCase{"truncated-buffer",
-                   [](test::GltfWriter& w, const std::filesystem::path&) { w.bin().resize(8); },
-                   "buffer"},
-        BrokenCase{"bad-material",
-                   [](test::GltfWriter& w, const std::filesystem::path&) {
-                       w.json()["meshes"][0]["primitives"][0]["material"] = 7;
-                   },
-                   "material 7"},
-        BrokenCase{"node-cycle",
-                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["nodes"][0]["children"] = {0}; },
-                   "cycle"},
-        BrokenCase{"no-triangles",
-                   [](test::GltfWriter& w, const std::filesystem::path&) { w.json()["scenes"][0]["nodes"] = nlohmann::json::array(); },
-                   "no triangles"}),
+    ::testing::Values(BrokenCase{"malformed-json",
+                                 [](test::GltfWriter&, const std::filesystem::path& d) {
+                                     std::ofstream(d / "malformed-json.gltf")
+                                         << "{ \"asset\": { \"version\": \"2.0\" ";
+                                 },
+                                 "parse"},
+                      BrokenCase{"accessor-out-of-range",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["accessors"][0]["count"] = 1000;
+                                 },
+                                 "out of range"},
+                      BrokenCase{"index-out-of-range",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     const int ia = w.json()["meshes"][0]["primitives"][0]["indices"];
+                                     const int view = w.json()["accessors"][ia]["bufferView"];
+                                     const size_t off = w.json()["bufferViews"][view]["byteOffset"];
+                                     w.bin()[off] = 200;  // index 200 of 3 vertices
+                                 },
+                                 "index 200"},
+                      BrokenCase{"unsupported-required-extension",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                                     w.json()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+                                 },
+                                 "KHR_draco_mesh_compression"},
+                      BrokenCase{"missing-accessor",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;
+                                 },
+                                 "accessor 42"},
+                      BrokenCase{"truncated-buffer",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) { w.bin().resize(8); },
+                                 "buffer"},
+                      BrokenCase{"bad-material",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["meshes"][0]["primitives"][0]["material"] = 7;
+                                 },
+                                 "material 7"},
+                      BrokenCase{"node-cycle",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["nodes"][0]["children"] = {0};
+                                 },
+                                 "cycle"},
+                      BrokenCase{"no-triangles",
+                                 [](test::GltfWriter& w, const std::filesystem::path&) {
+                                     w.json()["scenes"][0]["nodes"] = nlohmann::json::array();
+                                 },
+                                 "no triangles"}),
     [](const auto& info) {
         std::string n = info.param.name;
         std::replace(n.begin(), n.end(), '-', '_');

@@ -13,7 +13,9 @@ using namespace svogi;
 
 namespace {
 const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes";
-float luminance(const float* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
+float luminance(const float* p) {
+    return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2];
+}
 }  // namespace
 
 class DirectLighting : public test::GpuTest {};
@@ -61,8 +63,10 @@ TEST_F(DirectLighting, CornellSunMatchesAnalyticSunlightAndShadow) {
                 EXPECT_LE(g, 1e-4f) << "shadowed pixel " << x << "," << y << " is " << g;
             }
         }
-    std::printf("cornell-sun direct-diffuse: %d lit interior pixels (%d on the floor), worst relative error %.4f; "
-                "%d shadowed, brightest %.2e\n", lit, litFloor, worstLit, shadowed, worstShadow);
+    std::printf(
+        "cornell-sun direct-diffuse: %d lit interior pixels (%d on the floor), worst relative error %.4f; "
+        "%d shadowed, brightest %.2e\n",
+        lit, litFloor, worstLit, shadowed, worstShadow);
     // From `front` the sun patch falls mostly on the blocks' faces and the red wall; only a few floor pixels
     // are sunlit and none of them is 2 px from an edge, so the check covers every sunlit surface.
     EXPECT_GT(lit, 300) << "the sunlit patches must be in view";
@@ -71,7 +75,8 @@ TEST_F(DirectLighting, CornellSunMatchesAnalyticSunlightAndShadow) {
 
 TEST_F(DirectLighting, AlphaMaskCutsHolesInImageAndShadow) {
     // A 1x1 m masked checkerboard quad (2x2 cells, two transparent) at y = 1 above a white floor, a sun
-    // straight down, a camera looking obliquely so that it sees the floor through the holes and beside the quad.
+    // straight down, a camera looking obliquely so that it sees the floor through the holes and beside the
+    // quad.
     const auto dir = test::testOutputDir("alpha-mask");
     test::writeCheckerPng(dir / "checker.png", 64, 2, {230, 40, 30});
     test::GltfWriter w;
@@ -142,8 +147,10 @@ TEST_F(DirectLighting, AlphaMaskCutsHolesInImageAndShadow) {
                     << "sunlight must pass the hole at " << x << "," << y;
             }
         }
-    std::printf("alpha mask: %d solid quad pixels, %d seen through holes, %d floor pixels lit through holes, "
-                "%d in the cells' shadows\n", quadSolid, seenThroughHole, floorLitUnderHole, floorShadowed);
+    std::printf(
+        "alpha mask: %d solid quad pixels, %d seen through holes, %d floor pixels lit through holes, "
+        "%d in the cells' shadows\n",
+        quadSolid, seenThroughHole, floorLitUnderHole, floorShadowed);
     EXPECT_GT(quadSolid, 100);
     EXPECT_GT(seenThroughHole, 50);
     EXPECT_GT(floorLitUnderHole, 50);

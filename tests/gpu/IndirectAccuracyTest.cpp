@@ -24,22 +24,6 @@ constexpr double kMaeBound = 0.55;     // target 0.30, see above
 constexpr double kLeakBound = 0.08;    // target 0.02, see above
 constexpr double kEnergyBound = 0.40;  // |mean(gpu) / mean(reference) - 1|
 
-double relativeMae(const cpu::ImageF& gpu, const cpu::ImageF& ref) {
-    double num = 0.0, den = 0.0;
-    for (std::size_t i = 0; i < ref.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;
-        num += std::abs(gpu.rgba[i] - ref.rgba[i]);
-        den += ref.rgba[i];
-    }
-    return num / den;
-}
-
-double mean(const cpu::ImageF& img, int channel) {
-    double s = 0.0;
-    for (std::size_t i = static_cast<std::size_t>(channel); i < img.rgba.size(); i += 4) s += img.rgba[i];
-    return s / (img.rgba.size() / 4);
-}
-
 void saveSideBySide(const std::string& name, const cpu::ImageF& gpu, const cpu::ImageF& ref) {
     const auto dir = test::testOutputDir("indirect");
     cpu::writeHdr(dir / (name + "-gpu.hdr"), gpu);
@@ -58,9 +42,9 @@ Comparison compareIndirect(const std::string& file, const std::string& camera, i
     const scene::Camera& cam = *s.findCamera(camera);
     auto out = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
     cpu::RayTracer rt(s);
-    const auto ref = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, kPixels, kPixels), kPixels,
-                                                kPixels, {kReferenceSamples, 1});
-    return {relativeMae(out.hdr, ref), std::move(out.hdr), ref};
+    const auto ref = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, kPixels, kPixels),
+                                                kPixels, kPixels, {kReferenceSamples, 1});
+    return {cpu::relativeMeanAbsoluteError(out.hdr, ref), std::move(out.hdr), ref};
 }
 
 }  // namespace
@@ -70,19 +54,22 @@ class IndirectAccuracy : public test::GpuTest {};
 TEST_F(IndirectAccuracy, CornellSunAgainstReference) {
     const auto c = compareIndirect("cornell-sun.gltf", "front");
     saveSideBySide("cornell-sun", c.gpu, c.ref);
-    std::printf("cornell-sun indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean %.4f)\n",
-                c.mae, mean(c.gpu, 1), mean(c.ref, 1));
+    std::printf(
+        "cornell-sun indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean %.4f)\n",
+        c.mae, cpu::meanValue(c.gpu, 1), cpu::meanValue(c.ref, 1));
     EXPECT_LE(c.mae, kMaeBound);
-    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
+    EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
     const auto c = compareIndirect("cornell-emissive.gltf", "front");
     saveSideBySide("cornell-emissive", c.gpu, c.ref);
-    std::printf("cornell-emissive indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean %.4f)\n",
-                c.mae, mean(c.gpu, 1), mean(c.ref, 1));
+    std::printf(
+        "cornell-emissive indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean "
+        "%.4f)\n",
+        c.mae, cpu::meanValue(c.gpu, 1), cpu::meanValue(c.ref, 1));
     EXPECT_LE(c.mae, kMaeBound);
-    EXPECT_NEAR(mean(c.gpu, 1) / mean(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
+    EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
@@ -105,16 +92,20 @@ TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
             if (sf.normal.y > 0.9f && sf.position.y < 0.01f && sf.position.x < -0.7f) {
                 floorR += p[0];
                 floorG += p[1];
-            } else if (sf.normal.y > 0.9f && sf.position.y < 0.01f && sf.position.x > 0.2f && sf.position.x < 0.7f) {
+            } else if (sf.normal.y > 0.9f && sf.position.y < 0.01f && sf.position.x > 0.2f &&
+                       sf.position.x < 0.7f) {
                 farR += p[0];
                 farG += p[1];
-            } else if (sf.normal.x < -0.7f && sf.position.y > 0.1f && sf.position.x > -0.9f && sf.position.x < 0.9f) {
+            } else if (sf.normal.x < -0.7f && sf.position.y > 0.1f && sf.position.x > -0.9f &&
+                       sf.position.x < 0.9f) {
                 blockR += p[0];
                 blockG += p[1];
             }
         }
-    std::printf("cornell-sun indirect red/green: floor by the red wall %.2f, floor further right %.2f, block face "
-                "towards the red wall %.2f\n", floorR / floorG, farR / farG, blockR / blockG);
+    std::printf(
+        "cornell-sun indirect red/green: floor by the red wall %.2f, floor further right %.2f, block face "
+        "towards the red wall %.2f\n",
+        floorR / floorG, farR / farG, blockR / blockG);
     ASSERT_GT(floorG, 0.0);
     ASSERT_GT(blockG, 0.0);
     EXPECT_GT(floorR / floorG, 1.3) << "the red wall must tint the floor next to it";
@@ -128,10 +119,10 @@ TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
     r.octree().settings.levels = 7;
     const auto inside = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
     const auto outside = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
-    const double in = (mean(inside.hdr, 0) + mean(inside.hdr, 1) + mean(inside.hdr, 2)) / 3.0;
-    const double out = (mean(outside.hdr, 0) + mean(outside.hdr, 1) + mean(outside.hdr, 2)) / 3.0;
-    std::printf("sealed room at 128^3: inside mean indirect %.5f, outside mean direct %.4f, leak %.2f%%\n", in, out,
-                100.0 * in / out);
+    const double in = cpu::meanValue(inside.hdr);
+    const double out = cpu::meanValue(outside.hdr);
+    std::printf("sealed room at 128^3: inside mean indirect %.5f, outside mean direct %.4f, leak %.2f%%\n",
+                in, out, 100.0 * in / out);
     EXPECT_GT(out, 0.05);
     EXPECT_LE(in, kLeakBound * out) << "light leaks into the closed room";
 }

@@ -19,11 +19,6 @@ namespace {
 
 const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets";
 
-const scene::Scene& sponza() {
-    static scene::Scene s = scene::loadScene(kAssets / "sponza/Sponza.gltf");
-    return s;
-}
-
 struct OctreeRig {
     gl::ProgramRegistry programs;
     platform::Profiler profiler{false};
@@ -72,21 +67,23 @@ void expectConservative(const scene::Scene& s, int levels, const std::string& wh
             ++extra;
             farExtra += !touchesAny(k, exact);
         }
-    std::printf("%s at %d^3: exact %zu voxels, gpu %zu, missed %zu, extra %zu (not touching: %zu)\n", what.c_str(),
-                1 << levels, exact.size(), gpuSet.size(), missed, extra, farExtra);
+    std::printf("%s at %d^3: exact %zu voxels, gpu %zu, missed %zu, extra %zu (not touching: %zu)\n",
+                what.c_str(), 1 << levels, exact.size(), gpuSet.size(), missed, extra, farExtra);
     EXPECT_GT(exact.size(), 0u);
     EXPECT_EQ(missed, 0u) << what;
     EXPECT_EQ(farExtra, 0u) << what;
 }
 
-scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 boundsMin,
-                            glm::vec3 boundsMax) {
+scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, glm::vec3 c,
+                            glm::vec3 boundsMin, glm::vec3 boundsMax) {
     test::GltfWriter w;
     const int m = w.addMaterial({});
     w.addTriangles({a, b, c}, {{0, 0}, {1, 0}, {0, 1}}, m);
     // Two tiny triangles at opposite corners fix the grid cube, whatever the triangle under test.
-    w.addTriangles({boundsMin, boundsMin + glm::vec3(1e-3f, 0, 0), boundsMin + glm::vec3(0, 1e-3f, 0)}, {}, m);
-    w.addTriangles({boundsMax, boundsMax - glm::vec3(1e-3f, 0, 0), boundsMax - glm::vec3(0, 1e-3f, 0)}, {}, m);
+    w.addTriangles({boundsMin, boundsMin + glm::vec3(1e-3f, 0, 0), boundsMin + glm::vec3(0, 1e-3f, 0)}, {},
+                   m);
+    w.addTriangles({boundsMax, boundsMax - glm::vec3(1e-3f, 0, 0), boundsMax - glm::vec3(0, 1e-3f, 0)}, {},
+                   m);
     return scene::loadScene(w.write(test::testOutputDir("octree"), name));
 }
 
@@ -106,14 +103,17 @@ void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot&
                 continue;
             }
             const auto& vb = it->second;
-            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity && va.opacityXYZ == vb.opacityXYZ &&
-                        va.interior == vb.interior;
+            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity &&
+                        va.opacityXYZ == vb.opacityXYZ && va.interior == vb.interior;
             if (exactNormals) {
                 same = same && va.normal == vb.normal && va.emission == vb.emission;
             } else {  // within one step of rounding per byte (GLSL leaves round-half direction open)
                 for (int c = 0; c < 4; ++c)
-                    same = same && std::abs(int(std::int8_t(va.normal >> (8 * c))) - int(std::int8_t(vb.normal >> (8 * c)))) <= 1;
-                same = same && (va.emission >> 27) == (vb.emission >> 27) ? same && std::abs(int(va.emission & 511) - int(vb.emission & 511)) <= 1 : same;
+                    same = same && std::abs(int(std::int8_t(va.normal >> (8 * c))) -
+                                            int(std::int8_t(vb.normal >> (8 * c)))) <= 1;
+                same = same && (va.emission >> 27) == (vb.emission >> 27)
+                           ? same && std::abs(int(va.emission & 511) - int(vb.emission & 511)) <= 1
+                           : same;
             }
             differ += !same;
         }
@@ -127,26 +127,31 @@ class Octree : public test::GpuTest {};
 
 TEST_F(Octree, ConservativeVoxelizationOfSpecialTriangles) {
     const glm::vec3 lo(-1.0f), hi(1.0f);
-    expectConservative(singleTriangle("axis-aligned", {-0.7f, 0.1f, -0.6f}, {0.6f, 0.1f, -0.6f}, {-0.7f, 0.1f, 0.5f}, lo, hi),
+    expectConservative(singleTriangle("axis-aligned", {-0.7f, 0.1f, -0.6f}, {0.6f, 0.1f, -0.6f},
+                                      {-0.7f, 0.1f, 0.5f}, lo, hi),
                        6, "axis-aligned triangle");
-    expectConservative(singleTriangle("sliver", {-0.9f, -0.8f, 0.1f}, {0.85f, 0.7f, 0.13f}, {0.851f, 0.702f, 0.125f}, lo, hi),
+    expectConservative(singleTriangle("sliver", {-0.9f, -0.8f, 0.1f}, {0.85f, 0.7f, 0.13f},
+                                      {0.851f, 0.702f, 0.125f}, lo, hi),
                        6, "sliver");
-    expectConservative(singleTriangle("sub-voxel", {0.101f, 0.202f, 0.303f}, {0.104f, 0.203f, 0.304f}, {0.102f, 0.206f, 0.305f}, lo, hi),
+    expectConservative(singleTriangle("sub-voxel", {0.101f, 0.202f, 0.303f}, {0.104f, 0.203f, 0.304f},
+                                      {0.102f, 0.206f, 0.305f}, lo, hi),
                        6, "sub-voxel triangle");
-    expectConservative(singleTriangle("diagonal", {-0.95f, -0.9f, -0.85f}, {0.9f, -0.7f, 0.95f}, {-0.3f, 0.95f, 0.2f}, lo, hi),
+    expectConservative(singleTriangle("diagonal", {-0.95f, -0.9f, -0.85f}, {0.9f, -0.7f, 0.95f},
+                                      {-0.3f, 0.95f, 0.2f}, lo, hi),
                        6, "large diagonal triangle");
-    expectConservative(singleTriangle("huge", {-1.0f, -1.0f, 0.99f}, {1.0f, -1.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, lo, hi),
-                       5, "very large triangle");
+    expectConservative(
+        singleTriangle("huge", {-1.0f, -1.0f, 0.99f}, {1.0f, -1.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, lo, hi), 5,
+        "very large triangle");
 }
 
 TEST_F(Octree, ConservativeVoxelizationOfTheScenes) {
     for (const char* name : {"cornell-sun", "cornell-emissive", "sealed-room"})
         expectConservative(scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf")), 6, name);
-    expectConservative(sponza(), 6, "sponza");
+    expectConservative(test::sponza(), 6, "sponza");
 }
 
 TEST_F(Octree, ThinVoxelsAreASubsetOfConservativeOnes) {
-    OctreeRig rig(sponza(), 6);
+    OctreeRig rig(test::sponza(), 6);
     rig.builder.settings.alphaTest = false;
     rig.build();
     const auto conservative = voxelSet(rig.builder.readFragments());
@@ -169,7 +174,7 @@ TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
         expectSameTree(rig.builder.readBack(), ref, name, /*exactNormals=*/false);
         EXPECT_EQ(rig.builder.stats().nodesPerLevel, ref.nodesPerLevel);
     }
-    OctreeRig rig(sponza(), 7);
+    OctreeRig rig(test::sponza(), 7);
     rig.build();
     const auto ref = cpu::referenceOctree(rig.builder.readFragments(), 7, 1.0f);
     expectSameTree(rig.builder.readBack(), ref, "sponza", false);
@@ -179,7 +184,7 @@ TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
 }
 
 TEST_F(Octree, RebuildsAreIdentical) {
-    OctreeRig rig(sponza(), 7);
+    OctreeRig rig(test::sponza(), 7);
     rig.build();
     const auto first = rig.builder.readBack();
     rig.build();
@@ -207,28 +212,29 @@ TEST_F(Octree, TinyBuffersGiveTheSameTree) {
 }
 
 TEST_F(Octree, AlphaTestCutsFoliage) {
-    OctreeRig rig(sponza(), 7);
+    OctreeRig rig(test::sponza(), 7);
     rig.builder.settings.alphaTest = false;
     rig.build();
     const auto solid = rig.builder.stats().fragments;
     rig.builder.settings.alphaTest = true;
     rig.build();
     const auto cut = rig.builder.stats().fragments;
-    std::printf("sponza 128^3 fragments: %llu without alpha test, %llu with\n", static_cast<unsigned long long>(solid),
-                static_cast<unsigned long long>(cut));
+    std::printf("sponza 128^3 fragments: %llu without alpha test, %llu with\n",
+                static_cast<unsigned long long>(solid), static_cast<unsigned long long>(cut));
     EXPECT_LT(cut, solid * 97 / 100);  // the foliage planes are mostly transparent
 }
 
 TEST_F(Octree, SponzaMemoryAt256) {
-    OctreeRig rig(sponza(), 8);
+    OctreeRig rig(test::sponza(), 8);
     rig.build();
     const auto m = rig.builder.memory();
-    std::printf("sponza 256^3: %llu fragments, %llu nodes; dense %.0f MB, full %.0f MB, fragments %.1f MB, "
-                "SVO %.1f MB, working %.1f MB\n", static_cast<unsigned long long>(rig.builder.stats().fragments),
-                static_cast<unsigned long long>(rig.builder.stats().nodes), m.denseTexture, m.fullOctree,
-                m.fragmentList, m.svo, m.working);
-    EXPECT_LE(m.svo, 15.0);  // the seed's figure (GUIDE.md §5)
+    std::printf(
+        "sponza 256^3: %llu fragments, %llu nodes; dense %.0f MB, full %.0f MB, fragments %.1f MB, "
+        "SVO %.1f MB, working %.1f MB\n",
+        static_cast<unsigned long long>(rig.builder.stats().fragments),
+        static_cast<unsigned long long>(rig.builder.stats().nodes), m.denseTexture, m.fullOctree,
+        m.fragmentList, m.svo, m.working);
+    EXPECT_LE(m.svo, 15.0);                    // the seed's figure (GUIDE.md §5)
     EXPECT_NEAR(m.denseTexture, 128.0, 1e-9);  // 256^3 leaves x 8 B
     EXPECT_EQ(rig.builder.stats().nodesPerLevel.size(), 9u);
 }
-

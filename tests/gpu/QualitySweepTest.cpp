@@ -13,23 +13,6 @@ using namespace svogi;
 namespace {
 const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes";
 
-double relativeMae(const cpu::ImageF& gpu, const cpu::ImageF& ref) {
-    double num = 0.0, den = 0.0;
-    for (std::size_t i = 0; i < ref.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;
-        num += std::abs(gpu.rgba[i] - ref.rgba[i]);
-        den += ref.rgba[i];
-    }
-    return num / den;
-}
-
-double meanRgb(const cpu::ImageF& img) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < img.rgba.size(); ++i)
-        if (i % 4 != 3) s += img.rgba[i];
-    return s / (img.rgba.size() / 4 * 3);
-}
-
 struct Config {
     int levels, cones;
     float aperture;
@@ -43,15 +26,17 @@ TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
         const scene::Scene s = scene::loadScene(kScenes / (std::string(name) + ".gltf"));
         const scene::Camera& cam = *s.findCamera("front");
         cpu::RayTracer rt(s);
-        const auto ref = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, N, N), N, N, {1024, 1});
+        const auto ref =
+            cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, N, N), N, N, {1024, 1});
         for (const auto& c : configs) {
             render::Renderer r(test::glContext().info(), s);
             r.octree().settings.levels = c.levels;
             r.gi().settings.coneCount = c.cones;
             r.gi().settings.apertureDeg = c.aperture;
             const auto out = test::renderView(r, cam, N, N, "indirect-diffuse");
-            std::printf("| %s | %d^3 | %d x %.0f deg | %.3f | %.2f |\n", name, 1 << c.levels, c.cones, c.aperture,
-                        relativeMae(out.hdr, ref), meanRgb(out.hdr) / meanRgb(ref));
+            std::printf("| %s | %d^3 | %d x %.0f deg | %.3f | %.2f |\n", name, 1 << c.levels, c.cones,
+                        c.aperture, cpu::relativeMeanAbsoluteError(out.hdr, ref),
+                        cpu::meanValue(out.hdr) / cpu::meanValue(ref));
         }
     }
     const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
@@ -62,7 +47,7 @@ TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
         r.gi().settings.apertureDeg = c.aperture;
         const auto in = test::renderView(r, *s.findCamera("inside"), N, N, "indirect-diffuse");
         const auto outside = test::renderView(r, *s.findCamera("outside"), N, N, "direct-diffuse");
-        std::printf("| sealed-room leak | %d^3 | %d x %.0f deg | %.2f %% |\n", 1 << c.levels, c.cones, c.aperture,
-                    100.0 * meanRgb(in.hdr) / meanRgb(outside.hdr));
+        std::printf("| sealed-room leak | %d^3 | %d x %.0f deg | %.2f %% |\n", 1 << c.levels, c.cones,
+                    c.aperture, 100.0 * cpu::meanValue(in.hdr) / cpu::meanValue(outside.hdr));
     }
 }

@@ -10,17 +10,13 @@ using namespace svogi;
 namespace {
 const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets";
 
-const scene::Scene& sponza() {
-    static scene::Scene s = scene::loadScene(kAssets / "sponza/Sponza.gltf");
-    return s;
-}
 }  // namespace
 
 class RenderSmoke : public test::GpuTest {};
 
 TEST_F(RenderSmoke, SponzaIsLitAndFinite) {
-    render::Renderer r(test::glContext().info(), sponza());
-    const auto out = test::renderView(r, scene::defaultCamera(sponza().bounds), 256, 144, "final");
+    render::Renderer r(test::glContext().info(), test::sponza());
+    const auto out = test::renderView(r, scene::defaultCamera(test::sponza().bounds), 256, 144, "final");
     size_t nonFinite = 0, lit = 0;
     double sum = 0.0;
     const size_t pixels = static_cast<size_t>(out.hdr.width) * out.hdr.height;

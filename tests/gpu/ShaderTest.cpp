@@ -22,7 +22,9 @@ TEST_F(Shaders, IncludesAreExpandedOnceWithLineDirectives) {
     const auto root = test::testOutputDir("shaders/include");
     writeFile(root / "lib/a.glsl", "float a() { return 1.0; }\n");
     writeFile(root / "lib/b.glsl", "#include \"a.glsl\"\nfloat b() { return a(); }\n");
-    writeFile(root / "main.comp", "#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nlayout(local_size_x = 1) in;\nvoid main() { b(); }\n");
+    writeFile(root / "main.comp",
+              "#include \"lib/a.glsl\"\n#include \"lib/b.glsl\"\nlayout(local_size_x = 1) in;\nvoid main() { "
+              "b(); }\n");
     std::vector<std::string> files;
     const std::string src = gl::preprocessShader(root, "main.comp", {"FOO=1"}, files);
     EXPECT_EQ(src.rfind("#version 450 core\n#define FOO 1\n", 0), 0u);
@@ -53,7 +55,8 @@ TEST_F(Shaders, MissingIncludeIsReported) {
         FAIL() << "must fail";
     } catch (const gl::ShaderError& e) {
         EXPECT_NE(std::string(e.what()).find("nowhere.glsl: cannot open (included from shaders/main.comp:1)"),
-                  std::string::npos) << e.what();
+                  std::string::npos)
+            << e.what();
     }
 }
 

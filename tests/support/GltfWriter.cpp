@@ -11,9 +11,13 @@
 namespace svogi::test {
 
 GltfWriter::GltfWriter() {
-    gltf_ = {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", nlohmann::json::array()}}}}, {"scene", 0},
-             {"nodes", nlohmann::json::array()}, {"meshes", nlohmann::json::array()},
-             {"accessors", nlohmann::json::array()}, {"bufferViews", nlohmann::json::array()},
+    gltf_ = {{"asset", {{"version", "2.0"}}},
+             {"scenes", {{{"nodes", nlohmann::json::array()}}}},
+             {"scene", 0},
+             {"nodes", nlohmann::json::array()},
+             {"meshes", nlohmann::json::array()},
+             {"accessors", nlohmann::json::array()},
+             {"bufferViews", nlohmann::json::array()},
              {"materials", nlohmann::json::array()}};
 }
 
@@ -24,8 +28,10 @@ int GltfWriter::addAccessor(const void* data, size_t bytes, size_t count, int co
     bin_.resize(offset + bytes);
     std::memcpy(bin_.data() + offset, data, bytes);
     const int view = static_cast<int>(gltf_["bufferViews"].size());
-    gltf_["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
-    nlohmann::json acc = {{"bufferView", view}, {"componentType", componentType}, {"count", count}, {"type", type}};
+    gltf_["bufferViews"].push_back(
+        {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}, {"target", target}});
+    nlohmann::json acc = {
+        {"bufferView", view}, {"componentType", componentType}, {"count", count}, {"type", type}};
     if (minMax) {
         acc["min"] = {mn->x, mn->y, mn->z};
         acc["max"] = {mx->x, mx->y, mx->z};
@@ -51,7 +57,8 @@ void GltfWriter::addTriangles(const std::vector<glm::vec3>& p, const std::vector
         }
         attrs["NORMAL"] = addAccessor(n.data(), n.size() * 12, n.size(), 5126, "VEC3", 34962);
     }
-    if (!uv.empty()) attrs["TEXCOORD_0"] = addAccessor(uv.data(), uv.size() * 8, uv.size(), 5126, "VEC2", 34962);
+    if (!uv.empty())
+        attrs["TEXCOORD_0"] = addAccessor(uv.data(), uv.size() * 8, uv.size(), 5126, "VEC2", 34962);
     std::vector<std::uint16_t> idx(p.size());
     for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<std::uint16_t>(i);
     const int indices = addAccessor(idx.data(), idx.size() * 2, idx.size(), 5123, "SCALAR", 34963);
@@ -63,7 +70,8 @@ void GltfWriter::addTriangles(const std::vector<glm::vec3>& p, const std::vector
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
 }
 
-void GltfWriter::addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, int material) {
+void GltfWriter::addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+                         int material) {
     addTriangles({a, b, c, a, c, d}, {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}, material);
 }
 
@@ -76,7 +84,8 @@ int GltfWriter::addMaterial(const TestMaterial& m) {
         if (!gltf_.contains("images")) {
             gltf_["images"] = nlohmann::json::array();
             gltf_["textures"] = nlohmann::json::array();
-            gltf_["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}};
+            gltf_["samplers"] = {
+                {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}};
         }
         gltf_["images"].push_back({{"uri", m.baseColorImage}});
         gltf_["textures"].push_back({{"source", gltf_["images"].size() - 1}, {"sampler", 0}});
@@ -102,7 +111,8 @@ namespace {
 // Rotation that turns local -Z into `dir` (with local +Y as close to `up` as possible).
 glm::quat orientTowards(const glm::vec3& dir, const glm::vec3& upHint) {
     const glm::vec3 f = glm::normalize(dir);
-    const glm::vec3 up = std::abs(glm::dot(f, glm::normalize(upHint))) > 0.999f ? glm::vec3(0, 0, -1) : upHint;
+    const glm::vec3 up =
+        std::abs(glm::dot(f, glm::normalize(upHint))) > 0.999f ? glm::vec3(0, 0, -1) : upHint;
     const glm::mat4 view = glm::lookAt(glm::vec3(0.0f), f, up);
     return glm::quat_cast(glm::mat3(glm::inverse(view)));
 }
@@ -127,25 +137,33 @@ void GltfWriter::addPointLight(const glm::vec3& position, float candela) {
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
 }
 
-void GltfWriter::addSpotLight(const glm::vec3& position, const glm::vec3& direction, float candela, float innerCone,
-                              float outerCone) {
+void GltfWriter::addSpotLight(const glm::vec3& position, const glm::vec3& direction, float candela,
+                              float innerCone, float outerCone) {
     gltf_["extensionsUsed"].push_back("KHR_lights_punctual");
     auto& lights = gltf_["extensions"]["KHR_lights_punctual"]["lights"];
-    lights.push_back({{"type", "spot"}, {"color", {1, 1, 1}}, {"intensity", candela},
+    lights.push_back({{"type", "spot"},
+                      {"color", {1, 1, 1}},
+                      {"intensity", candela},
                       {"spot", {{"innerConeAngle", innerCone}, {"outerConeAngle", outerCone}}}});
     const glm::quat q = orientTowards(direction, glm::vec3(0, 0, 1));
-    gltf_["nodes"].push_back({{"translation", {position.x, position.y, position.z}}, {"rotation", {q.x, q.y, q.z, q.w}},
+    gltf_["nodes"].push_back({{"translation", {position.x, position.y, position.z}},
+                              {"rotation", {q.x, q.y, q.z, q.w}},
                               {"extensions", {{"KHR_lights_punctual", {{"light", lights.size() - 1}}}}}});
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
 }
 
-void GltfWriter::addCamera(const std::string& name, const glm::vec3& eye, const glm::vec3& target, float yfov) {
+void GltfWriter::addCamera(const std::string& name, const glm::vec3& eye, const glm::vec3& target,
+                           float yfov) {
     if (!gltf_.contains("cameras")) gltf_["cameras"] = nlohmann::json::array();
-    gltf_["cameras"].push_back({{"name", name}, {"type", "perspective"},
-                                {"perspective", {{"yfov", yfov}, {"aspectRatio", 1.0}, {"znear", 0.05}, {"zfar", 100.0}}}});
+    gltf_["cameras"].push_back(
+        {{"name", name},
+         {"type", "perspective"},
+         {"perspective", {{"yfov", yfov}, {"aspectRatio", 1.0}, {"znear", 0.05}, {"zfar", 100.0}}}});
     const glm::quat q = orientTowards(target - eye, glm::vec3(0, 1, 0));
-    gltf_["nodes"].push_back({{"name", name}, {"camera", gltf_["cameras"].size() - 1},
-                              {"translation", {eye.x, eye.y, eye.z}}, {"rotation", {q.x, q.y, q.z, q.w}}});
+    gltf_["nodes"].push_back({{"name", name},
+                              {"camera", gltf_["cameras"].size() - 1},
+                              {"translation", {eye.x, eye.y, eye.z}},
+                              {"rotation", {q.x, q.y, q.z, q.w}}});
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
 }
 
@@ -159,8 +177,8 @@ std::filesystem::path GltfWriter::write(const std::filesystem::path& dir, const 
         names.erase(std::unique(names.begin(), names.end()), names.end());
         j["extensionsUsed"] = names;
     }
-    std::ofstream(dir / (name + ".bin"), std::ios::binary).write(reinterpret_cast<const char*>(bin_.data()),
-                                                                 static_cast<std::streamsize>(bin_.size()));
+    std::ofstream(dir / (name + ".bin"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(bin_.data()), static_cast<std::streamsize>(bin_.size()));
     const auto path = dir / (name + ".gltf");
     std::ofstream(path) << j.dump(1);
     return path;

@@ -21,12 +21,13 @@ struct TestMaterial {
 };
 
 class GltfWriter {
-public:
+  public:
     // A primitive of triangles (positions and UVs per corner, non-indexed data turned into an index list).
-    void addTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec2>& uvs, int material,
-                      bool withNormals = true);
+    void addTriangles(const std::vector<glm::vec3>& positions, const std::vector<glm::vec2>& uvs,
+                      int material, bool withNormals = true);
     // An axis-aligned quad from the four corners (counter-clockwise seen from the front).
-    void addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, int material);
+    void addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+                 int material);
     int addMaterial(const TestMaterial& m);
     void addSun(const glm::vec3& direction, float lux);
     void addPointLight(const glm::vec3& position, float candela);
@@ -41,9 +42,10 @@ public:
 
     GltfWriter();
 
-private:
+  private:
     int addAccessor(const void* data, size_t bytes, size_t count, int componentType, const char* type,
-                    int target, bool minMax = false, const glm::vec3* mn = nullptr, const glm::vec3* mx = nullptr);
+                    int target, bool minMax = false, const glm::vec3* mn = nullptr,
+                    const glm::vec3* mx = nullptr);
     nlohmann::json gltf_;
     std::vector<unsigned char> bin_;
 };

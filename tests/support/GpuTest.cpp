@@ -13,6 +13,12 @@ platform::HeadlessContext& glContext() {
     return *ctx;
 }
 
+const scene::Scene& sponza() {
+    static const scene::Scene s =
+        scene::loadScene(std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/sponza/Sponza.gltf");
+    return s;
+}
+
 Rendered renderView(render::Renderer& renderer, const scene::Camera& camera, int width, int height,
                     const std::string& viewName, int frames) {
     const auto view = render::parseView(viewName);
@@ -41,16 +47,16 @@ void expectMatchesGolden(const cpu::Image8& actual, const std::string& name, dou
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
     const cpu::ImageDiff d = cpu::compareImages(expected, actual, threshold);
-    std::printf("golden %s: mean |diff| %.4f, max %.3f, %.2f%% of pixels over %d/255\n", name.c_str(), d.meanAbs,
-                d.maxAbs, 100.0 * d.fractionOver, threshold);
+    std::printf("golden %s: mean |diff| %.4f, max %.3f, %.2f%% of pixels over %d/255\n", name.c_str(),
+                d.meanAbs, d.maxAbs, 100.0 * d.fractionOver, threshold);
     if (d.meanAbs > maxMeanAbs || d.fractionOver > maxFractionOver) {
         const auto out = testOutputDir("golden");
         cpu::writePng(out / "expected" / (name + ".png"), expected);
         cpu::writePng(out / "actual" / (name + ".png"), actual);
         cpu::writePng(out / "diff" / (name + ".png"), d.visual);
-        ADD_FAILURE() << "golden " << name << " differs: mean " << d.meanAbs << " (max " << maxMeanAbs << "), "
-                      << d.fractionOver << " of pixels over threshold (max " << maxFractionOver << "); see "
-                      << out.string() << "/{expected,actual,diff}/" << name << ".png";
+        ADD_FAILURE() << "golden " << name << " differs: mean " << d.meanAbs << " (max " << maxMeanAbs
+                      << "), " << d.fractionOver << " of pixels over threshold (max " << maxFractionOver
+                      << "); see " << out.string() << "/{expected,actual,diff}/" << name << ".png";
     }
 }
 

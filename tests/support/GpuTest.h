@@ -14,8 +14,11 @@ namespace svogi::test {
 
 platform::HeadlessContext& glContext();
 
+// assets/sponza, loaded once per test binary.
+const scene::Scene& sponza();
+
 class GpuTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override { glContext().debug().resetErrors(); }
     void TearDown() override {
         EXPECT_EQ(glContext().debug().errorCount(), 0u) << "GL error: " << glContext().debug().lastError();
@@ -23,8 +26,8 @@ protected:
 };
 
 struct Rendered {
-    cpu::ImageF hdr;   // linear values of the view
-    cpu::Image8 ldr;   // what a PNG would hold
+    cpu::ImageF hdr;  // linear values of the view
+    cpu::Image8 ldr;  // what a PNG would hold
 };
 
 // Renders `view` of a scene through a named glTF camera (or the renderer's default).
