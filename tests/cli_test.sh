@@ -28,6 +28,7 @@ expect_error "bad size" "WxH" render "$scene" --out "$out/x.png" --size 12by3 --
 expect_error "unknown camera" "no camera named 'nope'" render "$scene" --out "$out/x.png" --camera nope --log-level off
 expect_error "eye without target" "go together" render "$scene" --out "$out/x.png" --eye 1,2,3 --log-level off
 expect_error "unknown option" "--bogus" render "$scene" --out "$out/x.png" --bogus
+expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
 
@@ -37,6 +38,7 @@ p=$("$svogi" render "$scene" --size 64x64 --camera front --out "$out/front.png" 
 "$svogi" render "$scene" --size 64x64 --view direct-diffuse --out "$out/front.hdr" --log-level warn >/dev/null || { echo "FAIL render hdr"; fail=1; }
 head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; fail=1; }
 "$svogi" render "$scene" --size 96x64 --ui --out "$out/ui.png" --log-level warn >/dev/null || { echo "FAIL render --ui"; fail=1; }
+"$svogi" render "$scene" --size 64x64 --gi off --resolution 64 --view voxels:4 --out "$out/voxels.png" --log-level warn >/dev/null || { echo "FAIL render voxels"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
 [ $fail -eq 0 ] && echo "cli: all passed"

@@ -361,6 +361,8 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     for (size_t i = 0; i < n; ++i) {
         Vertex& v = verts[i];
         v.position = glm::vec3(pos.vec(i));
+        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+            ctx.fail(what + ": POSITION " + std::to_string(i) + " is not a finite number");
         v.normal = normals ? glm::vec3(normals->vec(i)) : glm::vec3(0, 1, 0);
         v.tangent = tangents ? tangents->vec(i) : glm::vec4(1, 0, 0, 1);
         v.uv = uvs ? glm::vec2(uvs->vec(i)) : glm::vec2(0.0f);

@@ -3,7 +3,9 @@
 
 #include <tiny_gltf.h>
 
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "scene/Scene.h"
 #include "support/GltfWriter.h"
@@ -254,7 +256,15 @@ INSTANTIATE_TEST_SUITE_P(
                                      w.json()["nodes"][0]["children"] = {0};
                                  },
                                  "cycle"},
-                      BrokenCase{"no-triangles",
+                      BrokenCase{"nan-position",
+                   [](test::GltfWriter& w, const std::filesystem::path&) {
+                       const int view = w.json()["accessors"][0]["bufferView"];
+                       const size_t off = w.json()["bufferViews"][view]["byteOffset"];
+                       const float nan = std::numeric_limits<float>::quiet_NaN();
+                       std::memcpy(w.bin().data() + off + 4, &nan, 4);
+                   },
+                   "not a finite number"},
+        BrokenCase{"no-triangles",
                                  [](test::GltfWriter& w, const std::filesystem::path&) {
                                      w.json()["scenes"][0]["nodes"] = nlohmann::json::array();
                                  },
