@@ -19,6 +19,9 @@ void GiSettings::drawUi() {
     ImGui::Checkbox("GI", &enabled);
     ImGui::SameLine();
     ImGui::Checkbox("specular cone", &specular);
+    ImGui::Checkbox("stop cones at walls", &stopAtWall);
+    ImGui::SliderFloat("wall transmittance", &wallTransmittance, 0.01f, 0.99f);
+    ImGui::SliderFloat("wall margin", &wallMargin, 1.0f, 4.0f, "x%.2f");
     ImGui::SliderInt("diffuse cones", &coneCount, 1, static_cast<int>(gpu::kMaxCones));
     ImGui::SliderFloat("aperture", &apertureDeg, 10.0f, 120.0f, "%.0f deg");
     ImGui::SliderFloat("max distance", &maxDistance, 0.0f, 100.0f, maxDistance > 0.0f ? "%.2f" : "cube side");
@@ -107,6 +110,7 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
                         settings.specular ? 1.0f : 0.0f, 1.0f);
     c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
                            glm::radians(settings.minSpecularApertureDeg));
+    c.stop = glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin, 0.0f);
     coneSet(count, aperture, c.cones);
     coneParams_.update(c);
     coneParams_.bind(gpu::kUboPass + 1);

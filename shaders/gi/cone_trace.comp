@@ -50,7 +50,7 @@ void main() {
             vec4 c = cone.cones[i];
             vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
             ConeResult r = traceCone(origin, dir, n, cone.diffuse.y, cone.diffuse.z, cone.diffuse.w, startDist,
-                                     cone.start.y);
+                                     cone.start.y, cone.stop);
             gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
             occlusion += c.w * r.aoOcclusion;
         }
@@ -61,7 +61,7 @@ void main() {
     if (cone.start.z > 0.0) {
         vec3 rdir = reflect(-v, n);
         float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.strength.w, PI * 0.5);
-        ConeResult r = traceCone(origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0);
+        ConeResult r = traceCone(origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0, cone.stop);
         vec3 f0 = mix(vec3(0.04), albedo, rm.y);
         specular = fresnelSchlick(f0, max(dot(n, v), 0.0)) * r.radiance;
     }

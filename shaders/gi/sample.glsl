@@ -97,15 +97,35 @@ struct ConeResult {
     float aoOcclusion;   // accumulated opacity within aoDistance
 };
 
+// Distance along a ray to the first surface that stops it, marched through the nodes one level above the
+// leaves (nearest node per step); maxDist when it meets none.
+float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
+    uint level = octree.dims.y > 0u ? octree.dims.y - 1u : 0u;
+    float size = octree.grid.w / float(1u << level);
+    float transmit = 1.0;
+    for (float t = startDist; t < maxDist; t += 0.5 * size) {
+        ivec3 c = ivec3(floor((origin + dir * t - octree.grid.xyz) / size));
+        uint node = lookupNode(c, level);
+        if (node == kInvalidNode) continue;
+        transmit *= 1.0 - nodeSample(node, dir, level).opacity;
+        if (transmit < wallTransmittance) return t;
+    }
+    return maxDist;
+}
+
 // March a cone front to back. The level follows the cone's diameter; opacity is corrected for the step.
+// `stop`: x enables stopping at the first wall the axis meets, y its transmittance, z the margin factor.
 ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, float maxDist, float stepFactor,
-                     float startDist, float aoDist) {
+                     float startDist, float aoDist, vec4 stop) {
     float leaf = octree.grid.w / float(octree.dims.x);
     float L = float(octree.dims.y);
     float tanHalf = tan(0.5 * aperture);
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
     float dist = startDist;
+    // A cone sees nothing beyond the first wall its axis meets: coarse nodes past it would mix in what lies
+    // on the wall's other side (the main source of light leaking into closed rooms).
+    if (stop.x > 0.0) maxDist = min(maxDist, axisHitDistance(origin, dir, startDist, maxDist, stop.y) * stop.z + leaf);
     for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
         float diameter = max(leaf, 2.0 * tanHalf * dist);
         // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)

@@ -222,12 +222,16 @@ struct ConeParams {
     vec4 diffuse;   // x cone count, y aperture (radians), z max distance (world), w step factor
     vec4 start;     // x start offset (leaf voxels), y AO distance (world), z specular enabled, w diffuse enabled
     vec4 strength;  // x diffuse, y specular, z AO, w min specular aperture (radians)
+    vec4 stop;      // x 1: stop each cone just past the first wall its axis meets, y transmittance that counts
+                    // as a wall (0..1), z margin past the hit as a factor of its distance
     vec4 cones[kMaxCones];  // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(VoxelFragment) == 20);
 static_assert(sizeof(OctreeParams) == 64);
+static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16);
+static_assert(sizeof(InjectParams) == 16);
 static_assert(sizeof(GpuMaterial) == 80);
 static_assert(sizeof(GpuLight) == 64);
 static_assert(sizeof(FrameUniforms) == 5 * 64 + 6 * 16);

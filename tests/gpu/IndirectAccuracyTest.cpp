@@ -20,8 +20,8 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes";
 constexpr int kPixels = 128;
 constexpr int kReferenceSamples = 1024;
-constexpr double kMaeBound = 0.55;     // target 0.30, see above
-constexpr double kLeakBound = 0.08;    // target 0.02, see above
+constexpr double kMaeBound = 0.50;     // target 0.30, see above
+constexpr double kLeakBound = 0.06;    // target 0.02, see above
 constexpr double kEnergyBound = 0.40;  // |mean(gpu) / mean(reference) - 1|
 
 void saveSideBySide(const std::string& name, const cpu::ImageF& gpu, const cpu::ImageF& ref) {
