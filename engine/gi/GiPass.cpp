@@ -110,7 +110,8 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
                         settings.specular ? 1.0f : 0.0f, 1.0f);
     c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
                            glm::radians(settings.minSpecularApertureDeg));
-    c.stop = glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin, 0.0f);
+    c.stop =
+        glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin, 0.0f);
     coneSet(count, aperture, c.cones);
     coneParams_.update(c);
     coneParams_.bind(gpu::kUboPass + 1);

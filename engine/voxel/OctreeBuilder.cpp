@@ -87,7 +87,7 @@ OctreeBuilder::~OctreeBuilder() {
 }
 
 void OctreeBuilder::ensureFragmentCapacity(std::size_t fragments) {
-    if (fragments <= fragmentCapacity_ && fragments_) return;
+    if (fragments == fragmentCapacity_ && fragments_) return;  // also shrinks to a lowered cap
     fragmentCapacity_ = fragments;
     fragments_ = gl::Buffer(fragments * sizeof(gpu::VoxelFragment), nullptr, 0, "octree.fragments");
     fragNode_ = gl::Buffer(fragments * sizeof(std::uint32_t), nullptr, 0, "octree.fragNode");
@@ -169,7 +169,19 @@ void OctreeBuilder::dispatchLevel(gl::Program& program, std::uint32_t level) {
 void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& profiler) {
     const bool changed = !built_ || builtWith_.levels != settings.levels ||
                          builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest;
-    if (settings.rebuildEveryFrame || changed) build(scene, profiler);
+    if (!settings.rebuildEveryFrame && !changed) return;
+    try {
+        build(scene, profiler);
+    } catch (const std::runtime_error& e) {
+        // The first build fails loudly (a command-line resolution the device cannot hold is an error). Later,
+        // a setting changed in the panel falls back to the last settings that built, and says so.
+        if (!built_) throw;
+        spdlog::error("octree: {}; back to {}^3", e.what(), 1 << builtWith_.levels);
+        const std::string reason = e.what();
+        settings = builtWith_;
+        build(scene, profiler);
+        stats_.lastEvent = reason + " (back to the last settings that built)";
+    }
 }
 
 void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& profiler) {

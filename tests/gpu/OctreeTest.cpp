@@ -238,3 +238,27 @@ TEST_F(Octree, SponzaMemoryAt256) {
     EXPECT_NEAR(m.denseTexture, 128.0, 1e-9);  // 256^3 leaves x 8 B
     EXPECT_EQ(rig.builder.stats().nodesPerLevel.size(), 9u);
 }
+
+TEST_F(Octree, ASettingTheDeviceCannotHoldFallsBackToTheLastGoodBuild) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
+    OctreeRig rig(s, 6);
+    rig.profiler.beginFrame();
+    rig.builder.update(rig.gpu, rig.profiler);
+    rig.profiler.endFrame();
+    const auto good = rig.builder.readBack();
+    // Fragments capped far below what one triangle makes: the build cannot succeed at this size.
+    rig.builder.settings.maxFragmentCapacity = 16;
+    rig.builder.settings.levels = 7;
+    rig.profiler.beginFrame();
+    EXPECT_NO_THROW(rig.builder.update(rig.gpu, rig.profiler));
+    rig.profiler.endFrame();
+    EXPECT_EQ(rig.builder.settings.levels, 6);
+    EXPECT_NE(rig.builder.stats().lastEvent.find("back to the last settings"), std::string::npos);
+    expectSameTree(good, rig.builder.readBack(), "fallback");
+    // A first build that cannot succeed is an error, not a silently different tree.
+    OctreeRig fresh(s, 7);
+    fresh.builder.settings.maxFragmentCapacity = 16;
+    fresh.profiler.beginFrame();
+    EXPECT_THROW(fresh.builder.update(fresh.gpu, fresh.profiler), std::runtime_error);
+    fresh.profiler.endFrame();
+}
