@@ -146,8 +146,8 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         const float cosOuter = std::cos(l.outerConeAngle);
         const float cosInner = std::cos(l.innerConeAngle);
         const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-        g.spot = l.type == scene::LightType::Spot ? glm::vec4(scale, -cosOuter * scale, -1.0f, 0.0f)
-                                                  : glm::vec4(0.0f, 1.0f, -1.0f, 0.0f);
+        g.spot = l.type == scene::LightType::Spot ? glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)
+                                                  : glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
         lights.push_back(g);
     }
     punctualLights_ = static_cast<std::uint32_t>(lights.size());

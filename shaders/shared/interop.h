@@ -28,10 +28,8 @@ SVOGI_CONST(uint, kSsboFragments, 2u);
 SVOGI_CONST(uint, kSsboCounters, 3u);
 SVOGI_CONST(uint, kSsboNodeChild, 4u);
 SVOGI_CONST(uint, kSsboNodeRadiance, 5u);
-SVOGI_CONST(uint, kSsboLeafAccum, 6u);
 SVOGI_CONST(uint, kSsboLevelInfo, 7u);
 SVOGI_CONST(uint, kSsboIndirect, 8u);
-SVOGI_CONST(uint, kSsboDebugOut, 9u);
 SVOGI_CONST(uint, kSsboNodeAlbedo, 10u);
 SVOGI_CONST(uint, kSsboNodeNormal, 11u);
 
@@ -45,7 +43,6 @@ SVOGI_CONST(uint, kTexGbufEmission, 6u);
 SVOGI_CONST(uint, kTexGbufDepth, 7u);
 SVOGI_CONST(uint, kTexHdr, 8u);
 SVOGI_CONST(uint, kTexIndirect, 9u);
-SVOGI_CONST(uint, kTexSpotShadows, 10u);
 SVOGI_CONST(uint, kTexIndirectSpecular, 11u);
 
 // ---- materials -----------------------------------------------------------------------------------------
@@ -80,7 +77,7 @@ struct GpuLight {
     vec4 position;   // xyz world position, w range (0 = infinite)
     vec4 direction;  // xyz direction the light travels, w type
     vec4 radiant;    // rgb colour * intensity (lux for directional, candela for point and spot)
-    vec4 spot;       // x light-angle scale, y light-angle offset (KHR_lights_punctual), z shadow layer (-1 none)
+    vec4 spot;       // x light-angle scale, y light-angle offset (KHR_lights_punctual), zw unused
 };
 
 // ---- views: compiled into the lighting and tone-map shaders as SVOGI_VIEW --------------------------
@@ -107,7 +104,7 @@ struct FrameUniforms {
     vec4 sunIlluminance;   // rgb illuminance E * colour (lux)
     vec4 viewport;         // width, height, 1/width, 1/height
     vec4 shadowParams;     // x texel size in world units, y PCF radius in texels, z normal offset, w depth bias
-    uvec4 counts;          // x punctual light count (point + spot), y frame index, z spot shadow count
+    uvec4 counts;          // x punctual light count (point + spot), y frame index, zw unused
 };
 
 // ---- per-pass parameters (UBO kUboPass) ------------------------------------------------------------
