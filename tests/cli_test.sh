@@ -28,6 +28,7 @@ expect_error "bad size" "WxH" render "$scene" --out "$out/x.png" --size 12by3 --
 expect_error "unknown camera" "no camera named 'nope'" render "$scene" --out "$out/x.png" --camera nope --log-level off
 expect_error "eye without target" "go together" render "$scene" --out "$out/x.png" --eye 1,2,3 --log-level off
 expect_error "unknown option" "--bogus" render "$scene" --out "$out/x.png" --bogus
+expect_error "bad field of view" "--fov" render "$scene" --out "$out/x.png" --fov -5 --log-level off
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off

@@ -26,7 +26,8 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--camera", o.camera, "name of a glTF camera in the scene");
     cmd->add_option("--eye", s.eye, "camera position X,Y,Z (with --target)");
     cmd->add_option("--target", s.target, "point the camera looks at X,Y,Z (with --eye)");
-    cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)");
+    cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)")
+        ->check(CLI::Range(1.0f, 179.0f));
     cmd->add_option("--sun", o.sunOverride, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
     cmd->add_option("--resolution", o.resolution,
                     "octree leaf voxels per side of the scene's cube (32 .. 2048)")

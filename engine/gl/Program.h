@@ -45,7 +45,6 @@ class Program {
 
     GLuint id() const { return program_.id(); }
     void use() const { glUseProgram(program_.id()); }
-    const std::string& label() const { return label_; }
 
   private:
     ProgramName build() const;

@@ -79,7 +79,6 @@ class Renderer {
     voxel::OctreeBuilder& octree() { return octree_; }
     voxel::VoxelDebugPass& voxelDebug() { return voxelDebug_; }
     gi::GiPass& gi() { return gi_; }
-    std::uint32_t frameIndex() const { return frameIndex_; }
 
   private:
     const scene::Scene& scene_;

@@ -177,8 +177,4 @@ void SceneGpu::draw(const DrawRange& r) const {
         reinterpret_cast<const void*>(static_cast<uintptr_t>(r.firstIndex) * sizeof(std::uint32_t)));
 }
 
-void SceneGpu::drawAll() const {
-    draw(all());
-}
-
 }  // namespace svogi::render

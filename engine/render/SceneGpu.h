@@ -27,7 +27,6 @@ class SceneGpu {
 
     // Binds vertex array, materials, lights and textures (the complete input set of a scene draw).
     void bind() const;
-    void drawAll() const;
     void draw(const DrawRange& r) const;
 
     // Triangle groups: opaque single-sided (back faces culled), opaque double-sided, alpha-masked.

@@ -31,10 +31,5 @@ std::optional<View> parseView(const std::string& name);
 std::string viewName(const View& v);
 std::vector<std::string> viewNames();  // for --help and the UI ("voxels" takes an optional ":K")
 
-// Radiance views are exposed and tone mapped; data views are encoded as they are.
-inline bool isRadianceView(ViewKind k) {
-    return k == ViewKind::Final || k == ViewKind::DirectDiffuse || k == ViewKind::IndirectDiffuse ||
-           k == ViewKind::IndirectSpecular;
-}
 
 }  // namespace svogi::render

@@ -86,6 +86,15 @@ OctreeBuilder::~OctreeBuilder() {
         registry_.remove(p);
 }
 
+std::size_t OctreeBuilder::maxFragmentCapacity() const {
+    return std::min(settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX,
+                    maxBlockBytes_ / sizeof(gpu::VoxelFragment));
+}
+
+std::size_t OctreeBuilder::maxNodeCapacity() const {
+    return maxBlockBytes_ / sizeof(std::uint32_t);
+}
+
 void OctreeBuilder::ensureFragmentCapacity(std::size_t fragments) {
     if (fragments == fragmentCapacity_ && fragments_) return;  // also shrinks to a lowered cap
     fragmentCapacity_ = fragments;
@@ -193,10 +202,8 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
         voxelFbo_ = gl::Framebuffer::empty(grid_.resolution(), grid_.resolution(), "octree.voxelize");
         voxelFboSize_ = grid_.resolution();
     }
-    const std::size_t maxFragments =
-        std::min(settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX,
-                 maxBlockBytes_ / sizeof(gpu::VoxelFragment));
-    const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
+    const std::size_t maxFragments = maxFragmentCapacity();
+    const std::size_t maxNodes = maxNodeCapacity();
     ensureFragmentCapacity(
         std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
     ensureNodeCapacity(std::max(nodeCapacity_, settings.initialNodeCapacity));
@@ -228,10 +235,8 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).
 bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler& profiler) {
     const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
-    const std::size_t maxFragments =
-        std::min(settings.maxFragmentCapacity ? settings.maxFragmentCapacity : SIZE_MAX,
-                 maxBlockBytes_ / sizeof(gpu::VoxelFragment));
-    const std::size_t maxNodes = maxBlockBytes_ / sizeof(std::uint32_t);
+    const std::size_t maxFragments = maxFragmentCapacity();
+    const std::size_t maxNodes = maxNodeCapacity();
 
     auto bindBuild = [&] {
         bindForReading();

@@ -50,17 +50,14 @@ class OctreeBuilder {
 
     // The draw-argument buffer (one glDrawArraysIndirect record per level range) for debug views.
     const gl::Buffer& drawArgs() const { return drawArgs_; }
-    const gl::Buffer& nodeChild() const { return child_; }
-    const gl::Buffer& nodeEmission() const { return emission_; }
-    const gl::Buffer& nodeNormal() const { return normal_; }
-    const gl::Buffer& nodeAlbedo() const { return albedo_; }
 
     // Runs `program` once per level range of `level` (one per batch), a thread per node, with the params UBO
     // naming the range. For passes that walk the tree level by level (light injection, radiance mipmap).
     void dispatchLevel(gl::Program& program, std::uint32_t level);
-    std::uint32_t nodeCapacity() const { return static_cast<std::uint32_t>(nodeCapacity_); }
 
   private:
+    std::size_t maxFragmentCapacity() const;  // the setting's cap, or what one storage block holds
+    std::size_t maxNodeCapacity() const;
     void ensureFragmentCapacity(std::size_t fragments);
     void ensureNodeCapacity(std::size_t nodes);
     void setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range);

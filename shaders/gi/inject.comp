@@ -13,9 +13,7 @@ layout(std430, binding = kSsboTileData) readonly buffer TileDataBlock { uint til
 layout(std140, binding = kUboPass + 1u) uniform InjectBlock { InjectParams inject; };
 layout(local_size_x = kGroupSize) in;
 
-uint threadIndex() {
-    return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
-}
+#include "../voxel/dispatch.glsl"
 
 void main() {
     uint r = octree.batch.z;

@@ -8,9 +8,7 @@
 layout(std430, binding = kSsboNodeRadiance) buffer RadianceBlock { uint nodeRadiance[]; };
 layout(local_size_x = kGroupSize) in;
 
-uint threadIndex() {
-    return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
-}
+#include "../voxel/dispatch.glsl"
 
 // A child as a ray travelling along face direction `face` (0 +x, 1 -x, ...) sees it: premultiplied, opacity.
 vec4 childSeen(uint child, uint face, bool leaf) {

@@ -13,10 +13,7 @@ layout(std430, binding = kSsboIndirect) buffer IndirectBlock { DispatchArgs disp
 layout(std430, binding = kSsboDrawArgs) buffer DrawArgsBlock { DrawArgs drawArgs[]; };
 #endif
 
-// Flat thread index of a 2-D indirect dispatch (work beyond 65,535 groups wraps into y).
-uint threadIndex() {
-    return (gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x) * kGroupSize + gl_LocalInvocationID.x;
-}
+#include "dispatch.glsl"
 
 // Indirect slots: 0 the fragments, 1 + r the nodes of range r (a thread per node).
 const uint kSlotFragments = 0u;
