@@ -29,6 +29,8 @@ expect_error "unknown camera" "no camera named 'nope'" render "$scene" --out "$o
 expect_error "eye without target" "go together" render "$scene" --out "$out/x.png" --eye 1,2,3 --log-level off
 expect_error "unknown option" "--bogus" render "$scene" --out "$out/x.png" --bogus
 expect_error "bad field of view" "--fov" render "$scene" --out "$out/x.png" --fov -5 --log-level off
+expect_error "bad cone count" "--cones" render "$scene" --out "$out/x.png" --cones 40 --log-level off
+expect_error "bad aperture" "--aperture" render "$scene" --out "$out/x.png" --aperture 2 --log-level off
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
@@ -40,6 +42,10 @@ p=$("$svogi" render "$scene" --size 64x64 --camera front --out "$out/front.png" 
 head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; fail=1; }
 "$svogi" render "$scene" --size 96x64 --ui --out "$out/ui.png" --log-level warn >/dev/null || { echo "FAIL render --ui"; fail=1; }
 "$svogi" render "$scene" --size 64x64 --gi off --resolution 64 --view voxels:4 --out "$out/voxels.png" --log-level warn >/dev/null || { echo "FAIL render voxels"; fail=1; }
+# The cone options reach the tracer: one narrow cone sees less of the room than the default six.
+"$svogi" render "$scene" --size 32x32 --resolution 64 --view indirect-diffuse --out "$out/cones6.hdr" --log-level warn >/dev/null &&
+"$svogi" render "$scene" --size 32x32 --resolution 64 --view indirect-diffuse --cones 1 --aperture 20 --out "$out/cones1.hdr" --log-level warn >/dev/null || { echo "FAIL render --cones"; fail=1; }
+cmp -s "$out/cones6.hdr" "$out/cones1.hdr" && { echo "FAIL --cones 1 --aperture 20 rendered the default image"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
 [ $fail -eq 0 ] && echo "cli: all passed"

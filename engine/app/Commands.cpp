@@ -99,6 +99,8 @@ void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.octree().settings.mode =
         o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
     r.gi().settings.enabled = o.gi == "on";
+    if (o.cones > 0) r.gi().settings.coneCount = o.cones;
+    if (o.apertureDeg > 0.0f) r.gi().settings.apertureDeg = o.apertureDeg;
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;

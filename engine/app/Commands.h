@@ -21,6 +21,8 @@ struct CommonOptions {
     int resolution = 256;     // octree leaf voxels per side of its cube (power of two, 32..2048)
     std::string voxelization = "conservative";  // or "thin"
     std::string gi = "on";                      // global illumination: on or off
+    int cones = 0;                              // diffuse cones, 1..16 (0: the default)
+    float apertureDeg = 0.0f;                   // diffuse cone aperture, degrees 10..120 (0: the default)
 };
 
 struct RenderOptions {

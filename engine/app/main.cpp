@@ -36,6 +36,10 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
         ->check(CLI::IsMember({"conservative", "thin"}));
     cmd->add_option("--gi", o.gi, "global illumination (voxel cone tracing): on or off")
         ->check(CLI::IsMember({"on", "off"}));
+    cmd->add_option("--cones", o.cones, "diffuse cones over the hemisphere (default 6)")
+        ->check(CLI::Range(1, 16));
+    cmd->add_option("--aperture", o.apertureDeg, "diffuse cone aperture in degrees (default 60)")
+        ->check(CLI::Range(10.0f, 120.0f));
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }
