@@ -103,6 +103,19 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const voxel
     return out;
 }
 
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
+    const auto component = [&](int i) {
+        return static_cast<int>(static_cast<std::int8_t>((packedNormal >> (8 * i)) & 0xFF));
+    };
+    const glm::uvec3 m(std::abs(component(0)), std::abs(component(1)), std::abs(component(2)));
+    const std::uint32_t top = std::max({m.x, m.y, m.z});
+    if (top == 0) return glm::uvec3(opacity);
+    const glm::uvec3 share = m * 255u / top;
+    const std::uint32_t agreement = static_cast<std::uint32_t>(std::clamp(component(3), 0, 127));
+    const glm::uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
+    return (opacity * p + 127u) / 255u;
+}
+
 voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
                                       float maxEmission) {
     voxel::OctreeSnapshot s;
@@ -162,10 +175,13 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
                 normals[c] = albedos[c] = weights[c] = 0;
                 if (it == below.end()) continue;
                 const auto& cv = it->second;
-                o[c] = childrenAreLeaves || !cv.interior
-                           ? glm::uvec3(cv.opacity)
-                           : glm::uvec3(cv.opacityXYZ & 0xFF, (cv.opacityXYZ >> 8) & 0xFF,
-                                        (cv.opacityXYZ >> 16) & 0xFF);
+                if (childrenAreLeaves)
+                    o[c] = leafAxisOpacity(cv.opacity, cv.normal);
+                else if (!cv.interior)
+                    o[c] = glm::uvec3(cv.opacity);
+                else
+                    o[c] = glm::uvec3(cv.opacityXYZ & 0xFF, (cv.opacityXYZ >> 8) & 0xFF,
+                                      (cv.opacityXYZ >> 16) & 0xFF);
                 weights[c] = cv.opacity;
                 normals[c] = cv.normal;
                 albedos[c] = cv.albedo;

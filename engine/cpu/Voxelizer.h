@@ -21,6 +21,10 @@ bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
 std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const voxel::Grid& grid,
                                               bool skipMasked = false);
 
+// A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, agreement
+// in w): shaders/voxel/octree.glsl leafAxisOpacity, bit for bit.
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal);
+
 // The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
 voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
                                       float maxEmission);

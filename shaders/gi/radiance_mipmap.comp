@@ -4,6 +4,7 @@
 #define SVOGI_OCTREE_WRITER
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_TILEDATA
+#define SVOGI_NEED_VALUES
 #include "../voxel/octree.glsl"
 layout(std430, binding = kSsboNodeRadiance) buffer RadianceBlock { uint nodeRadiance[]; };
 layout(local_size_x = kGroupSize) in;
@@ -16,7 +17,7 @@ vec4 childSeen(uint child, uint face, bool leaf) {
     if (leaf) {
         const vec3 kFaces[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0), vec3(0, 0, 1),
                                        vec3(0, 0, -1));
-        float a = float(nodeOpacity(word)) / 255.0;
+        float a = float(leafAxisOpacity(nodeOpacity(word), nodeNormal[child])[face / 2u]) / 255.0;
         return vec4(a * leafFacing(word, kFaces[face]) * unpackRgb9e5(nodeRadiance[child]), a);
     }
     uint tile = childTile(word);

@@ -34,8 +34,12 @@ struct Sample {
     float opacity;
 };
 
-// A node as seen by a ray travelling along `dir`: leaves are isotropic; interior nodes blend their three
-// facing directional values by the squared components of the direction.
+// A node as seen by a ray travelling along `dir`: leaves are isotropic; interior nodes blend the radiance of
+// their three facing directions by the squared components of the direction. Their opacity along `dir` is the
+// largest of the three axis opacities, each scaled by how steeply the ray crosses that axis' slabs
+// (|dir_axis| / max |dir|): a ray meets a wall it crosses whatever its angle, and a ray that runs along a
+// floor does not. The squared-component blend of opacities made a wall seen at 45 degrees half transparent,
+// which let light through walls into closed rooms.
 Sample nodeSample(uint node, vec3 dir, uint level) {
     Sample s = Sample(vec3(0.0), 0.0);
     if (node == kInvalidNode) return s;
@@ -50,18 +54,26 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     uint base = tile * kTileDataWords;
     vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
     vec3 w = dir * dir;
+    float weight = 0.0;
     for (uint axis = 0u; axis < 3u; ++axis) {
         float wa = w[axis] * o[axis];
         if (wa <= 0.0) continue;
         uint face = 2u * axis + (dir[axis] >= 0.0 ? 0u : 1u);
         s.radiance += wa * unpackRgb9e5(tileData[base + face]);
-        s.opacity += wa;
+        weight += wa;
     }
+    if (weight <= 0.0) return Sample(vec3(0.0), 0.0);
+    vec3 ad = abs(dir);
+    vec3 crossing = o * ad / max(ad.x, max(ad.y, ad.z));
+    s.opacity = max(crossing.x, max(crossing.y, crossing.z));
+    s.radiance *= s.opacity / weight;  // premultiplied by the opacity along dir
     return s;
 }
 
-// Trilinear over the 8 nodes of `level` around world position p.
-Sample sampleLevel(vec3 p, uint level, vec3 dir) {
+// Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
+// cone's apex to its centre rather than along the cone's axis: a wide cone sees the floor below its axis from
+// above, even where the axis runs parallel to the floor.
+Sample sampleLevel(vec3 p, uint level, vec3 apex) {
     float size = octree.grid.w / float(1u << level);
     vec3 u = (p - octree.grid.xyz) / size - 0.5;
     vec3 base = floor(u);
@@ -73,7 +85,9 @@ Sample sampleLevel(vec3 p, uint level, vec3 dir) {
         vec3 w3 = mix(1.0 - f, f, vec3(o));
         float w = w3.x * w3.y * w3.z;
         if (w <= 0.0) continue;
-        Sample s = nodeSample(lookupNode(b + o, level), dir, level);
+        vec3 seen = octree.grid.xyz + (vec3(b + o) + 0.5) * size - apex;
+        float len = length(seen);
+        Sample s = nodeSample(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0), level);
         acc.radiance += w * s.radiance;
         acc.opacity += w * s.opacity;
     }
@@ -81,13 +95,13 @@ Sample sampleLevel(vec3 p, uint level, vec3 dir) {
 }
 
 // Quadrilinear: `level` is continuous (0 root .. L leaves).
-Sample sampleOctree(vec3 p, float level, vec3 dir) {
+Sample sampleOctree(vec3 p, float level, vec3 apex) {
     float l = clamp(level, 0.0, float(octree.dims.y));
     uint l0 = uint(floor(l));
     float t = l - float(l0);
-    Sample a = sampleLevel(p, l0, dir);
+    Sample a = sampleLevel(p, l0, apex);
     if (t <= 0.001 || l0 >= octree.dims.y) return a;
-    Sample b = sampleLevel(p, l0 + 1u, dir);
+    Sample b = sampleLevel(p, l0 + 1u, apex);
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
 }
 
@@ -133,7 +147,7 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
         float nodeSize = max(leaf, 0.5 * diameter);
         float level = L - log2(nodeSize / leaf);
         // Pushed off the surface by the node size too, so coarse samples do not straddle it.
-        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, dir);
+        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, origin);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);

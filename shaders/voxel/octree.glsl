@@ -54,6 +54,21 @@ float leafFacing(uint word, vec3 dir) {
     return mix(1.0, smoothstep(-0.2, 0.2, -dot(n, dir)), k);
 }
 
+// A leaf's opacity along each axis (0..255): its coverage times the share of an axis column that its surface
+// blocks, |n_axis| / max|n| for a plane through the voxel, so that a surface seen edge-on blocks (and shows)
+// nothing; blended towards isotropic as the normals of its fragments disagree (snorm w). Integer arithmetic,
+// so that the CPU reference computes the same bits.
+uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
+    ivec4 q = ivec4(uvec4(packedNormal << 24, packedNormal << 16, packedNormal << 8, packedNormal)) >> 24;
+    uvec3 m = uvec3(abs(q.xyz));
+    uint top = max(m.x, max(m.y, m.z));
+    if (top == 0u) return uvec3(opacity);
+    uvec3 share = m * 255u / top;
+    uint agreement = uint(clamp(q.w, 0, 127));
+    uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
+    return (opacity * p + 127u) / 255u;
+}
+
 uvec3 unpackPos(uint p) { return uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); }
 uint packPos(uvec3 p) { return p.x | (p.y << 10) | (p.z << 20); }
 uvec3 octantOffset(uint i) { return uvec3(i & 1u, (i >> 1) & 1u, i >> 2); }

@@ -87,6 +87,8 @@ scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, g
     return scene::loadScene(w.write(test::testOutputDir("octree"), name));
 }
 
+constexpr int kOpacitySlack = 4;
+
 void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot& b, const std::string& what,
                     bool exactNormals = true) {
     ASSERT_EQ(a.levels, b.levels);
@@ -96,6 +98,7 @@ void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot&
         const auto& lb = b.nodes[static_cast<std::size_t>(k)];
         ASSERT_EQ(la.size(), lb.size()) << what << " level " << k;
         std::size_t differ = 0;
+        int worstOpacity = 0;
         for (const auto& [key, va] : la) {
             auto it = lb.find(key);
             if (it == lb.end()) {
@@ -103,11 +106,24 @@ void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot&
                 continue;
             }
             const auto& vb = it->second;
-            bool same = va.albedo == vb.albedo && va.opacity == vb.opacity &&
-                        va.opacityXYZ == vb.opacityXYZ && va.interior == vb.interior;
+            bool same = (va.albedo & 0xFFFFFFu) == (vb.albedo & 0xFFFFFFu) && va.interior == vb.interior;
             if (exactNormals) {
-                same = same && va.normal == vb.normal && va.emission == vb.emission;
+                same = same && va.normal == vb.normal && va.emission == vb.emission &&
+                       va.opacityXYZ == vb.opacityXYZ && va.opacity == vb.opacity && va.albedo == vb.albedo;
             } else {  // within one step of rounding per byte (GLSL leaves round-half direction open)
+                // The leaves' directional opacity follows their normals: a step in a small normal component
+                // moves the opacity of the axis it faces edge-on by a few units, and the mean opacity (also
+                // albedo's top byte) with it.
+                const int isoDiff = std::abs(int(va.opacity) - int(vb.opacity));
+                worstOpacity = std::max(worstOpacity, isoDiff);
+                same = same && isoDiff <= kOpacitySlack &&
+                       std::abs(int(va.albedo >> 24) - int(vb.albedo >> 24)) <= kOpacitySlack;
+                for (int c = 0; c < 3; ++c) {
+                    const int d = std::abs(int((va.opacityXYZ >> (8 * c)) & 0xFF) -
+                                           int((vb.opacityXYZ >> (8 * c)) & 0xFF));
+                    worstOpacity = std::max(worstOpacity, d);
+                    same = same && d <= kOpacitySlack;
+                }
                 for (int c = 0; c < 4; ++c)
                     same = same && std::abs(int(std::int8_t(va.normal >> (8 * c))) -
                                             int(std::int8_t(vb.normal >> (8 * c)))) <= 1;
@@ -117,7 +133,8 @@ void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot&
             }
             differ += !same;
         }
-        EXPECT_EQ(differ, 0u) << what << ": " << differ << " nodes differ at level " << k;
+        EXPECT_EQ(differ, 0u) << what << ": " << differ << " nodes differ at level " << k
+                              << " (largest directional opacity difference " << worstOpacity << ")";
     }
 }
 
