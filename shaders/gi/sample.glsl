@@ -139,7 +139,13 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
     float dist = startDist;
     // A cone sees nothing beyond the first wall its axis meets: coarse nodes past it would mix in what lies
     // on the wall's other side (the main source of light leaking into closed rooms).
-    if (stop.x > 0.0) maxDist = min(maxDist, axisHitDistance(origin, dir, startDist, maxDist, stop.y) * stop.z + leaf);
+    float hit = maxDist;
+    bool walled = false;
+    if (stop.x > 0.0) {
+        hit = axisHitDistance(origin, dir, startDist, maxDist, stop.y);
+        walled = hit < maxDist;
+        maxDist = min(maxDist, hit * stop.z + leaf);
+    }
     for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
         float diameter = max(leaf, 2.0 * tanHalf * dist);
         // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)
@@ -156,6 +162,14 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
         alpha += (1.0 - alpha) * a;
         if (dist < aoDist) aoAlpha = alpha;
         dist += step;
+    }
+    // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit are
+    // what the whole cone sees. The march, which starts off the surface, misses such walls (a ceiling
+    // right beside an emitter's edge).
+    if (walled && 2.0 * tanHalf * hit <= 2.0 * leaf && alpha < 0.99) {
+        Sample s = sampleOctree(origin + dir * hit, L, origin);
+        if (s.opacity > 0.0) color += (1.0 - alpha) * s.radiance / s.opacity;
+        alpha = 1.0;
     }
     if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
     return ConeResult(color, alpha, aoAlpha);
