@@ -55,17 +55,31 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
         out[0] = glm::vec4(0, 0, 1, kPi);
         return;
     }
-    // The centre cone takes the cosine-weighted share of its own half-angle (sin^2); the ring splits the
-    // rest evenly, at the polar angle that halves the ring's cosine-weighted measure.
+    // Up to 8 cones: a centre cone with the cosine-weighted share of its own half-angle (sin^2) and one ring
+    // splitting the rest. More cones: every cone an equal share, in two rings (a third of them in the inner
+    // one, the outer staggered by half a step), since one ring of many narrow cones leaves the zenith and
+    // the horizon uncovered. Each ring sits at the polar angle that halves its band's cosine-weighted
+    // measure.
+    const bool twoRings = count > 8;
     const float half = std::min(0.5f * aperture, 1.2f);
-    const float centreShare = std::sin(half) * std::sin(half);
+    const float centreShare = twoRings ? 1.0f / static_cast<float>(count) : std::sin(half) * std::sin(half);
     out[0] = glm::vec4(0, 0, 1, kPi * centreShare);
-    const float ringPolar = std::asin(std::sqrt(0.5f * (centreShare + 1.0f)));
-    const float ringWeight = kPi * (1.0f - centreShare) / static_cast<float>(count - 1);
-    for (int i = 1; i < count; ++i) {
-        const float phi = 2.0f * kPi * static_cast<float>(i - 1) / static_cast<float>(count - 1);
-        out[i] = glm::vec4(std::sin(ringPolar) * std::cos(phi), std::sin(ringPolar) * std::sin(phi),
-                           std::cos(ringPolar), ringWeight);
+    const int inner = twoRings ? count / 3 : count - 1;
+    const int rings[2] = {inner, count - 1 - inner};
+    float covered = centreShare;  // cosine-weighted measure (sin^2 of the polar angle) below the ring
+    int k = 1;
+    for (int r = 0; r < 2; ++r) {
+        if (rings[r] == 0) continue;
+        const float share =
+            twoRings ? static_cast<float>(rings[r]) / static_cast<float>(count) : 1.0f - centreShare;
+        const float polar = std::asin(std::sqrt(covered + 0.5f * share));
+        for (int i = 0; i < rings[r]; ++i, ++k) {
+            const float phi = 2.0f * kPi * (static_cast<float>(i) + 0.5f * static_cast<float>(r)) /
+                              static_cast<float>(rings[r]);
+            out[k] = glm::vec4(std::sin(polar) * std::cos(phi), std::sin(polar) * std::sin(phi),
+                               std::cos(polar), kPi * share / static_cast<float>(rings[r]));
+        }
+        covered += share;
     }
 }
 

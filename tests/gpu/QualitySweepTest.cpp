@@ -21,7 +21,7 @@ struct Config {
 
 TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
     const int N = 128;
-    const Config configs[] = {{6, 6, 60}, {7, 6, 60}, {8, 6, 60}, {7, 16, 35}, {7, 4, 90}};
+    const Config configs[] = {{6, 6, 60}, {7, 6, 60}, {8, 6, 60}, {7, 12, 45}, {7, 16, 40}, {7, 4, 90}};
     for (const char* name : {"cornell-sun", "cornell-emissive"}) {
         const scene::Scene s = scene::loadScene(kScenes / (std::string(name) + ".gltf"));
         const scene::Camera& cam = *s.findCamera("front");
