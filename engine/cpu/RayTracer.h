@@ -69,4 +69,12 @@ ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int 
 ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                              const ReferenceSettings& settings);
 
+// The ideal cone tracer: indirect-diffuse where each cone contributes its exact mean radiance (Monte Carlo
+// over directions uniform inside it), the error floor of a cone set under any voxel estimate. `cones` as
+// gi::GiPass::coneSet makes them: axis in the tangent frame (z along the normal), cosine-weighted share in w.
+// The tangent frame is the cone tracer's (shaders/gi/cone_trace.comp).
+ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
+                               const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
+                               std::uint32_t seed = 1);
+
 }  // namespace svogi::cpu

@@ -25,9 +25,9 @@ TEST(RayTracer, SunlitFloorIsAlbedoOverPiTimesECosTheta) {
     EXPECT_NEAR(p[2], 0.7f / 3.14159265f * 4.0f * cosTheta, 1e-4f);
 }
 
-TEST(RayTracer, IndirectUnderUniformEmissiveSkyIsAlbedoTimesRadiance) {
-    // A floor inside a closed emissive box of radiance Le: the floor's one-bounce indirect diffuse is
-    // albedo * Le (the hemisphere integral of Le cos / pi), up to sampling noise.
+namespace {
+// A floor of albedo 0.5 inside a closed box of black walls emitting radiance 2, seen from above.
+scene::Scene emissiveSkyBox() {
     test::GltfWriter w;
     test::TestMaterial floorMat;
     floorMat.baseColor = glm::vec4(0.5f);
@@ -45,9 +45,29 @@ TEST(RayTracer, IndirectUnderUniformEmissiveSkyIsAlbedoTimesRadiance) {
     w.addQuad({-h, -0.01f, -h}, {-h, -0.01f, h}, {-h, h, h}, {-h, h, -h}, e);
     w.addQuad({h, -0.01f, h}, {h, -0.01f, -h}, {h, h, -h}, {h, h, h}, e);
     w.addCamera("top", {0, 2, 0.001f}, {0, 0, 0}, 0.3f);
-    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("raytracer"), "sky"));
+    return scene::loadScene(w.write(test::testOutputDir("raytracer"), "sky"));
+}
+}  // namespace
+
+TEST(RayTracer, IndirectUnderUniformEmissiveSkyIsAlbedoTimesRadiance) {
+    // The floor's one-bounce indirect diffuse is albedo * Le (the hemisphere integral of Le cos / pi), up to
+    // sampling noise.
+    const scene::Scene s = emissiveSkyBox();
     cpu::RayTracer rt(s);
     const auto cam = cpu::ReferenceCamera::from(*s.findCamera("top"), 4, 4);
     const cpu::ImageF img = cpu::renderIndirectDiffuse(rt, cam, 4, 4, {1024, 7});
     EXPECT_NEAR(img.at(2, 2)[0], 0.5f * 2.0f, 0.02f);
+}
+
+TEST(RayTracer, IdealConesSeeTheirExactMeanRadiance) {
+    // One cone along the normal with the whole cosine weight sees the sky everywhere: albedo * Le. One lying
+    // on the horizon has half its directions under the floor, which see nothing: half of that.
+    const scene::Scene s = emissiveSkyBox();
+    cpu::RayTracer rt(s);
+    const auto cam = cpu::ReferenceCamera::from(*s.findCamera("top"), 4, 4);
+    const float pi = 3.14159265f;
+    const cpu::ImageF up = cpu::renderIdealConeIndirect(rt, cam, 4, 4, {{0, 0, 1, pi}}, 1.0f, 256);
+    EXPECT_NEAR(up.at(2, 2)[0], 1.0f, 1e-4f);
+    const cpu::ImageF side = cpu::renderIdealConeIndirect(rt, cam, 4, 4, {{1, 0, 0, pi}}, 1.0f, 4096);
+    EXPECT_NEAR(side.at(2, 2)[0], 0.5f, 0.03f);
 }

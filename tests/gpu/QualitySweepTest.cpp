@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cpu/RayTracer.h"
+#include "gi/GiPass.h"
 #include "support/GpuTest.h"
 
 using namespace svogi;
@@ -37,6 +38,16 @@ TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
             std::printf("| %s | %d^3 | %d x %.0f deg | %.3f | %.2f |\n", name, 1 << c.levels, c.cones,
                         c.aperture, cpu::relativeMeanAbsoluteError(out.hdr, ref),
                         cpu::meanValue(out.hdr) / cpu::meanValue(ref));
+        }
+        // The error floor of each cone set: every cone's exact mean radiance (CPU).
+        for (const auto& [cones, aperture] : {std::pair{6, 60.0f}, {12, 45.0f}, {16, 40.0f}}) {
+            std::vector<glm::vec4> set(static_cast<std::size_t>(cones));
+            gi::GiPass::coneSet(cones, glm::radians(aperture), set.data());
+            const auto ideal = cpu::renderIdealConeIndirect(rt, cpu::ReferenceCamera::from(cam, N, N), N, N,
+                                                            set, glm::radians(aperture), 128);
+            std::printf("| %s | ideal cones | %d x %.0f deg | %.3f | %.2f |\n", name, cones, aperture,
+                        cpu::relativeMeanAbsoluteError(ideal, ref),
+                        cpu::meanValue(ideal) / cpu::meanValue(ref));
         }
     }
     const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Re-renders the images that README.md and docs/quality.md show: Sponza with GI off / on / indirect alone,
+# and the cone-traced indirect light of the test scenes beside the CPU reference (from the accuracy tests'
+# HDR output). Review them before committing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${SVOGI_BUILD_DIR:-build}
+cmake --build "$build_dir" --target svogi svogi_gpu_tests
+svogi="$build_dir/svogi"
+img=docs/images
+"$svogi" render --size 960x540 --gi off --out "$img/sponza-gi-off.png" --log-level warn
+"$svogi" render --size 960x540 --out "$img/sponza-gi-on.png" --log-level warn
+"$svogi" render --size 960x540 --view indirect-diffuse --out "$img/sponza-indirect.png" --log-level warn
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+MESA_SHADER_CACHE_DIR="$PWD/$build_dir/mesa-shader-cache" SVOGI_TEST_OUTPUT="$out" \
+  "$build_dir/tests/svogi_gpu_tests" --gtest_filter='IndirectAccuracy.Cornell*' >/dev/null
+# GPU left, reference right; linear radiance times an exposure, gamma 2.2, each at 2x.
+side_by_side() {  # scene exposure
+    convert "$out/indirect/$1-gpu.hdr" "$out/indirect/$1-reference.hdr" -evaluate multiply "$2" -gamma 2.2 \
+        -scale 200% +append "$img/quality-$1-indirect.png"
+}
+side_by_side cornell-sun 30
+side_by_side cornell-emissive 4
+scenes=assets/scenes/sealed-room.gltf
+"$svogi" render "$scenes" --camera inside --size 128x128 --resolution 128 --view indirect-diffuse \
+  --out "$out/inside.hdr" --log-level warn >/dev/null
+convert "$out/inside.hdr" -evaluate multiply 30 -gamma 2.2 -scale 200% "$img/quality-sealed-room-inside-indirect-x30.png"
+"$svogi" render "$scenes" --camera outside --size 256x256 --resolution 128 --out "$img/quality-sealed-room-outside.png" \
+  --log-level warn >/dev/null
+git status --short "$img"
