@@ -171,7 +171,7 @@ SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per c
 struct VoxelFragment {
     uint posXY;     // x | y << 16 (leaf coordinates)
     uint posZ;      // z
-    uint albedo;    // RGBA8: linear albedo, a = coverage
+    uint albedo;    // RGBA8: linear albedo, a = coverage (alpha x the share of the voxel the triangle covers)
     uint normal;    // x, y, z as signed 8-bit (kNormalQuant), w unused
     uint emission;  // r | g << 10 | b << 20 in units of maxEmission / kEmissionQuant
 };

@@ -1,6 +1,7 @@
 // Voxelization: the voxels of this pixel's column that the triangle touches become voxel fragments, appended
 // to the fragment list through an atomic counter. Conservative mode tests each candidate voxel of the column
-// exactly against the triangle; thin mode takes the one voxel at the pixel centre's depth.
+// exactly against the triangle and records how much of the voxel the triangle covers; thin mode takes the one
+// voxel at the pixel centre's depth.
 #define SVOGI_NO_CHILD
 #include "octree.glsl"
 #include "tribox.glsl"
@@ -27,6 +28,26 @@ void store(uint i, uvec3 voxel, uint albedo, uint normal, uint emission) {
     fragments[i].albedo = albedo;
     fragments[i].normal = normal;
     fragments[i].emission = emission;
+}
+
+// The share of the pixel square [pixel, pixel + 1]^2 that the projected triangle covers: per edge, the part of
+// the square on the triangle's side of it (linear in the centre's distance to the edge, exact for axis-aligned
+// edges), multiplied over the three edges and capped by the triangle's own area. Clipping the triangle to the
+// pixel exactly doubled the voxelization time on llvmpipe.
+float pixelCoverage(vec2 pixel) {
+    vec2 c = pixel + 0.5;
+    vec2 p[3] = vec2[3](gTri0.xy, gTri1.xy, gTri2.xy);
+    float area2 = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
+    float s = area2 > 0.0 ? 1.0 : -1.0;
+    float inside = 1.0;
+    for (int i = 0; i < 3; ++i) {
+        vec2 a = p[i], b = p[(i + 1) % 3];
+        vec2 n = s * vec2(b.y - a.y, a.x - b.x);  // outward normal
+        float l1 = abs(n.x) + abs(n.y);
+        if (l1 <= 0.0) continue;
+        inside *= clamp(0.5 - dot(n, c - a) / l1, 0.0, 1.0);
+    }
+    return min(inside, 0.5 * abs(area2));
 }
 
 void main() {
@@ -64,8 +85,19 @@ void main() {
     for (int z = z0; z <= z1; ++z)
         if (triangleOverlapsBox(gTri0, gTri1, gTri2, vec3(centre, float(z) + 0.5), halfSize)) touched |= 1u << (z - z0);
     if (touched == 0u) return;
+    // Each voxel's coverage: the triangle's area in the pixel times the share of the triangle's depth range
+    // over the pixel that falls in the voxel (never 0: the voxel is touched). Without it, every voxel that
+    // conservative voxelization adds around a thin object would count as fully covered, and a 3 cm emitter
+    // panel at 1.7 cm voxels would glow from 5 cm of sides.
+    float area = pixelCoverage(pixel) * coverage;
     uint slot = atomicAdd(counters.fragmentCount, uint(bitCount(touched)));  // one atomic per pixel
     for (int z = z0; z <= z1; ++z)
-        if ((touched & (1u << (z - z0))) != 0u)
-            store(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);
+        if ((touched & (1u << (z - z0))) != 0u) {
+            float share = reach > 1e-3
+                              ? clamp((min(zc + reach, float(z + 1)) - max(zc - reach, float(z))) / (2.0 * reach), 0.0, 1.0)
+                              : (z == int(floor(zc)) ? 1.0 : 0.0);
+            uint q = max(uint(area * share * 255.0 + 0.5), 1u);
+            store(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), (albedo & 0xFFFFFFu) | (q << 24), normal,
+                  emission);
+        }
 }

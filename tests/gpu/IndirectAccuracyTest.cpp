@@ -22,7 +22,7 @@ const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / 
 constexpr int kPixels = 128;
 constexpr int kReferenceSamples = 1024;
 constexpr double kMaeTarget = 0.30;
-constexpr double kEmissiveMaeBound = 0.45;  // target 0.30, see above
+constexpr double kEmissiveMaeBound = 0.40;  // target 0.30, see above
 constexpr double kLeakBound = 0.02;
 constexpr double kEnergyBound = 0.40;  // |mean(gpu) / mean(reference) - 1|
 

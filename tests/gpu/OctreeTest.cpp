@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <unordered_set>
 
 #include "cpu/Voxelizer.h"
@@ -165,6 +166,57 @@ TEST_F(Octree, ConservativeVoxelizationOfTheScenes) {
     for (const char* name : {"cornell-sun", "cornell-emissive", "sealed-room"})
         expectConservative(scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf")), 6, name);
     expectConservative(test::sponza(), 6, "sponza");
+}
+
+TEST_F(Octree, FragmentCoverageIsTheTrianglesShareOfTheVoxel) {
+    // A fragment's coverage (albedo alpha) is the triangle's area in the voxel's pixel times the share of its
+    // depth there: a quad over whole voxels covers them fully, one starting half-way a column by half, and a
+    // tilted one splits each pixel's area between the voxels of its column.
+    const int levels = 3;
+    const voxel::Grid grid = voxel::Grid::around({glm::vec3(0.0f), glm::vec3(8.0f)}, levels);
+    const auto at = [&](float x, float y, float z) {
+        return grid.origin + glm::vec3(x, y, z) * grid.voxelSize();
+    };
+    const auto coverage = [&](const std::vector<glm::vec3>& quad) {
+        test::GltfWriter w;
+        const int m = w.addMaterial({});
+        w.addQuad(quad[0], quad[1], quad[2], quad[3], m);
+        w.addTriangles({glm::vec3(0.0f), glm::vec3(1e-3f, 0, 0), glm::vec3(0, 1e-3f, 0)}, {}, m);
+        w.addTriangles({glm::vec3(8.0f), glm::vec3(8.0f) - glm::vec3(1e-3f, 0, 0),
+                        glm::vec3(8.0f) - glm::vec3(0, 1e-3f, 0)},
+                       {}, m);
+        OctreeRig rig(scene::loadScene(w.write(test::testOutputDir("octree"), "coverage")), levels);
+        rig.build();
+        std::map<std::uint64_t, std::uint32_t> c;  // voxel -> coverage (0..255)
+        for (const auto& f : rig.builder.readFragments())
+            c[voxel::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})] += f.albedo >> 24;
+        return c;
+    };
+    const auto key = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+        return voxel::OctreeSnapshot::key({x, y, z});
+    };
+    const auto full = coverage({at(2, 2, 3.5f), at(6, 2, 3.5f), at(6, 6, 3.5f), at(2, 6, 3.5f)});
+    for (std::uint32_t y = 2; y < 6; ++y)
+        for (std::uint32_t x = 2; x < 6; ++x)
+            EXPECT_NEAR(static_cast<double>(full.at(key(x, y, 3))), 255.0, 2.0) << x << "," << y;
+    // Neighbours that the quad's edges merely touch are kept, with next to no coverage (the minimum, 1,
+    // per triangle).
+    EXPECT_LE(full.at(key(1, 3, 3)), 2u);
+
+    const auto half = coverage({at(2.5f, 2, 3.5f), at(6, 2, 3.5f), at(6, 6, 3.5f), at(2.5f, 6, 3.5f)});
+    EXPECT_NEAR(static_cast<double>(half.at(key(2, 3, 3))), 127.5, 2.0);
+    EXPECT_NEAR(static_cast<double>(half.at(key(4, 3, 3))), 255.0, 2.0);
+
+    // z = 2.5 + 0.5 (x - 2): each pixel's depth range spans a quarter voxel each way of its centre.
+    const auto tilted = coverage({at(2, 2, 2.5f), at(6, 2, 4.5f), at(6, 6, 4.5f), at(2, 6, 2.5f)});
+    for (std::uint32_t x = 2; x < 6; ++x) {
+        std::uint32_t column = 0;
+        for (std::uint32_t z = 0; z < 8; ++z) {
+            auto it = tilted.find(key(x, 3, z));
+            if (it != tilted.end()) column += it->second;
+        }
+        EXPECT_NEAR(static_cast<double>(column), 255.0, 4.0) << "column x = " << x;
+    }
 }
 
 TEST_F(Octree, ThinVoxelsAreASubsetOfConservativeOnes) {
