@@ -11,22 +11,6 @@ layout(local_size_x = kGroupSize) in;
 
 #include "../voxel/dispatch.glsl"
 
-// A child as a ray travelling along face direction `face` (0 +x, 1 -x, ...) sees it: premultiplied, opacity.
-vec4 childSeen(uint child, uint face, bool leaf) {
-    uint word = nodeChild[child];
-    if (leaf) {
-        const vec3 kFaces[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0), vec3(0, 0, 1),
-                                       vec3(0, 0, -1));
-        float a = float(leafAxisOpacity(nodeOpacity(word), nodeNormal[child])[face / 2u]) / 255.0;
-        return vec4(a * leafFacing(word, kFaces[face]) * unpackRgb9e5(nodeRadiance[child]), a);
-    }
-    uint tile = childTile(word);
-    if (tile == 0u) return vec4(0.0);
-    uint base = tile * kTileDataWords;
-    float a = float(unpackOpacity3(tileData[base + kTileOpacityWord])[face / 2u]) / 255.0;
-    return vec4(a * unpackRgb9e5(tileData[base + face]), a);
-}
-
 void main() {
     uint r = octree.batch.z;
     uint i = threadIndex();
@@ -38,18 +22,49 @@ void main() {
         return;
     }
     bool leaves = octree.batch.y + 1u == octree.dims.y;
+    // Each child's words once: its axis opacities and (leaves) radiance; interior children's directional
+    // radiance is read per face below.
+    uint words[8], childTiles[8];
+    vec3 opacity[8], leafRadiance[8];
+    for (uint k = 0u; k < 8u; ++k) {
+        uint child = tile * 8u + k;
+        uint word = nodeChild[child];
+        words[k] = word;
+        childTiles[k] = leaves ? 0u : childTile(word);
+        leafRadiance[k] = vec3(0.0);
+        if (leaves) {
+            opacity[k] = vec3(leafAxisOpacity(nodeOpacity(word), nodeNormal[child])) / 255.0;
+            leafRadiance[k] = unpackRgb9e5(nodeRadiance[child]);
+        } else {
+            opacity[k] = childTiles[k] == 0u
+                             ? vec3(0.0)
+                             : vec3(unpackOpacity3(tileData[childTiles[k] * kTileDataWords + kTileOpacityWord])) / 255.0;
+        }
+    }
+    const vec3 kFaces[6] = vec3[6](vec3(1, 0, 0), vec3(-1, 0, 0), vec3(0, 1, 0), vec3(0, -1, 0), vec3(0, 0, 1),
+                                   vec3(0, 0, -1));
     vec3 mean = vec3(0.0);
     for (uint face = 0u; face < 6u; ++face) {
-        uint bit = 1u << (face / 2u);
+        uint axis = face / 2u, bit = 1u << axis;
         bool positive = (face & 1u) == 0u;
+        // What a ray travelling along this face direction sees of each child: premultiplied radiance.
+        vec3 seen[8];
+        for (uint k = 0u; k < 8u; ++k) {
+            float a = opacity[k][axis];
+            if (a <= 0.0)
+                seen[k] = vec3(0.0);
+            else if (leaves)
+                seen[k] = a * leafFacing(words[k], kFaces[face]) * leafRadiance[k];
+            else
+                seen[k] = a * unpackRgb9e5(tileData[childTiles[k] * kTileDataWords + face]);
+        }
         vec3 c = vec3(0.0);
         float a = 0.0;
         for (uint k = 0u; k < 8u; ++k) {
             if ((k & bit) != 0u) continue;
-            vec4 nearS = childSeen(tile * 8u + (positive ? k : (k | bit)), face, leaves);
-            vec4 farS = childSeen(tile * 8u + (positive ? (k | bit) : k), face, leaves);
-            c += nearS.rgb + (1.0 - nearS.a) * farS.rgb;
-            a += 1.0 - (1.0 - nearS.a) * (1.0 - farS.a);
+            uint nearK = positive ? k : (k | bit), farK = positive ? (k | bit) : k;
+            c += seen[nearK] + (1.0 - opacity[nearK][axis]) * seen[farK];
+            a += 1.0 - (1.0 - opacity[nearK][axis]) * (1.0 - opacity[farK][axis]);
         }
         vec3 radiance = a > 0.0 ? c / a : vec3(0.0);
         tileData[tile * kTileDataWords + face] = packRgb9e5(radiance);
