@@ -113,14 +113,40 @@ struct ConeResult {
 
 // Distance along a ray to the first surface that stops it, marched through the nodes one level above the
 // leaves (nearest node per step); maxDist when it meets none.
+// Empty space is skipped: when the descent ends in an empty node above `level`, the march jumps to its first
+// step past that node's far side (the same steps as without skipping, minus the empty ones).
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
     uint level = octree.dims.y > 0u ? octree.dims.y - 1u : 0u;
     float size = octree.grid.w / float(1u << level);
+    float stride = 0.5 * size;
+    vec3 invDir = 1.0 / max(abs(dir), vec3(1e-8)) * sign(dir);
     float transmit = 1.0;
-    for (float t = startDist; t < maxDist; t += 0.5 * size) {
-        ivec3 c = ivec3(floor((origin + dir * t - octree.grid.xyz) / size));
-        uint node = lookupNode(c, level);
-        if (node == kInvalidNode) continue;
+    for (float k = 0.0; startDist + k * stride < maxDist; k += 1.0) {
+        float t = startDist + k * stride;
+        vec3 u = (origin + dir * t - octree.grid.xyz) / size;
+        ivec3 c = ivec3(floor(u));
+        int n = 1 << level;
+        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) continue;
+        // Descend; stop at the first empty slot.
+        uvec3 q = uvec3(c);
+        uint node = 0u, empty = level + 1u;
+        for (uint l = 1u; l <= level; ++l) {
+            uint tile = childTile(nodeChild[node]);
+            if (tile == 0u) {
+                empty = l - 1u;
+                break;
+            }
+            node = tile * 8u + octantOf(q >> (level - l));
+        }
+        if (empty <= level) {
+            float esize = octree.grid.w / float(1u << empty);
+            vec3 lo = octree.grid.xyz + vec3(q >> (level - empty)) * esize;
+            vec3 far = lo + step(vec3(0.0), dir) * esize;
+            vec3 tAxis = (far - origin) * invDir;
+            float tExit = min(tAxis.x, min(tAxis.y, tAxis.z));
+            k = max(k, ceil((tExit - startDist) / stride) - 1.0);
+            continue;
+        }
         transmit *= 1.0 - nodeSample(node, dir, level).opacity;
         if (transmit < wallTransmittance) return t;
     }
