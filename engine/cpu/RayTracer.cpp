@@ -61,6 +61,23 @@ void parallelRows(int height, F&& f) {
     for (auto& th : threads) th.join();
 }
 
+// Runs `radiance(x, y)` for every pixel, rows in parallel, into an RGBA image (alpha 1).
+template <typename F>
+ImageF renderPixels(int width, int height, F&& radiance) {
+    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
+    parallelRows(height, [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            const glm::vec3 L = radiance(x, y);
+            float* p = img.at(x, y);
+            p[0] = L.x;
+            p[1] = L.y;
+            p[2] = L.z;
+            p[3] = 1.0f;
+        }
+    });
+    return img;
+}
+
 }  // namespace
 
 RayTracer::RayTracer(const scene::Scene& s) : scene_(s) {
@@ -235,21 +252,13 @@ glm::vec3 ReferenceCamera::rayThroughPixelCentre(int x, int y, int width, int he
 }
 
 ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height) {
-    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
-    parallelRows(height, [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
-            Hit h;
-            glm::vec3 L(0.0f);
-            if (rt.closestHit(cam.position, d, 1e30f, h)) L = rt.directDiffuse(rt.surface(h, d));
-            float* p = img.at(x, y);
-            p[0] = L.x;
-            p[1] = L.y;
-            p[2] = L.z;
-            p[3] = 1.0f;
-        }
+    return renderPixels(width, height, [&](int x, int y) {
+        const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+        Hit h;
+        glm::vec3 L(0.0f);
+        if (rt.closestHit(cam.position, d, 1e30f, h)) L = rt.directDiffuse(rt.surface(h, d));
+        return L;
     });
-    return img;
 }
 
 namespace {
@@ -297,136 +306,119 @@ struct SurfaceSampler {
 
 ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                              const ReferenceSettings& settings) {
-    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
     const scene::Scene& sc = rt.scene();
     const float eps = 1e-4f * std::max(1.0f, glm::length(sc.bounds.size()));
     const SurfaceSampler surfaces(sc);
     // Multiple importance sampling (balance heuristic) of cosine-weighted directions and surface points.
     const int nh = settings.indirectSamples;
     const int na = surfaces.total > 0.0 ? settings.indirectSamples : 0;
-    parallelRows(height, [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            Rng rng(settings.seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
-            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
-            Hit h;
-            glm::vec3 L(0.0f);
-            if (rt.closestHit(cam.position, d, 1e30f, h)) {
-                const auto s = rt.surface(h, d);
-                const glm::vec3 n = s.normal;
-                const glm::vec3 origin = s.position + n * eps;
-                const glm::vec3 t = std::abs(n.x) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)))
-                                                         : glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
-                const glm::vec3 b = glm::cross(n, t);
-                glm::dvec3 irradiance(0.0);
-                const int side = static_cast<int>(std::sqrt(static_cast<float>(nh)));
-                for (int i = 0; i < nh; ++i) {
-                    const float u1 = i < side * side ? ((i % side) + rng.next()) / side : rng.next();
-                    const float u2 = i < side * side ? ((i / side) + rng.next()) / side : rng.next();
-                    const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
-                    const glm::vec3 w = glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b +
-                                                       std::sqrt(std::max(0.0f, 1.0f - u1)) * n);
-                    Hit h2;
-                    if (!rt.closestHit(origin, w, 1e30f, h2)) continue;
-                    const auto s2 = rt.surface(h2, w);
-                    const glm::vec3 L1 = rt.directDiffuse(s2);
-                    const double cosX = std::max(0.0f, glm::dot(n, w));
-                    const double pH = cosX / kPi;
-                    const double cosY = std::abs(glm::dot(s2.normal, w));
-                    const double pA = cosY > 0.0 ? surfaces.areaPdf(h2.triangle) * h2.t * h2.t / cosY : 0.0;
-                    const double weight = nh * pH / (nh * pH + na * pA);
-                    if (pH > 0.0) irradiance += glm::dvec3(L1) * (weight * cosX / pH / nh);
-                }
-                for (int j = 0; j < na; ++j) {
-                    const std::uint32_t tri = surfaces.pick(rng.next());
-                    float su = rng.next(), sv = rng.next();
-                    if (su + sv > 1.0f) {
-                        su = 1.0f - su;
-                        sv = 1.0f - sv;
-                    }
-                    const auto& V = sc.vertices;
-                    const auto& I = sc.indices;
-                    const glm::vec3 pa = V[I[3 * tri]].position, pb = V[I[3 * tri + 1]].position,
-                                    pc = V[I[3 * tri + 2]].position;
-                    const glm::vec3 py = pa + su * (pb - pa) + sv * (pc - pa);
-                    glm::vec3 dv = py - s.position;
-                    const float dist = glm::length(dv);
-                    if (dist <= 2.0f * eps) continue;
-                    const glm::vec3 w = dv / dist;
-                    const double cosX = glm::dot(n, w);
-                    if (cosX <= 0.0) continue;
-                    // The point must be the first surface along w (the hit tells its triangle too).
-                    Hit h2;
-                    if (!rt.closestHit(origin, w, dist + eps, h2) || h2.triangle != tri) continue;
-                    const auto s2 = rt.surface(h2, w);
-                    const double cosY = std::abs(glm::dot(s2.normal, w));
-                    if (cosY <= 0.0) continue;
-                    const double pOmega = surfaces.areaPdf(tri) * h2.t * h2.t / cosY;
-                    const double pH = cosX / kPi;
-                    const double weight = na * pOmega / (nh * pH + na * pOmega);
-                    irradiance += glm::dvec3(rt.directDiffuse(s2)) * (weight * cosX / pOmega / na);
-                }
-                L = s.albedo / kPi * glm::vec3(irradiance);
+    return renderPixels(width, height, [&](int x, int y) {
+        Rng rng(settings.seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
+        const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+        Hit h;
+        glm::vec3 L(0.0f);
+        if (rt.closestHit(cam.position, d, 1e30f, h)) {
+            const auto s = rt.surface(h, d);
+            const glm::vec3 n = s.normal;
+            const glm::vec3 origin = s.position + n * eps;
+            const glm::vec3 t = std::abs(n.x) < 0.9f ? glm::normalize(glm::cross(n, glm::vec3(1, 0, 0)))
+                                                     : glm::normalize(glm::cross(n, glm::vec3(0, 1, 0)));
+            const glm::vec3 b = glm::cross(n, t);
+            glm::dvec3 irradiance(0.0);
+            const int side = static_cast<int>(std::sqrt(static_cast<float>(nh)));
+            for (int i = 0; i < nh; ++i) {
+                const float u1 = i < side * side ? ((i % side) + rng.next()) / side : rng.next();
+                const float u2 = i < side * side ? ((i / side) + rng.next()) / side : rng.next();
+                const float r = std::sqrt(u1), phi = 2.0f * kPi * u2;
+                const glm::vec3 w = glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b +
+                                                   std::sqrt(std::max(0.0f, 1.0f - u1)) * n);
+                Hit h2;
+                if (!rt.closestHit(origin, w, 1e30f, h2)) continue;
+                const auto s2 = rt.surface(h2, w);
+                const glm::vec3 L1 = rt.directDiffuse(s2);
+                const double cosX = std::max(0.0f, glm::dot(n, w));
+                const double pH = cosX / kPi;
+                const double cosY = std::abs(glm::dot(s2.normal, w));
+                const double pA = cosY > 0.0 ? surfaces.areaPdf(h2.triangle) * h2.t * h2.t / cosY : 0.0;
+                const double weight = nh * pH / (nh * pH + na * pA);
+                if (pH > 0.0) irradiance += glm::dvec3(L1) * (weight * cosX / pH / nh);
             }
-            float* p = img.at(x, y);
-            p[0] = L.x;
-            p[1] = L.y;
-            p[2] = L.z;
-            p[3] = 1.0f;
+            for (int j = 0; j < na; ++j) {
+                const std::uint32_t tri = surfaces.pick(rng.next());
+                float su = rng.next(), sv = rng.next();
+                if (su + sv > 1.0f) {
+                    su = 1.0f - su;
+                    sv = 1.0f - sv;
+                }
+                const auto& V = sc.vertices;
+                const auto& I = sc.indices;
+                const glm::vec3 pa = V[I[3 * tri]].position, pb = V[I[3 * tri + 1]].position,
+                                pc = V[I[3 * tri + 2]].position;
+                const glm::vec3 py = pa + su * (pb - pa) + sv * (pc - pa);
+                glm::vec3 dv = py - s.position;
+                const float dist = glm::length(dv);
+                if (dist <= 2.0f * eps) continue;
+                const glm::vec3 w = dv / dist;
+                const double cosX = glm::dot(n, w);
+                if (cosX <= 0.0) continue;
+                // The point must be the first surface along w (the hit tells its triangle too).
+                Hit h2;
+                if (!rt.closestHit(origin, w, dist + eps, h2) || h2.triangle != tri) continue;
+                const auto s2 = rt.surface(h2, w);
+                const double cosY = std::abs(glm::dot(s2.normal, w));
+                if (cosY <= 0.0) continue;
+                const double pOmega = surfaces.areaPdf(tri) * h2.t * h2.t / cosY;
+                const double pH = cosX / kPi;
+                const double weight = na * pOmega / (nh * pH + na * pOmega);
+                irradiance += glm::dvec3(rt.directDiffuse(s2)) * (weight * cosX / pOmega / na);
+            }
+            L = s.albedo / kPi * glm::vec3(irradiance);
         }
+        return L;
     });
-    return img;
 }
 
 ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                                const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
                                std::uint32_t seed) {
-    ImageF img{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)};
     const float eps = 1e-4f * std::max(1.0f, glm::length(rt.scene().bounds.size()));
     const float cosHalf = std::cos(0.5f * aperture);
     const auto frame = [](const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
         t = glm::normalize(glm::cross(n, std::abs(n.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
         b = glm::cross(n, t);
     };
-    parallelRows(height, [&](int y) {
-        for (int x = 0; x < width; ++x) {
-            Rng rng(seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
-            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
-            Hit h;
-            glm::vec3 L(0.0f);
-            if (rt.closestHit(cam.position, d, 1e30f, h)) {
-                const auto s = rt.surface(h, d);
-                glm::vec3 t, b;
-                frame(s.normal, t, b);
-                glm::dvec3 irradiance(0.0);
-                for (const glm::vec4& c : cones) {
-                    const glm::vec3 axis = glm::normalize(t * c.x + b * c.y + s.normal * c.z);
-                    glm::vec3 at, ab;
-                    frame(axis, at, ab);
-                    glm::dvec3 sum(0.0);
-                    for (int k = 0; k < samplesPerCone; ++k) {
-                        const float ct = 1.0f - rng.next() * (1.0f - cosHalf);
-                        const float st = std::sqrt(std::max(0.0f, 1.0f - ct * ct)),
-                                    phi = 2.0f * kPi * rng.next();
-                        const glm::vec3 w = at * (st * std::cos(phi)) + ab * (st * std::sin(phi)) + axis * ct;
-                        Hit h2;
-                        // Directions under the horizon see the surface itself: nothing.
-                        if (glm::dot(w, s.normal) <= 0.0f ||
-                            !rt.closestHit(s.position + s.normal * eps, w, 1e30f, h2))
-                            continue;
-                        sum += glm::dvec3(rt.directDiffuse(rt.surface(h2, w)));
-                    }
-                    irradiance += static_cast<double>(c.w) * sum / static_cast<double>(samplesPerCone);
+    return renderPixels(width, height, [&](int x, int y) {
+        Rng rng(seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
+        const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+        Hit h;
+        glm::vec3 L(0.0f);
+        if (rt.closestHit(cam.position, d, 1e30f, h)) {
+            const auto s = rt.surface(h, d);
+            glm::vec3 t, b;
+            frame(s.normal, t, b);
+            glm::dvec3 irradiance(0.0);
+            for (const glm::vec4& c : cones) {
+                const glm::vec3 axis = glm::normalize(t * c.x + b * c.y + s.normal * c.z);
+                glm::vec3 at, ab;
+                frame(axis, at, ab);
+                glm::dvec3 sum(0.0);
+                for (int k = 0; k < samplesPerCone; ++k) {
+                    const float ct = 1.0f - rng.next() * (1.0f - cosHalf);
+                    const float st = std::sqrt(std::max(0.0f, 1.0f - ct * ct)), phi = 2.0f * kPi * rng.next();
+                    const glm::vec3 w = at * (st * std::cos(phi)) + ab * (st * std::sin(phi)) + axis * ct;
+                    Hit h2;
+                    // Directions under the horizon see the surface itself: nothing.
+                    if (glm::dot(w, s.normal) <= 0.0f ||
+                        !rt.closestHit(s.position + s.normal * eps, w, 1e30f, h2))
+                        continue;
+                    sum += glm::dvec3(rt.directDiffuse(rt.surface(h2, w)));
                 }
-                L = s.albedo / kPi * glm::vec3(irradiance);
+                irradiance += static_cast<double>(c.w) * sum / static_cast<double>(samplesPerCone);
             }
-            float* p = img.at(x, y);
-            p[0] = L.x;
-            p[1] = L.y;
-            p[2] = L.z;
-            p[3] = 1.0f;
+            L = s.albedo / kPi * glm::vec3(irradiance);
         }
+        return L;
     });
-    return img;
 }
 
 }  // namespace svogi::cpu
