@@ -112,9 +112,9 @@ struct ConeResult {
 };
 
 // Distance along a ray to the first surface that stops it, marched through the nodes one level above the
-// leaves (nearest node per step); maxDist when it meets none.
-// Empty space is skipped: when the descent ends in an empty node above `level`, the march jumps to its first
-// step past that node's far side (the same steps as without skipping, minus the empty ones).
+// leaves (nearest node per step); maxDist when it meets none. Empty space is skipped: when the descent ends in
+// an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
+// without skipping, minus the empty ones).
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
     uint level = octree.dims.y > 0u ? octree.dims.y - 1u : 0u;
     float size = octree.grid.w / float(1u << level);
