@@ -31,6 +31,7 @@ expect_error "unknown option" "--bogus" render "$scene" --out "$out/x.png" --bog
 expect_error "bad field of view" "--fov" render "$scene" --out "$out/x.png" --fov -5 --log-level off
 expect_error "bad cone count" "--cones" render "$scene" --out "$out/x.png" --cones 40 --log-level off
 expect_error "bad aperture" "--aperture" render "$scene" --out "$out/x.png" --aperture 2 --log-level off
+expect_error "bad trace resolution" "--trace" render "$scene" --out "$out/x.png" --trace quarter --log-level off
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
@@ -48,5 +49,7 @@ head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; 
 cmp -s "$out/cones6.hdr" "$out/cones1.hdr" && { echo "FAIL --cones 1 --aperture 20 rendered the default image"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
+"$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }
+grep -q '"upsample"' "$out/bench-half.json" || { echo "FAIL bench --trace half has no upsample stage"; fail=1; }
 [ $fail -eq 0 ] && echo "cli: all passed"
 exit $fail

@@ -101,6 +101,7 @@ void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.gi().settings.enabled = o.gi == "on";
     if (o.cones > 0) r.gi().settings.coneCount = o.cones;
     if (o.apertureDeg > 0.0f) r.gi().settings.apertureDeg = o.apertureDeg;
+    r.gi().settings.halfResolution = o.trace == "half";
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;

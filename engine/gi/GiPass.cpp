@@ -19,6 +19,8 @@ void GiSettings::drawUi() {
     ImGui::Checkbox("GI", &enabled);
     ImGui::SameLine();
     ImGui::Checkbox("specular cone", &specular);
+    ImGui::SameLine();
+    ImGui::Checkbox("half resolution", &halfResolution);
     ImGui::Checkbox("stop cones at walls", &stopAtWall);
     ImGui::SliderFloat("wall transmittance", &wallTransmittance, 0.01f, 0.99f);
     ImGui::SliderFloat("wall margin", &wallMargin, 1.0f, 4.0f, "x%.2f");
@@ -41,12 +43,13 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
     : registry_(programs),
       inject_({{GL_COMPUTE_SHADER, "gi/inject.comp"}}),
       radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
-      trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}) {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_}) registry_.add(p);
+      trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}),
+      upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}) {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_}) registry_.add(p);
 }
 
 GiPass::~GiPass() {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_}) registry_.remove(p);
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_}) registry_.remove(p);
 }
 
 void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
@@ -108,32 +111,53 @@ void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shad
 
 void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer,
                    platform::Profiler& profiler) {
-    platform::Profiler::Scope scope(profiler, "trace");
     const int w = gbuffer.width(), h = gbuffer.height();
     if (!diffuse_ || diffuse_.desc().width != w || diffuse_.desc().height != h) {
         diffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.diffuse");
         specular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.specular");
     }
-    const float side = octree.grid().side;
-    gpu::ConeParams c{};
-    const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
-    const float aperture = glm::radians(settings.apertureDeg);
-    c.diffuse = glm::vec4(static_cast<float>(count), aperture,
-                          settings.maxDistance > 0.0f ? settings.maxDistance : side, settings.stepFactor);
-    c.start = glm::vec4(settings.startOffset, settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f,
-                        settings.specular ? 1.0f : 0.0f, 1.0f);
-    c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
-                           glm::radians(settings.minSpecularApertureDeg));
-    c.stop =
-        glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin, 0.0f);
-    coneSet(count, aperture, c.cones);
-    coneParams_.update(c);
-    coneParams_.bind(gpu::kUboPass + 1);
-    octree.bindForReading();
-    gbuffer.bindForReading();
+    const int scale = settings.halfResolution ? 2 : 1;
+    const int tw = (w + scale - 1) / scale, th = (h + scale - 1) / scale;
+    if (scale > 1 && (!halfDiffuse_ || halfDiffuse_.desc().width != tw || halfDiffuse_.desc().height != th)) {
+        halfDiffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.diffuse.half");
+        halfSpecular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.specular.half");
+    }
+    const gl::Texture& diffuseTarget = scale > 1 ? halfDiffuse_ : diffuse_;
+    const gl::Texture& specularTarget = scale > 1 ? halfSpecular_ : specular_;
+    {
+        platform::Profiler::Scope scope(profiler, "trace");
+        const float side = octree.grid().side;
+        gpu::ConeParams c{};
+        const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
+        const float aperture = glm::radians(settings.apertureDeg);
+        c.diffuse = glm::vec4(static_cast<float>(count), aperture,
+                              settings.maxDistance > 0.0f ? settings.maxDistance : side, settings.stepFactor);
+        c.start =
+            glm::vec4(settings.startOffset, settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f,
+                      settings.specular ? 1.0f : 0.0f, 1.0f);
+        c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
+                               glm::radians(settings.minSpecularApertureDeg));
+        c.stop = glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin,
+                           0.0f);
+        c.trace = glm::vec4(static_cast<float>(scale), 0.0f, 0.0f, 0.0f);
+        coneSet(count, aperture, c.cones);
+        coneParams_.update(c);
+        coneParams_.bind(gpu::kUboPass + 1);
+        octree.bindForReading();
+        gbuffer.bindForReading();
+        glBindImageTexture(0, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(1, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        trace_.use();
+        glDispatchCompute(static_cast<GLuint>((tw + 7) / 8), static_cast<GLuint>((th + 7) / 8), 1);
+        glMemoryBarrier(kBarriers);
+    }
+    if (scale == 1) return;
+    platform::Profiler::Scope scope(profiler, "upsample");
     glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(1, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    trace_.use();
+    glBindImageTexture(2, halfDiffuse_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(3, halfSpecular_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    upsample_.use();
     glDispatchCompute(static_cast<GLuint>((w + 7) / 8), static_cast<GLuint>((h + 7) / 8), 1);
     glMemoryBarrier(kBarriers);
 }

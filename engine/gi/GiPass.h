@@ -23,7 +23,9 @@ struct GiSettings {
     float startOffset = 1.5f;   //!< cone origin off the surface along its normal, in leaf voxels, 0..4
     float aoDistance = 0.0f;    //!< distance over which AO gathers opacity, world (0: 1/8 of the cube side)
     bool specular = true;       //!< trace the specular cone
-    bool stopAtWall = true;     //!< end each cone just past the first wall its axis meets (less leaking)
+    bool halfResolution =
+        false;               //!< trace at half width and height, upsampled by depth and normal (~4x faster)
+    bool stopAtWall = true;  //!< end each cone just past the first wall its axis meets (less leaking)
     float wallTransmittance = 0.5f;  //!< transmittance along the axis that counts as a wall, 0.01..0.99
     float wallMargin = 1.25f;  //!< how far past the axis' hit the cone may still gather, x distance, 1..4
     float minSpecularApertureDeg = 6.0f;  //!< narrowest specular cone, degrees 1..60
@@ -57,10 +59,11 @@ class GiPass {
 
   private:
     gl::ProgramRegistry& registry_;
-    gl::Program inject_, radianceMipmap_, trace_;
+    gl::Program inject_, radianceMipmap_, trace_, upsample_;
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;
     gl::Texture diffuse_, specular_;
+    gl::Texture halfDiffuse_, halfSpecular_;  // the trace's own targets at half resolution
 };
 
 }  // namespace svogi::gi

@@ -13,6 +13,12 @@ float smithVisibility(float nv, float nl, float a2) {
 
 vec3 fresnelSchlick(vec3 f0, float vh) { return f0 + (1.0 - f0) * pow(1.0 - vh, 5.0); }
 
+// The share of light mirrored towards the viewer by a surface (metallic-roughness F0, Schlick at n.v): what the
+// cone-traced indirect specular radiance is weighted by.
+vec3 specularReflectance(vec3 baseColor, float metallic, vec3 n, vec3 v) {
+    return fresnelSchlick(mix(vec3(0.04), baseColor, metallic), max(dot(n, v), 0.0));
+}
+
 // Outgoing radiance per unit irradiance from direction l (already multiplied by cos on the caller's side).
 vec3 brdf(vec3 n, vec3 v, vec3 l, vec3 baseColor, float roughness, float metallic) {
     vec3 h = normalize(v + l);

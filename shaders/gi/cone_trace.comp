@@ -17,20 +17,25 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 void main() {
     ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
-    ivec2 size = imageSize(uDiffuseOut);
-    if (any(greaterThanEqual(pix, size))) return;
-    float depth = texelFetch(uDepth, pix, 0).r;
+    if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) return;
+    // At half resolution a traced pixel takes the G-buffer texel at its top-left (gi/upsample.comp knows).
+    ivec2 size = textureSize(uDepth, 0);
+    ivec2 texel = min(pix * int(cone.trace.x), size - 1);
+    // Traced at half resolution, the light is stored without the surface's albedo and Fresnel, which the
+    // upsample applies per full-resolution pixel (so textures stay sharp).
+    bool demodulated = cone.trace.x > 1.0;
+    float depth = texelFetch(uDepth, texel, 0).r;
     if (depth >= 1.0) {
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0));
         return;
     }
-    vec2 uv = (vec2(pix) + 0.5) / vec2(size);
+    vec2 uv = (vec2(texel) + 0.5) / vec2(size);
     vec4 wp = frame.invViewProj * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
     vec3 p = wp.xyz / wp.w;
-    vec3 n = normalize(texelFetch(uNormal, pix, 0).xyz);
-    vec3 albedo = texelFetch(uAlbedo, pix, 0).rgb;
-    vec2 rm = texelFetch(uMaterial, pix, 0).rg;
+    vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
+    vec3 albedo = texelFetch(uAlbedo, texel, 0).rgb;
+    vec2 rm = texelFetch(uMaterial, texel, 0).rg;
     vec3 v = normalize(frame.cameraPos.xyz - p);
 
     float leaf = octree.grid.w / float(octree.dims.x);
@@ -54,7 +59,7 @@ void main() {
             gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
             occlusion += c.w * r.aoOcclusion;
         }
-        diffuse = albedo / PI * gathered;
+        diffuse = (demodulated ? vec3(1.0) : albedo) / PI * gathered;
         ao = clamp(1.0 - occlusion / PI, 0.0, 1.0);
     }
     vec3 specular = vec3(0.0);
@@ -62,8 +67,7 @@ void main() {
         vec3 rdir = reflect(-v, n);
         float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.strength.w, PI * 0.5);
         ConeResult r = traceCone(origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0, cone.stop);
-        vec3 f0 = mix(vec3(0.04), albedo, rm.y);
-        specular = fresnelSchlick(f0, max(dot(n, v), 0.0)) * r.radiance;
+        specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
     }
     imageStore(uDiffuseOut, pix, vec4(diffuse, ao));
     imageStore(uSpecularOut, pix, vec4(specular, 1.0));

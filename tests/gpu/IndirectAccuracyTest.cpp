@@ -129,6 +129,44 @@ TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
     EXPECT_LE(in, kLeakBound * out) << "light leaks into the closed room";
 }
 
+TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
+    // Traced at half width and height and upsampled by depth and normal, the indirect light stays close to
+    // the full-resolution trace; the emissive scene's sharp panel edges cost it most.
+    for (const auto& [file, bound] : {std::pair{"cornell-sun.gltf", 0.06}, {"cornell-emissive.gltf", 0.15}}) {
+        const scene::Scene s = scene::loadScene(kScenes / file);
+        render::Renderer r(test::glContext().info(), s);
+        r.octree().settings.levels = 7;
+        const scene::Camera& cam = *s.findCamera("front");
+        const auto full = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
+        r.gi().settings.halfResolution = true;
+        const auto half = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
+        const double mae = cpu::relativeMeanAbsoluteError(half.hdr, full.hdr);
+        // Along silhouettes (a 4-neighbour more than 10 % nearer or farther) the upsample must keep each
+        // side's own light rather than blend across the edge.
+        const auto depth = test::renderView(r, cam, kPixels, kPixels, "depth");
+        double edgeError = 0.0, edgeSum = 0.0;
+        for (int y = 1; y + 1 < kPixels; ++y)
+            for (int x = 1; x + 1 < kPixels; ++x) {
+                const float d = depth.hdr.at(x, y)[0];
+                bool edge = false;
+                for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+                    edge = edge || std::abs(depth.hdr.at(x + dx, y + dy)[0] - d) > 0.1f * d;
+                if (!edge) continue;
+                for (int c = 0; c < 3; ++c) {
+                    edgeError += std::abs(half.hdr.at(x, y)[c] - full.hdr.at(x, y)[c]);
+                    edgeSum += full.hdr.at(x, y)[c];
+                }
+            }
+        std::printf(
+            "%s: half-resolution trace against full resolution, relative MAE %.3f, on silhouettes %.3f\n",
+            file, mae, edgeError / edgeSum);
+        EXPECT_GT(mae, 0.0) << "the half-resolution path was not taken";
+        EXPECT_LE(mae, bound) << file;
+        // 0.14 (sun) and 0.38 (emissive) with plain bilinear weights.
+        EXPECT_LE(edgeError / edgeSum, 0.10) << file << " on silhouettes";
+    }
+}
+
 TEST_F(IndirectAccuracy, StaticSceneRebuiltEveryFrameIsStable) {
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
     render::Renderer r(test::glContext().info(), s);
