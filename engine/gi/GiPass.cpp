@@ -151,7 +151,15 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
         glDispatchCompute(static_cast<GLuint>((tw + 7) / 8), static_cast<GLuint>((th + 7) / 8), 1);
         glMemoryBarrier(kBarriers);
     }
-    if (scale == 1) return;
+    // No image bindings outlive the pass.
+    const auto unbindImages = [] {
+        for (GLuint unit = 0; unit < 4; ++unit)
+            glBindImageTexture(unit, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    };
+    if (scale == 1) {
+        unbindImages();
+        return;
+    }
     platform::Profiler::Scope scope(profiler, "upsample");
     glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(1, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
@@ -160,6 +168,7 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
     upsample_.use();
     glDispatchCompute(static_cast<GLuint>((w + 7) / 8), static_cast<GLuint>((h + 7) / 8), 1);
     glMemoryBarrier(kBarriers);
+    unbindImages();
 }
 
 }  // namespace svogi::gi
