@@ -5,6 +5,9 @@ svogi=$1; root=$2; out=$3
 mkdir -p "$out"
 rm -f "$out/window.png"
 xvfb-run -a -s "-screen 0 800x600x24" "$svogi" view "$root/assets/scenes/cornell-sun.gltf" --size 320x240 \
-    --frames 3 --screenshot "$out/window.png" --log-level warn || { echo "FAIL svogi view exited with $?"; exit 1; }
+    --frames 3 --screenshot "$out/window.png" --log-level info >"$out/window.log" 2>&1 ||
+    { echo "FAIL svogi view exited with $?"; cat "$out/window.log"; exit 1; }
 [ -s "$out/window.png" ] || { echo "FAIL no screenshot"; exit 1; }
+# Xvfb's GL is llvmpipe: the window traces at half resolution unless told otherwise.
+grep -q "half resolution" "$out/window.log" || { echo "FAIL view did not pick the half-resolution trace"; exit 1; }
 echo "window: ok ($out/window.png)"

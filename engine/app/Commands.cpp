@@ -101,7 +101,7 @@ void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.gi().settings.enabled = o.gi == "on";
     if (o.cones > 0) r.gi().settings.coneCount = o.cones;
     if (o.apertureDeg > 0.0f) r.gi().settings.apertureDeg = o.apertureDeg;
-    r.gi().settings.halfResolution = o.trace == "half";
+    r.gi().settings.halfResolution = o.trace == "half";  // "auto": see runView
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;
@@ -174,6 +174,11 @@ int runView(const ViewOptions& o) {
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
     render::Renderer renderer(window.info(), s);
     applySunOverride(o.common, renderer);
+    // Full-resolution cone tracing takes seconds per frame on a software renderer: keep the window usable.
+    if (o.common.trace == "auto" && window.info().softwareRenderer) {
+        renderer.gi().settings.halfResolution = true;
+        spdlog::info("cone tracing at half resolution on a software renderer (--trace full to change)");
+    }
     ui::ImGuiLayer ui(window.handle());
 
     PanelState panel;

@@ -41,8 +41,9 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--aperture", o.apertureDeg, "diffuse cone aperture in degrees (default 60)")
         ->check(CLI::Range(10.0f, 120.0f));
     cmd->add_option("--trace", o.trace,
-                    "cone-tracing resolution: full, or half (upsampled by depth and normal)")
-        ->check(CLI::IsMember({"full", "half"}));
+                    "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in "
+                    "view on a software renderer, else full)")
+        ->check(CLI::IsMember({"auto", "full", "half"}));
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }
