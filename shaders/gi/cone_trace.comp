@@ -30,9 +30,7 @@ void main() {
         imageStore(uSpecularOut, pix, vec4(0.0));
         return;
     }
-    vec2 uv = (vec2(texel) + 0.5) / vec2(size);
-    vec4 wp = frame.invViewProj * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
-    vec3 p = wp.xyz / wp.w;
+    vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(size), depth);
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
     vec3 albedo = texelFetch(uAlbedo, texel, 0).rgb;
     vec2 rm = texelFetch(uMaterial, texel, 0).rg;

@@ -16,10 +16,8 @@ layout(rgba16f, binding = 3) readonly uniform image2D uHalfSpecular;
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
-vec3 worldPosition(ivec2 texel, ivec2 size) {
-    vec2 uv = (vec2(texel) + 0.5) / vec2(size);
-    vec4 wp = frame.invViewProj * vec4(vec3(uv, texelFetch(uDepth, texel, 0).r) * 2.0 - 1.0, 1.0);
-    return wp.xyz / wp.w;
+vec3 texelPosition(ivec2 texel, ivec2 size) {
+    return worldPosition((vec2(texel) + 0.5) / vec2(size), texelFetch(uDepth, texel, 0).r);
 }
 
 void main() {
@@ -32,7 +30,7 @@ void main() {
         return;
     }
     ivec2 halfSize = imageSize(uHalfDiffuse);
-    vec3 p = worldPosition(pix, size);
+    vec3 p = texelPosition(pix, size);
     vec3 n = normalize(texelFetch(uNormal, pix, 0).xyz);
     float footprint = 0.02 * distance(p, frame.cameraPos.xyz);  // plane distance that still counts as the same
     // Traced pixel t sits on G-buffer texel 2t: this pixel's centre in traced-pixel units.
@@ -48,7 +46,7 @@ void main() {
         ivec2 texel = min(2 * t, size - 1);
         if (texelFetch(uDepth, texel, 0).r >= 1.0) continue;
         vec3 nt = normalize(texelFetch(uNormal, texel, 0).xyz);
-        float plane = abs(dot(worldPosition(texel, size) - p, n));
+        float plane = abs(dot(texelPosition(texel, size) - p, n));
         float match = pow(max(dot(nt, n), 0.0), 8.0) * exp(-plane / footprint);
         vec2 b = mix(1.0 - f, f, vec2(o));
         float w = b.x * b.y * match;

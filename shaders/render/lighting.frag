@@ -17,11 +17,6 @@ layout(std140, binding = kUboPass) uniform PassBlock { LightingParams pass; };
 layout(location = 0) in vec2 vUv;
 layout(location = 0) out vec4 outColor;
 
-vec3 worldPosition(vec2 uv, float depth) {
-    vec4 p = frame.invViewProj * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
-    return p.xyz / p.w;
-}
-
 void main() {
     ivec2 pix = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(uDepth, pix, 0).r;

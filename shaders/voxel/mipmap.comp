@@ -24,13 +24,13 @@ void main() {
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;
         uint word = nodeChild[child];
-        uint childTileIndex = childrenAreLeaves ? 0u : childTile(word);  // leaves keep their facing there
-        if (childrenAreLeaves)
+        if (childrenAreLeaves) {  // a leaf's low bits hold its facing, not a tile
             o[c] = leafAxisOpacity(word >> kOpacityShift, nodeNormal[child]);
-        else if (childTileIndex == 0u)
-            o[c] = uvec3(word >> kOpacityShift);
-        else
-            o[c] = unpackOpacity3(tileData[childTileIndex * kTileDataWords + kTileOpacityWord]);
+            continue;
+        }
+        uint childTileIndex = childTile(word);
+        o[c] = childTileIndex == 0u ? uvec3(word >> kOpacityShift)
+                                    : unpackOpacity3(tileData[childTileIndex * kTileDataWords + kTileOpacityWord]);
     }
     // Along each axis: front-to-back through the two children of each of the 4 columns, then their mean.
     vec3 dirOpacity = vec3(0.0);
