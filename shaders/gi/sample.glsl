@@ -107,7 +107,6 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 
 struct ConeResult {
     vec3 radiance;
-    float occlusion;     // accumulated opacity at the end
     float aoOcclusion;   // accumulated opacity within aoDistance
 };
 
@@ -198,7 +197,7 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
         alpha = 1.0;
     }
     if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
-    return ConeResult(color, alpha, aoAlpha);
+    return ConeResult(color, aoAlpha);
 }
 
 // Fraction of light that passes from `from` to `to` through the voxels of `level` (nearest node per step).
