@@ -32,6 +32,7 @@ expect_error "bad field of view" "--fov" render "$scene" --out "$out/x.png" --fo
 expect_error "bad cone count" "--cones" render "$scene" --out "$out/x.png" --cones 40 --log-level off
 expect_error "bad aperture" "--aperture" render "$scene" --out "$out/x.png" --aperture 2 --log-level off
 expect_error "bad trace resolution" "--trace" render "$scene" --out "$out/x.png" --trace quarter --log-level off
+expect_error "bad footprint" "--footprint" render "$scene" --out "$out/x.png" --footprint huge --log-level off
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
@@ -47,6 +48,8 @@ head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; 
 "$svogi" render "$scene" --size 32x32 --resolution 64 --view indirect-diffuse --out "$out/cones6.hdr" --log-level warn >/dev/null &&
 "$svogi" render "$scene" --size 32x32 --resolution 64 --view indirect-diffuse --cones 1 --aperture 20 --out "$out/cones1.hdr" --log-level warn >/dev/null || { echo "FAIL render --cones"; fail=1; }
 cmp -s "$out/cones6.hdr" "$out/cones1.hdr" && { echo "FAIL --cones 1 --aperture 20 rendered the default image"; fail=1; }
+"$svogi" render "$scene" --size 32x32 --resolution 64 --view indirect-diffuse --footprint narrow --out "$out/narrow.hdr" --log-level warn >/dev/null || { echo "FAIL render --footprint narrow"; fail=1; }
+cmp -s "$out/cones6.hdr" "$out/narrow.hdr" && { echo "FAIL --footprint narrow rendered the default (wide) image"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }

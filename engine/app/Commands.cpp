@@ -102,6 +102,7 @@ void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     if (o.cones > 0) r.gi().settings.coneCount = o.cones;
     if (o.apertureDeg > 0.0f) r.gi().settings.apertureDeg = o.apertureDeg;
     r.gi().settings.halfResolution = o.trace == "half";  // "auto": see runView
+    r.gi().settings.wideFootprint = o.footprint == "wide";
     if (o.sunOverride.empty()) return;
     const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
     r.sun.azimuthDeg = v.x;

@@ -23,6 +23,7 @@ struct CommonOptions {
     std::string gi = "on";                      // global illumination: on or off
     int cones = 0;                              // diffuse cones, 1..16 (0: the default)
     float apertureDeg = 0.0f;                   // diffuse cone aperture, degrees 10..120 (0: the default)
+    std::string footprint = "wide";             // cone footprint per step: wide (4 samples) or narrow (1)
     std::string trace = "auto";  // cone-tracing resolution: full, half, or auto (half in view on software GL)
 };
 

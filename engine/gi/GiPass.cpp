@@ -21,6 +21,8 @@ void GiSettings::drawUi() {
     ImGui::Checkbox("specular cone", &specular);
     ImGui::SameLine();
     ImGui::Checkbox("half resolution", &halfResolution);
+    ImGui::Checkbox("wide cone footprint (4 samples)", &wideFootprint);
+    ImGui::Checkbox("near-field probe", &nearField);
     ImGui::Checkbox("stop cones at walls", &stopAtWall);
     ImGui::SliderFloat("wall transmittance", &wallTransmittance, 0.01f, 0.99f);
     ImGui::SliderFloat("wall margin", &wallMargin, 1.0f, 4.0f, "x%.2f");
@@ -139,7 +141,8 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
                                glm::radians(settings.minSpecularApertureDeg));
         c.stop = glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin,
                            0.0f);
-        c.trace = glm::vec4(static_cast<float>(scale), 0.0f, 0.0f, 0.0f);
+        c.trace = glm::vec4(static_cast<float>(scale), settings.wideFootprint ? 1.0f : 0.0f,
+                            settings.nearField ? 1.0f : 0.0f, 0.0f);
         coneSet(count, aperture, c.cones);
         coneParams_.update(c);
         coneParams_.bind(gpu::kUboPass + 1);

@@ -24,7 +24,9 @@ struct GiSettings {
     float aoDistance = 0.0f;    //!< distance over which AO gathers opacity, world (0: 1/8 of the cube side)
     bool specular = true;       //!< trace the specular cone
     bool halfResolution =
-        false;               //!< trace at half width and height, upsampled by depth and normal (~4x faster)
+        false;  //!< trace at half width and height, upsampled by depth and normal (~4x faster)
+    bool wideFootprint = true;  //!< 4 samples across the cone per step instead of 1 (~4x the trace time)
+    bool nearField = true;   //!< probe the first voxel from the surface point itself (light right beside it)
     bool stopAtWall = true;  //!< end each cone just past the first wall its axis meets (less leaking)
     float wallTransmittance = 0.5f;  //!< transmittance along the axis that counts as a wall, 0.01..0.99
     float wallMargin = 1.25f;  //!< how far past the axis' hit the cone may still gather, x distance, 1..4

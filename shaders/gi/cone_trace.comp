@@ -52,8 +52,8 @@ void main() {
         for (int i = 0; i < count; ++i) {
             vec4 c = cone.cones[i];
             vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
-            ConeResult r = traceCone(origin, dir, n, cone.diffuse.y, cone.diffuse.z, cone.diffuse.w, startDist,
-                                     cone.start.y, cone.stop);
+            ConeResult r = traceCone(p, origin, dir, n, cone.diffuse.y, cone.diffuse.z, cone.diffuse.w, startDist,
+                                     cone.start.y, cone.stop, cone.trace.yz);
             gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
             occlusion += c.w * r.aoOcclusion;
         }
@@ -64,7 +64,8 @@ void main() {
     if (cone.start.z > 0.0) {
         vec3 rdir = reflect(-v, n);
         float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.strength.w, PI * 0.5);
-        ConeResult r = traceCone(origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0, cone.stop);
+        ConeResult r = traceCone(p, origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0,
+                                 cone.stop, cone.trace.yz);
         specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
     }
     imageStore(uDiffuseOut, pix, vec4(diffuse, ao));

@@ -1,6 +1,3 @@
-#ifndef NORMAL_PUSH
-#define NORMAL_PUSH 0.5
-#endif
 // Reading filtered radiance and opacity from the octree: node lookup from the root, trilinear between the 8
 // nearest nodes of a level, linear between two levels (quadrilinear), and front-to-back cone marching.
 // Readers get read-only blocks; the injection pass (SVOGI_OCTREE_WRITER) declares its own writable ones.
@@ -76,6 +73,11 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
 Sample sampleLevel(vec3 p, uint level, vec3 apex) {
     float size = octree.grid.w / float(1u << level);
     vec3 u = (p - octree.grid.xyz) / size - 0.5;
+    // Inside the cube, the nodes beyond its faces repeat the outermost ones: a wall lying on a face of the
+    // cube would otherwise fade into the empty outside, and a cone crossing it would let half its light go.
+    vec3 g = (p - octree.grid.xyz) / octree.grid.w;
+    if (all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0))))
+        u = clamp(u, vec3(0.0), vec3(float(1u << level) - 1.0));
     vec3 base = floor(u);
     vec3 f = u - base;
     ivec3 b = ivec3(base);
@@ -103,6 +105,81 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
     if (t <= 0.001 || l0 >= octree.dims.y) return a;
     Sample b = sampleLevel(p, l0 + 1u, apex);
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
+}
+
+// The cone's footprint at one step: one quadrilinear sample, or (wide) four at the diagonals of the cone's
+// cross-section, 0.35 of its diameter from the axis. A single sample of nodes half the cone's diameter sees
+// a small bright object with up to twice its share near the axis and almost none near the rim; four spread
+// samples are closer to the flat disc the cone covers.
+Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
+                       bool wide) {
+    float r = 0.35 * diameter;
+    if (!wide || r < 0.5 * octree.grid.w / float(octree.dims.x)) return sampleOctree(centre, level, apex);
+    vec3 side = cross(dir, surfaceNormal);
+    vec3 e1 = normalize(dot(side, side) > 1e-4 ? side : cross(dir, abs(dir.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
+    vec3 e2 = cross(dir, e1);
+    Sample acc = Sample(vec3(0.0), 0.0);
+    for (int k = 0; k < 4; ++k) {
+        vec2 d = vec2((k & 1) == 0 ? 1.0 : -1.0, k < 2 ? 1.0 : -1.0) * 0.70710678;
+        Sample s = sampleOctree(centre + r * (d.x * e1 + d.y * e2), level, apex);
+        acc.radiance += 0.25 * s.radiance;
+        acc.opacity += 0.25 * s.opacity;
+    }
+    return acc;
+}
+
+// Leaf nodes around q as seen along `dir` from surface point `sp` (normal `sn`), without the surface's own
+// voxels: those behind its plane, and those just in front of it that face the same way.
+Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
+    uint level = octree.dims.y;
+    float size = octree.grid.w / float(1u << level);
+    vec3 u = (q - octree.grid.xyz) / size - 0.5;
+    vec3 base = floor(u);
+    vec3 f = u - base;
+    ivec3 b = ivec3(base);
+    Sample acc = Sample(vec3(0.0), 0.0);
+    for (int i = 0; i < 8; ++i) {
+        ivec3 o = ivec3(i & 1, (i >> 1) & 1, i >> 2);
+        vec3 w3 = mix(1.0 - f, f, vec3(o));
+        float w = w3.x * w3.y * w3.z;
+        if (w <= 0.0) continue;
+        float height = dot(octree.grid.xyz + (vec3(b + o) + 0.5) * size - sp, sn);
+        if (height < -0.25 * size) continue;
+        uint node = lookupNode(b + o, level);
+        if (node == kInvalidNode) continue;
+        uint word = nodeChild[node];
+        float agreement = float((word >> 16) & 255u) / 255.0;
+        vec3 facing = octDecode(vec2(float(word & 255u), float((word >> 8) & 255u)) / 255.0 * 2.0 - 1.0);
+        if (height < size && agreement > 0.5 && dot(facing, sn) > 0.7) continue;
+        // Seen along the ray, not from sp: at this range the node's centre says little about where its
+        // surface lies.
+        Sample s = nodeSample(node, dir, level);
+        acc.radiance += w * s.radiance;
+        acc.opacity += w * s.opacity;
+    }
+    return acc;
+}
+
+// The ray from the surface point itself through the first `reach` of the cone, at leaf resolution. The cone
+// proper starts off the surface (so that the surface does not occlude itself), which hides what lies right
+// beside the surface point: the ceiling a few millimetres from an emitter's edge sees that edge fill half its
+// hemisphere. Each sample, a quarter voxel apart, counts as a whole crossing of its nodes: this only asks
+// whether a surface is there. True when one is; `radiance` is then what the whole cone sees.
+bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance) {
+    float leaf = octree.grid.w / float(octree.dims.x);
+    float transmit = 1.0;
+    radiance = vec3(0.0);
+    for (float t = 0.25 * leaf; t <= reach; t += 0.25 * leaf) {
+        Sample s = nearFieldSample(sp + dir * t, dir, sp, sn);
+        if (s.opacity <= 0.0) continue;
+        radiance += transmit * s.radiance;  // premultiplied: opacity x radiance
+        transmit *= 1.0 - s.opacity;
+        if (transmit < 0.5) {
+            radiance /= 1.0 - transmit;
+            return true;
+        }
+    }
+    return false;
 }
 
 struct ConeResult {
@@ -152,13 +229,18 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
     return maxDist;
 }
 
-// March a cone front to back. The level follows the cone's diameter; opacity is corrected for the step.
-// `stop`: x enables stopping at the first wall the axis meets, y its transmittance, z the margin factor.
-ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, float maxDist, float stepFactor,
-                     float startDist, float aoDist, vec4 stop) {
+// March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
+// diameter; opacity is corrected for the step. `stop`: x enables stopping at the first wall the axis meets,
+// y its transmittance, z the margin factor. `quality`: x wide footprint, y near-field probe (booleans).
+ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, float maxDist,
+                     float stepFactor, float startDist, float aoDist, vec4 stop, vec2 quality) {
     float leaf = octree.grid.w / float(octree.dims.x);
     float L = float(octree.dims.y);
     float tanHalf = tan(0.5 * aperture);
+    // Until the cone is 1.5 voxels wide (capped for narrow specular cones).
+    vec3 near;
+    if (quality.y > 0.0 && nearFieldHit(surface, dir, surfaceNormal, min(0.75 * leaf / tanHalf, 1.5 * leaf), near))
+        return ConeResult(near, 1.0);
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
     float dist = startDist;
@@ -178,7 +260,8 @@ ConeResult traceCone(vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, 
         float nodeSize = max(leaf, 0.5 * diameter);
         float level = L - log2(nodeSize / leaf);
         // Pushed off the surface by the node size too, so coarse samples do not straddle it.
-        Sample s = sampleOctree(origin + dir * dist + surfaceNormal * (NORMAL_PUSH * nodeSize), level, origin);
+        Sample s = footprintSample(origin + dir * dist + surfaceNormal * (0.5 * nodeSize), dir, surfaceNormal,
+                                   diameter, level, origin, quality.x > 0.0);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);

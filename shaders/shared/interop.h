@@ -221,7 +221,8 @@ struct ConeParams {
     vec4 strength;  // x diffuse, y specular, z AO, w min specular aperture (radians)
     vec4 stop;      // x 1: stop each cone just past the first wall its axis meets, y transmittance that counts
                     // as a wall (0..1), z margin past the hit as a factor of its distance
-    vec4 trace;     // x G-buffer pixels per traced pixel along each axis (1 full, 2 half resolution)
+    vec4 trace;     // x G-buffer pixels per traced pixel along each axis (1 full, 2 half resolution),
+                    // y 1: wide cone footprint (4 samples per step), z 1: near-field probe
     vec4 cones[kMaxCones];  // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 

@@ -1,10 +1,10 @@
 // Cone-traced indirect diffuse against the CPU Monte-Carlo reference (assets/scenes/README.md views), the
 // red wall's colour bleeding, light leaking into a sealed room, and frame-to-frame stability.
 //
-// The targets: a relative mean absolute error of at most 0.30 and a sealed-room leak of at most 2 %.
-// cornell-sun and the sealed room meet them; cornell-emissive does not yet (docs/quality.md has the figures
-// and the reasons), so its bound holds today's level so that a regression fails: lower it as the tracer
-// improves.
+// The targets: a relative mean absolute error of at most 0.30 in both Cornell rooms and a sealed-room
+// leak of at most 2 %, at the default cone settings (docs/quality.md has the figures). cornell-emissive needs
+// both the wide footprint and the near-field probe to meet its target (0.310 and 0.366 without one or the
+// other).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,6 @@ const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / 
 constexpr int kPixels = 128;
 constexpr int kReferenceSamples = 1024;
 constexpr double kMaeTarget = 0.30;
-constexpr double kEmissiveMaeBound = 0.40;  // target 0.30, see above
 constexpr double kLeakBound = 0.02;
 constexpr double kEnergyBound = 0.40;  // |mean(gpu) / mean(reference) - 1|
 
@@ -70,7 +69,7 @@ TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
         "cornell-emissive indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean "
         "%.4f)\n",
         c.mae, cpu::meanValue(c.gpu, 1), cpu::meanValue(c.ref, 1));
-    EXPECT_LE(c.mae, kEmissiveMaeBound);
+    EXPECT_LE(c.mae, kMaeTarget);
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
