@@ -12,18 +12,33 @@ layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlockR { uin
 layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint tileData[]; };
 #endif
 
+// The node at `level` that contains level-local coordinate q, or kInvalidNode when that space is empty;
+// `reached`: the level of the deepest node on the way (the parent of the empty slot). The descent is written
+// out rather than looped: llvmpipe gives all the loops of one shader invocation a single budget of 65535
+// iterations and then quietly ends every loop, so descents inside the cone march would spend it and cut the
+// later cones short (darker pixels with many or narrow cones). Levels 1 .. 11: kMaxLevels - 1.
+#define SVOGI_DESCEND(l)                                                  \
+    if (level >= l) {                                                     \
+        uint tile = childTile(nodeChild[node]);                           \
+        if (tile == 0u) return kInvalidNode;                              \
+        node = tile * 8u + octantOf(q >> (level - l));                    \
+        reached = l;                                                      \
+    }
+uint descend(uvec3 q, uint level, out uint reached) {
+    uint node = 0u;
+    reached = 0u;
+    SVOGI_DESCEND(1u) SVOGI_DESCEND(2u) SVOGI_DESCEND(3u) SVOGI_DESCEND(4u) SVOGI_DESCEND(5u) SVOGI_DESCEND(6u)
+    SVOGI_DESCEND(7u) SVOGI_DESCEND(8u) SVOGI_DESCEND(9u) SVOGI_DESCEND(10u) SVOGI_DESCEND(11u)
+    return node;
+}
+#undef SVOGI_DESCEND
+
 // The node at `level` that contains level-local coordinate c, or kInvalidNode when that space is empty.
 uint lookupNode(ivec3 c, uint level) {
     int n = 1 << level;
     if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return kInvalidNode;
-    uvec3 u = uvec3(c);
-    uint node = 0u;
-    for (uint l = 1u; l <= level; ++l) {
-        uint tile = childTile(nodeChild[node]);
-        if (tile == 0u) return kInvalidNode;
-        node = tile * 8u + octantOf(u >> (level - l));
-    }
-    return node;
+    uint reached;
+    return descend(uvec3(c), level, reached);
 }
 
 struct Sample {
@@ -50,15 +65,13 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     if (tile == 0u) return s;  // an empty interior slot
     uint base = tile * kTileDataWords;
     vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
-    vec3 w = dir * dir;
-    float weight = 0.0;
-    for (uint axis = 0u; axis < 3u; ++axis) {
-        float wa = w[axis] * o[axis];
-        if (wa <= 0.0) continue;
-        uint face = 2u * axis + (dir[axis] >= 0.0 ? 0u : 1u);
-        s.radiance += wa * unpackRgb9e5(tileData[base + face]);
-        weight += wa;
-    }
+    // Per axis without a loop: loops count against llvmpipe's iteration budget (see descend).
+    vec3 wa = dir * dir * o;
+    uvec3 face = uvec3(0u, 2u, 4u) + uvec3(lessThan(dir, vec3(0.0)));
+    if (wa.x > 0.0) s.radiance += wa.x * unpackRgb9e5(tileData[base + face.x]);
+    if (wa.y > 0.0) s.radiance += wa.y * unpackRgb9e5(tileData[base + face.y]);
+    if (wa.z > 0.0) s.radiance += wa.z * unpackRgb9e5(tileData[base + face.z]);
+    float weight = wa.x + wa.y + wa.z;
     if (weight <= 0.0) return Sample(vec3(0.0), 0.0);
     vec3 ad = abs(dir);
     vec3 crossing = o * ad / max(ad.x, max(ad.y, ad.z));
@@ -114,18 +127,22 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
                        bool wide) {
     float r = 0.35 * diameter;
-    if (!wide || r < 0.5 * octree.grid.w / float(octree.dims.x)) return sampleOctree(centre, level, apex);
-    vec3 side = cross(dir, surfaceNormal);
-    vec3 e1 = normalize(dot(side, side) > 1e-4 ? side : cross(dir, abs(dir.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
-    vec3 e2 = cross(dir, e1);
-    Sample acc = Sample(vec3(0.0), 0.0);
-    for (int k = 0; k < 4; ++k) {
-        vec2 d = vec2((k & 1) == 0 ? 1.0 : -1.0, k < 2 ? 1.0 : -1.0) * 0.70710678;
-        Sample s = sampleOctree(centre + r * (d.x * e1 + d.y * e2), level, apex);
-        acc.radiance += 0.25 * s.radiance;
-        acc.opacity += 0.25 * s.opacity;
+    int taps = wide && r >= 0.5 * octree.grid.w / float(octree.dims.x) ? 4 : 1;
+    vec3 e1 = vec3(0.0), e2 = vec3(0.0);
+    if (taps > 1) {
+        vec3 side = cross(dir, surfaceNormal);
+        e1 = normalize(dot(side, side) > 1e-4 ? side : cross(dir, abs(dir.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
+        e2 = cross(dir, e1);
+        r *= 0.70710678;  // the diagonals
     }
-    return acc;
+    Sample acc = Sample(vec3(0.0), 0.0);
+    for (int k = 0; k < taps; ++k) {
+        vec2 d = vec2((k & 1) == 0 ? r : -r, k < 2 ? r : -r);
+        Sample s = sampleOctree(centre + d.x * e1 + d.y * e2, level, apex);
+        acc.radiance += s.radiance;
+        acc.opacity += s.opacity;
+    }
+    return Sample(acc.radiance / float(taps), acc.opacity / float(taps));
 }
 
 // Leaf nodes around q as seen along `dir` from surface point `sp` (normal `sn`), without the surface's own
@@ -205,16 +222,9 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
         if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) continue;
         // Descend; stop at the first empty slot.
         uvec3 q = uvec3(c);
-        uint node = 0u, empty = level + 1u;
-        for (uint l = 1u; l <= level; ++l) {
-            uint tile = childTile(nodeChild[node]);
-            if (tile == 0u) {
-                empty = l - 1u;
-                break;
-            }
-            node = tile * 8u + octantOf(q >> (level - l));
-        }
-        if (empty <= level) {
+        uint empty;
+        uint node = descend(q, level, empty);
+        if (node == kInvalidNode) {
             float esize = octree.grid.w / float(1u << empty);
             vec3 lo = octree.grid.xyz + vec3(q >> (level - empty)) * esize;
             vec3 far = lo + step(vec3(0.0), dir) * esize;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "cpu/RayTracer.h"
 #include "render/Readback.h"
@@ -36,15 +37,27 @@ struct Comparison {
     cpu::ImageF gpu, ref;
 };
 
-Comparison compareIndirect(const std::string& file, const std::string& camera, int resolution = 128) {
+// The CPU reference for a scene's camera, computed once per test run (several tests compare against it).
+const cpu::ImageF& referenceIndirect(const std::string& file, const std::string& camera) {
+    static std::map<std::string, cpu::ImageF> cache;
+    const std::string key = file + "/" + camera;
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    const scene::Scene s = scene::loadScene(kScenes / file);
+    cpu::RayTracer rt(s);
+    const scene::Camera& cam = *s.findCamera(camera);
+    return cache[key] = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, kPixels, kPixels),
+                                                   kPixels, kPixels, {kReferenceSamples, 1});
+}
+
+Comparison compareIndirect(const std::string& file, const std::string& camera, int cones = 0,
+                           float apertureDeg = 0.0f) {
     const scene::Scene s = scene::loadScene(kScenes / file);
     render::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = static_cast<int>(std::log2(resolution));
-    const scene::Camera& cam = *s.findCamera(camera);
-    auto out = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
-    cpu::RayTracer rt(s);
-    const auto ref = cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, kPixels, kPixels),
-                                                kPixels, kPixels, {kReferenceSamples, 1});
+    r.octree().settings.levels = 7;  // 128^3
+    if (cones > 0) r.gi().settings.coneCount = cones;
+    if (apertureDeg > 0.0f) r.gi().settings.apertureDeg = apertureDeg;
+    auto out = test::renderView(r, *s.findCamera(camera), kPixels, kPixels, "indirect-diffuse");
+    const cpu::ImageF& ref = referenceIndirect(file, camera);
     return {cpu::relativeMeanAbsoluteError(out.hdr, ref), std::move(out.hdr), ref};
 }
 
@@ -71,6 +84,17 @@ TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
         c.mae, cpu::meanValue(c.gpu, 1), cpu::meanValue(c.ref, 1));
     EXPECT_LE(c.mae, kMaeTarget);
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
+}
+
+// Sixteen 40-degree cones run far more loop iterations per pixel than six wide ones. llvmpipe shares one
+// budget of 65535 iterations among all the loops of a shader invocation and then ends them all early, which
+// once left this image at half its energy (MAE 0.54, when octree descents were loops).
+TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
+    const auto c = compareIndirect("cornell-emissive.gltf", "front", 16, 40.0f);
+    std::printf("cornell-emissive with 16 x 40 degree cones: relative MAE %.3f, energy %.2f\n", c.mae,
+                cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1));
+    EXPECT_LE(c.mae, kMaeTarget);
+    EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, 0.15) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
