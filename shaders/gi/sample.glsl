@@ -124,10 +124,12 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 // cross-section, 0.35 of its diameter from the axis. A single sample of nodes half the cone's diameter sees
 // a small bright object with up to twice its share near the axis and almost none near the rim; four spread
 // samples are closer to the flat disc the cone covers.
+// Cones narrower than about six voxels take one sample: spreading them there too moved the figures in
+// docs/quality.md by at most 0.003 (at 128^3 and 256^3) and cost a fifth of the trace.
 Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
                        bool wide) {
     float r = 0.35 * diameter;
-    int taps = wide && r >= 0.5 * octree.grid.w / float(octree.dims.x) ? 4 : 1;
+    int taps = wide && r >= 2.0 * octree.grid.w / float(octree.dims.x) ? 4 : 1;
     vec3 e1 = vec3(0.0), e2 = vec3(0.0);
     if (taps > 1) {
         vec3 side = cross(dir, surfaceNormal);
