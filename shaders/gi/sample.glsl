@@ -167,9 +167,7 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
         uint node = lookupNode(b + o, level);
         if (node == kInvalidNode) continue;
         uint word = nodeChild[node];
-        float agreement = float((word >> 16) & 255u) / 255.0;
-        vec3 facing = octDecode(vec2(float(word & 255u), float((word >> 8) & 255u)) / 255.0 * 2.0 - 1.0);
-        if (height < size && agreement > 0.5 && dot(facing, sn) > 0.7) continue;
+        if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) continue;
         // Seen along the ray, not from sp: at this range the node's centre says little about where its
         // surface lies.
         Sample s = nodeSample(node, dir, level);

@@ -46,12 +46,16 @@ uint packFacing(vec3 normal, float agreement) {
     uvec2 q = uvec2(clamp((octEncode(normalize(normal)) * 0.5 + 0.5) * 255.0 + 0.5, 0.0, 255.0));
     return q.x | (q.y << 8) | (uint(clamp(agreement, 0.0, 1.0) * 255.0 + 0.5) << 16);
 }
+// A leaf's mean normal and how far its fragments' normals agree (0..1), from its child word.
+vec3 leafNormal(uint word) {
+    return octDecode(vec2(float(word & 255u), float((word >> 8) & 255u)) / 255.0 * 2.0 - 1.0);
+}
+float leafAgreement(uint word) { return float((word >> 16) & 255u) / 255.0; }
 // How much of a leaf's radiance a ray travelling along `dir` sees (1 from the front, 0 from behind).
 float leafFacing(uint word, vec3 dir) {
-    float k = float((word >> 16) & 255u) / 255.0;
+    float k = leafAgreement(word);
     if (k <= 0.0) return 1.0;
-    vec3 n = octDecode(vec2(float(word & 255u), float((word >> 8) & 255u)) / 255.0 * 2.0 - 1.0);
-    return mix(1.0, smoothstep(-0.2, 0.2, -dot(n, dir)), k);
+    return mix(1.0, smoothstep(-0.2, 0.2, -dot(leafNormal(word), dir)), k);
 }
 
 // A leaf's opacity along each axis (0..255): its coverage times the share of an axis column that its surface
