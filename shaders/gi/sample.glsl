@@ -247,7 +247,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     float leaf = octree.grid.w / float(octree.dims.x);
     float L = float(octree.dims.y);
     float tanHalf = tan(0.5 * aperture);
-    // Until the cone is 1.5 voxels wide (capped for narrow specular cones).
+    // Until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular cones).
     vec3 near;
     if (quality.y > 0.0 && nearFieldHit(surface, dir, surfaceNormal, min(0.75 * leaf / tanHalf, 1.5 * leaf), near))
         return ConeResult(near, 1.0);
