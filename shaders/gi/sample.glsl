@@ -83,22 +83,33 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
 // Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
 // cone's apex to its centre rather than along the cone's axis: a wide cone sees the floor below its axis from
 // above, even where the axis runs parallel to the floor.
-Sample sampleLevel(vec3 p, uint level, vec3 apex) {
-    float size = octree.grid.w / float(1u << level);
-    vec3 u = (p - octree.grid.xyz) / size - 0.5;
-    // Inside the cube, the nodes beyond its faces repeat the outermost ones: a wall lying on a face of the
-    // cube would otherwise fade into the empty outside, and a cone crossing it would let half its light go.
+// The 2x2x2 nodes of `level` around p for trilinear weights: the lowest one's coordinate, and p's place
+// between their centres (0..1 per axis). Inside the cube, the nodes beyond its faces repeat the outermost
+// ones: a wall lying on a face of the cube would otherwise fade into the empty outside, and a cone crossing
+// it would let half its light go.
+void trilinearCell(vec3 p, uint level, out ivec3 lowest, out vec3 f) {
+    vec3 u = (p - octree.grid.xyz) / (octree.grid.w / float(1u << level)) - 0.5;
     vec3 g = (p - octree.grid.xyz) / octree.grid.w;
     if (all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0))))
         u = clamp(u, vec3(0.0), vec3(float(1u << level) - 1.0));
     vec3 base = floor(u);
-    vec3 f = u - base;
-    ivec3 b = ivec3(base);
+    f = u - base;
+    lowest = ivec3(base);
+}
+float trilinearWeight(vec3 f, ivec3 o) {
+    vec3 w = mix(1.0 - f, f, vec3(o));
+    return w.x * w.y * w.z;
+}
+
+Sample sampleLevel(vec3 p, uint level, vec3 apex) {
+    float size = octree.grid.w / float(1u << level);
+    ivec3 b;
+    vec3 f;
+    trilinearCell(p, level, b, f);
     Sample acc = Sample(vec3(0.0), 0.0);
-    for (int i = 0; i < 8; ++i) {
-        ivec3 o = ivec3(i & 1, (i >> 1) & 1, i >> 2);
-        vec3 w3 = mix(1.0 - f, f, vec3(o));
-        float w = w3.x * w3.y * w3.z;
+    for (uint i = 0u; i < 8u; ++i) {
+        ivec3 o = ivec3(octantOffset(i));
+        float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
         vec3 seen = octree.grid.xyz + (vec3(b + o) + 0.5) * size - apex;
         float len = length(seen);
@@ -152,15 +163,13 @@ Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter
 Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
     uint level = octree.dims.y;
     float size = octree.grid.w / float(1u << level);
-    vec3 u = (q - octree.grid.xyz) / size - 0.5;
-    vec3 base = floor(u);
-    vec3 f = u - base;
-    ivec3 b = ivec3(base);
+    ivec3 b;
+    vec3 f;
+    trilinearCell(q, level, b, f);
     Sample acc = Sample(vec3(0.0), 0.0);
-    for (int i = 0; i < 8; ++i) {
-        ivec3 o = ivec3(i & 1, (i >> 1) & 1, i >> 2);
-        vec3 w3 = mix(1.0 - f, f, vec3(o));
-        float w = w3.x * w3.y * w3.z;
+    for (uint i = 0u; i < 8u; ++i) {
+        ivec3 o = ivec3(octantOffset(i));
+        float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
         float height = dot(octree.grid.xyz + (vec3(b + o) + 0.5) * size - sp, sn);
         if (height < -0.25 * size) continue;
