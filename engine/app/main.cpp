@@ -44,9 +44,9 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
                     "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in "
                     "view on a software renderer, else full)")
         ->check(CLI::IsMember({"auto", "full", "half"}));
-    cmd->add_option(
-           "--footprint", o.footprint,
-           "cone footprint per step: wide (4 samples, default) or narrow (1 sample, ~4x faster trace)")
+    cmd->add_option("--footprint", o.footprint,
+                    "cone footprint per step: wide (4 samples, default) or narrow (1 sample, about half the "
+                    "trace time)")
         ->check(CLI::IsMember({"wide", "narrow"}));
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));

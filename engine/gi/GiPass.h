@@ -25,7 +25,7 @@ struct GiSettings {
     bool specular = true;       //!< trace the specular cone
     bool halfResolution =
         false;  //!< trace at half width and height, upsampled by depth and normal (~4x faster)
-    bool wideFootprint = true;  //!< 4 samples across the cone per step instead of 1 (~4x the trace time)
+    bool wideFootprint = true;  //!< 4 samples across wide cones per step instead of 1 (~2x the trace time)
     bool nearField = true;   //!< probe the first voxel from the surface point itself (light right beside it)
     bool stopAtWall = true;  //!< end each cone just past the first wall its axis meets (less leaking)
     float wallTransmittance = 0.5f;  //!< transmittance along the axis that counts as a wall, 0.01..0.99
