@@ -1,5 +1,7 @@
 #include "support/GltfWriter.h"
 
+#include <unistd.h>
+
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <stb_image_write.h>
@@ -177,10 +179,17 @@ std::filesystem::path GltfWriter::write(const std::filesystem::path& dir, const 
         names.erase(std::unique(names.begin(), names.end()), names.end());
         j["extensionsUsed"] = names;
     }
-    std::ofstream(dir / (name + ".bin"), std::ios::binary)
-        .write(reinterpret_cast<const char*>(bin_.data()), static_cast<std::streamsize>(bin_.size()));
+    // CTest runs tests in parallel processes, and some write the same scene under the same name: each file
+    // is written to a name of its own and renamed into place, so a reader never sees a half-written one.
+    const auto publish = [&](const std::filesystem::path& file, const std::string& bytes) {
+        auto tmp = file;
+        tmp += ".tmp" + std::to_string(::getpid());
+        std::ofstream(tmp, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        std::filesystem::rename(tmp, file);
+    };
+    publish(dir / (name + ".bin"), std::string(reinterpret_cast<const char*>(bin_.data()), bin_.size()));
     const auto path = dir / (name + ".gltf");
-    std::ofstream(path) << j.dump(1);
+    publish(path, j.dump(1));
     return path;
 }
 
