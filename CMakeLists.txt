@@ -34,7 +34,7 @@ target_compile_definitions(svogi_imgui INTERFACE GLFW_INCLUDE_NONE)
 target_link_libraries(svogi_imgui INTERFACE ${IMGUI_LIBRARY} PkgConfig::STB PkgConfig::GLFW ${CMAKE_DL_LIBS})
 
 # tinygltf's implementation, compiled once without our warning flags (stb's comes from libstb).
-add_library(svogi_thirdparty STATIC engine/scene/ThirdPartyImpl.cpp)
+add_library(svogi_thirdparty STATIC engine/thirdparty/TinyGltf.cpp)
 target_include_directories(svogi_thirdparty SYSTEM PUBLIC ${STB_INCLUDE_DIR} ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(svogi_thirdparty PUBLIC nlohmann_json::nlohmann_json PkgConfig::STB)
 set_target_properties(svogi_thirdparty PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -51,25 +51,41 @@ function(svogi_target_defaults target)
   endif()
 endfunction()
 
-# CPU-only core: scene import, CPU references, reports. The sanitizer build covers exactly this.
-file(GLOB_RECURSE SVOGI_CORE_SOURCES CONFIGURE_DEPENDS engine/scene/*.cpp engine/cpu/*.cpp engine/voxel/Octree.cpp)
-list(REMOVE_ITEM SVOGI_CORE_SOURCES ${CMAKE_SOURCE_DIR}/engine/scene/ThirdPartyImpl.cpp)
-add_library(svogi_core STATIC ${SVOGI_CORE_SOURCES})
-target_include_directories(svogi_core PUBLIC engine shaders)
-target_compile_definitions(svogi_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
+# One static library per folder of engine/, linked to the folders below it. The layers (which folder may
+# include which) are cmake/Layers.cmake; the `layers` test checks every #include against them.
+include(cmake/Layers.cmake)
+function(svogi_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS engine/${folder}/*.cpp)
+  add_library(svogi_${folder} STATIC ${sources})
+  target_include_directories(svogi_${folder} PUBLIC engine shaders)
+  foreach(dep IN LISTS SVOGI_LAYER_${folder})
+    target_link_libraries(svogi_${folder} PUBLIC svogi_${dep})
+  endforeach()
+  target_link_libraries(svogi_${folder} PUBLIC ${ARGN})
+  svogi_target_defaults(svogi_${folder})
+endfunction()
+
+# GL-free core: scene import, octree facts, CPU references. The sanitizer build covers exactly this.
+svogi_folder(scene glm::glm spdlog::spdlog svogi_thirdparty Threads::Threads)
+target_compile_definitions(svogi_scene PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL
   SVOGI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(svogi_core PUBLIC glm::glm spdlog::spdlog svogi_thirdparty Threads::Threads)
-svogi_target_defaults(svogi_core)
+svogi_folder(octree)
+svogi_folder(cpu)
+add_library(svogi_core INTERFACE)
+target_link_libraries(svogi_core INTERFACE svogi_scene svogi_octree svogi_cpu)
 
 if(NOT SVOGI_SANITIZE)
-  file(GLOB_RECURSE SVOGI_ENGINE_SOURCES CONFIGURE_DEPENDS
-    engine/platform/*.cpp engine/gl/*.cpp engine/render/*.cpp engine/voxel/*.cpp engine/gi/*.cpp engine/ui/*.cpp)
-  list(REMOVE_ITEM SVOGI_ENGINE_SOURCES ${CMAKE_SOURCE_DIR}/engine/voxel/Octree.cpp)
-  add_library(svogi_engine STATIC ${SVOGI_ENGINE_SOURCES})
-  target_include_directories(svogi_engine PUBLIC engine shaders)
-  target_compile_definitions(svogi_engine PUBLIC SVOGI_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
-  target_link_libraries(svogi_engine PUBLIC svogi_core PkgConfig::EPOXY svogi_imgui nlohmann_json::nlohmann_json)
-  svogi_target_defaults(svogi_engine)
+  svogi_folder(gl PkgConfig::EPOXY)
+  target_compile_definitions(svogi_gl PUBLIC SVOGI_SOURCE_SHADER_DIR="${CMAKE_SOURCE_DIR}/shaders")
+  svogi_folder(platform PkgConfig::GLFW)
+  svogi_folder(ui svogi_imgui)
+  svogi_folder(resources)
+  svogi_folder(render)
+  svogi_folder(voxel)
+  svogi_folder(gi)
+  svogi_folder(frame)
+  add_library(svogi_engine INTERFACE)
+  target_link_libraries(svogi_engine INTERFACE svogi_frame nlohmann_json::nlohmann_json)
 
   file(GLOB SVOGI_APP_SOURCES CONFIGURE_DEPENDS engine/app/*.cpp)
   add_executable(svogi ${SVOGI_APP_SOURCES})

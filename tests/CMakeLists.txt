@@ -37,3 +37,6 @@ if(NOT SVOGI_SANITIZE)
     set_tests_properties(window_xvfb PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}")
   endif()
 endif()
+
+# Which folder of engine/ may include which (cmake/Layers.cmake): passes never include each other.
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayers.cmake)

@@ -15,8 +15,8 @@
 #include "app/Panel.h"
 #include "platform/HeadlessContext.h"
 #include "platform/Window.h"
-#include "render/Readback.h"
-#include "render/Renderer.h"
+#include "gl/Readback.h"
+#include "frame/Renderer.h"
 #include "scene/Scene.h"
 #include "ui/ImGuiLayer.h"
 
@@ -94,7 +94,7 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
     return cam;
 }
 
-void applySunOverride(const CommonOptions& o, render::Renderer& r) {
+void applySunOverride(const CommonOptions& o, frame::Renderer& r) {
     r.octree().settings.levels = levelsForResolution(o.resolution);
     r.octree().settings.mode =
         o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
@@ -110,13 +110,13 @@ void applySunOverride(const CommonOptions& o, render::Renderer& r) {
     r.sun.illuminance = v.z;
 }
 
-void writeOutput(const std::string& out, render::Renderer& r) {
+void writeOutput(const std::string& out, frame::Renderer& r) {
     const std::filesystem::path p(out);
     const std::string ext = p.extension().string();
     if (ext == ".png") {
-        cpu::writePng(p, render::readRgba8(r.output()));
+        cpu::writePng(p, gl::readRgba8(r.output()));
     } else if (ext == ".hdr") {
-        cpu::writeHdr(p, render::readRgbaFloat(r.hdr()));
+        cpu::writeHdr(p, gl::readRgbaFloat(r.hdr()));
     } else {
         throw std::invalid_argument(out + ": output must end in .png or .hdr");
     }
@@ -134,10 +134,10 @@ int runRender(const RenderOptions& o) {
     const std::string ext = std::filesystem::path(o.out).extension().string();
     if (ext != ".png" && ext != ".hdr")
         throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
-    const render::View view = *render::parseView(o.view);
+    const frame::View view = *frame::parseView(o.view);
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
-    render::Renderer renderer(ctx.info(), s);
+    frame::Renderer renderer(ctx.info(), s);
     applySunOverride(o.common, renderer);
     const scene::Camera cam = pickCamera(o.common, s);
     std::unique_ptr<ui::ImGuiLayer> ui;
@@ -146,15 +146,15 @@ int runRender(const RenderOptions& o) {
     panel.cameraPosition = cam.position;
     for (const auto& c : s.cameras) panel.cameraNames.push_back(c.name);
     if (o.ui) ui = std::make_unique<ui::ImGuiLayer>(nullptr);
-    render::FrameInput in;
-    in.camera = render::makeCameraView(cam, o.common.width, o.common.height);
+    frame::FrameInput in;
+    in.camera = frame::makeCameraView(cam, o.common.width, o.common.height);
     in.width = o.common.width;
     in.height = o.common.height;
     in.view = view;
     // With the panel, one more frame so that its timing table has a finished frame to show.
     const int frames = ui ? std::max(o.frames, 2) : o.frames;
     for (int f = 0; f < frames; ++f) {
-        render::Renderer::Overlay overlay;
+        frame::Renderer::Overlay overlay;
         if (ui)
             overlay = [&](GLuint fbo, int w, int h) {
                 ui->beginFrame(w, h, 1.0f / 60.0f);
@@ -173,7 +173,7 @@ int runView(const ViewOptions& o) {
     scene::Scene s = loadReported(o.common.scene);
     platform::Window window(o.common.width, o.common.height,
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
-    render::Renderer renderer(window.info(), s);
+    frame::Renderer renderer(window.info(), s);
     applySunOverride(o.common, renderer);
     // Full-resolution cone tracing takes seconds per frame on a software renderer: keep the window usable.
     if (o.common.trace == "auto" && window.info().softwareRenderer) {
@@ -219,9 +219,9 @@ int runView(const ViewOptions& o) {
         int w = 0, h = 0;
         window.framebufferSize(w, h);
         if (w <= 0 || h <= 0) continue;  // minimised
-        render::FrameInput in;
+        frame::FrameInput in;
         in.camera =
-            render::lookAtView(fly.position, fly.position + fly.forward(), fly.yfov, w, h, start.znear);
+            frame::lookAtView(fly.position, fly.position + fly.forward(), fly.yfov, w, h, start.znear);
         in.width = w;
         in.height = h;
         in.view = panel.view;
@@ -234,7 +234,7 @@ int runView(const ViewOptions& o) {
         glBlitNamedFramebuffer(renderer.outputFramebuffer(), 0, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT,
                                GL_NEAREST);
         if (!o.screenshot.empty() && o.frames > 0 && frame + 1 == o.frames)
-            cpu::writePng(o.screenshot, render::readRgba8(renderer.output()));
+            cpu::writePng(o.screenshot, gl::readRgba8(renderer.output()));
         window.swapBuffers();
     }
     checkGlErrors(window.debug());
@@ -244,11 +244,11 @@ int runView(const ViewOptions& o) {
 int runBench(const BenchOptions& o) {
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
-    render::Renderer renderer(ctx.info(), s);
+    frame::Renderer renderer(ctx.info(), s);
     applySunOverride(o.common, renderer);
     const scene::Camera cam = pickCamera(o.common, s);
-    render::FrameInput in;
-    in.camera = render::makeCameraView(cam, o.common.width, o.common.height);
+    frame::FrameInput in;
+    in.camera = frame::makeCameraView(cam, o.common.width, o.common.height);
     in.width = o.common.width;
     in.height = o.common.height;
     for (int f = 0; f < o.warmup; ++f) renderer.render(in);

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "render/View.h"
+#include "frame/View.h"
 
 namespace svogi::app {
 

@@ -6,7 +6,7 @@
 
 namespace svogi::app {
 
-void drawPanel(render::Renderer& r, PanelState& s) {
+void drawPanel(frame::Renderer& r, PanelState& s) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     // A fixed size: an auto-fitting window is hidden on its first frame, and headless renders have only one.
     ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16)),
@@ -51,15 +51,15 @@ void drawPanel(render::Renderer& r, PanelState& s) {
             ImGui::Combo("camera", &s.cameraIndex, names.data(), static_cast<int>(names.size())))
             s.cameraChanged = true;
         ImGui::Text("position %.2f %.2f %.2f", s.cameraPosition.x, s.cameraPosition.y, s.cameraPosition.z);
-        const auto views = render::viewNames();
+        const auto views = frame::viewNames();
         int current = 0;
         std::vector<const char*> vn;
         for (size_t i = 0; i < views.size(); ++i) {
             vn.push_back(views[i].c_str());
-            if (render::parseView(views[i])->kind == s.view.kind) current = static_cast<int>(i);
+            if (frame::parseView(views[i])->kind == s.view.kind) current = static_cast<int>(i);
         }
         if (ImGui::Combo("view", &current, vn.data(), static_cast<int>(vn.size())))
-            s.view = *render::parseView(views[static_cast<size_t>(current)]);
+            s.view = *frame::parseView(views[static_cast<size_t>(current)]);
         if (ImGui::Button("reload shaders (F5)")) s.reloadRequested = true;
         if (!s.lastShaderMessage.empty()) ImGui::TextWrapped("%s", s.lastShaderMessage.c_str());
     }

@@ -4,13 +4,13 @@
 #include <string>
 #include <vector>
 
-#include "render/Renderer.h"
-#include "render/View.h"
+#include "frame/Renderer.h"
+#include "frame/View.h"
 
 namespace svogi::app {
 
 struct PanelState {
-    render::View view;
+    frame::View view;
     std::vector<std::string> cameraNames;  // glTF cameras, then "free"
     int cameraIndex = 0;
     glm::vec3 cameraPosition{0.0f};
@@ -19,6 +19,6 @@ struct PanelState {
     bool reloadRequested = false;
 };
 
-void drawPanel(render::Renderer& renderer, PanelState& state);
+void drawPanel(frame::Renderer& renderer, PanelState& state);
 
 }  // namespace svogi::app

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
                      "output file: .png (tone mapped, sRGB) or .hdr (linear, exposure 1)")
         ->required();
     std::string viewHelp = "what to show:";
-    for (const auto& n : render::viewNames()) viewHelp += " " + n;
+    for (const auto& n : frame::viewNames()) viewHelp += " " + n;
     viewHelp += "[:K] (octree level K as boxes)";
     renderCmd->add_option("--view", render.view, viewHelp);
     renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")
@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
     try {
         if (*renderCmd) {
             finishCommon(render.common, renderStrings);
-            if (!render::parseView(render.view))
+            if (!frame::parseView(render.view))
                 throw std::invalid_argument("unknown view '" + render.view + "'");
             return app::runRender(render);
         }

@@ -78,7 +78,7 @@ bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
     return true;
 }
 
-std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const voxel::Grid& grid,
+std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const octree::Grid& grid,
                                               bool skipMasked) {
     std::unordered_set<std::uint64_t> out;
     const double res = grid.resolution();
@@ -98,7 +98,7 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const voxel
             for (double y = lo.y; y <= hi.y; ++y)
                 for (double x = lo.x; x <= hi.x; ++x)
                     if (triangleOverlapsBox(a, b, c, glm::dvec3(x, y, z) + 0.5, h))
-                        out.insert(voxel::OctreeSnapshot::key(glm::uvec3(x, y, z)));
+                        out.insert(octree::OctreeSnapshot::key(glm::uvec3(x, y, z)));
     }
     return out;
 }
@@ -116,15 +116,15 @@ glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
     return (opacity * p + 127u) / 255u;
 }
 
-voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
+octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
                                       float maxEmission) {
-    voxel::OctreeSnapshot s;
+    octree::OctreeSnapshot s;
     s.levels = levels;
     s.nodes.resize(static_cast<std::size_t>(levels) + 1);
     std::map<std::uint64_t, LeafSums> leaves;
     for (const auto& f : fragments) {
         const glm::uvec3 p(f.posXY & 0xFFFF, f.posXY >> 16, f.posZ);
-        LeafSums& l = leaves[voxel::OctreeSnapshot::key(p)];
+        LeafSums& l = leaves[octree::OctreeSnapshot::key(p)];
         for (int c = 0; c < 4; ++c) l.albedo[c] += (f.albedo >> (8 * c)) & 0xFF;
         for (int c = 0; c < 3; ++c) l.normal[c] += static_cast<std::int8_t>((f.normal >> (8 * c)) & 0xFF);
         for (int c = 0; c < 3; ++c) l.emission[c] += (f.emission >> (10 * c)) & 1023;
@@ -132,7 +132,7 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
     }
     auto& leafLevel = s.nodes[static_cast<std::size_t>(levels)];
     for (const auto& [key, l] : leaves) {
-        voxel::NodeValue v;
+        octree::NodeValue v;
         const std::uint32_t a[4] = {roundedMean(l.albedo[0], l.count), roundedMean(l.albedo[1], l.count),
                                     roundedMean(l.albedo[2], l.count), roundedMean(l.albedo[3], l.count)};
         v.albedo = a[0] | (a[1] << 8) | (a[2] << 16) | (a[3] << 24);
@@ -153,8 +153,8 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
     for (const auto& [key, l] : leaves) occupied[static_cast<std::size_t>(levels)].insert(key);
     for (int k = levels - 1; k >= 0; --k)
         for (std::uint64_t key : occupied[static_cast<std::size_t>(k) + 1]) {
-            const glm::uvec3 p = voxel::OctreeSnapshot::position(key) >> 1u;
-            occupied[static_cast<std::size_t>(k)].insert(voxel::OctreeSnapshot::key(p));
+            const glm::uvec3 p = octree::OctreeSnapshot::position(key) >> 1u;
+            occupied[static_cast<std::size_t>(k)].insert(octree::OctreeSnapshot::key(p));
         }
     s.nodesPerLevel.assign(static_cast<std::size_t>(levels) + 1, 0);
     s.nodesPerLevel[0] = 1;
@@ -164,13 +164,13 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
     for (int k = levels - 1; k >= 0; --k) {
         const auto& below = s.nodes[static_cast<std::size_t>(k) + 1];
         for (std::uint64_t key : occupied[static_cast<std::size_t>(k)]) {
-            const glm::uvec3 p = voxel::OctreeSnapshot::position(key);
+            const glm::uvec3 p = octree::OctreeSnapshot::position(key);
             const bool childrenAreLeaves = k + 1 == levels;
             glm::uvec3 o[8];
             std::uint32_t normals[8], albedos[8], weights[8];
             for (std::uint32_t c = 0; c < 8; ++c) {
                 const glm::uvec3 cp = 2u * p + glm::uvec3(c & 1, (c >> 1) & 1, c >> 2);
-                auto it = below.find(voxel::OctreeSnapshot::key(cp));
+                auto it = below.find(octree::OctreeSnapshot::key(cp));
                 o[c] = glm::uvec3(0);
                 normals[c] = albedos[c] = weights[c] = 0;
                 if (it == below.end()) continue;
@@ -210,7 +210,7 @@ voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fra
                 opacitySum += w;
             }
             if (opacitySum > 0) dq = glm::max(dq, glm::uvec3(1));
-            voxel::NodeValue v;
+            octree::NodeValue v;
             v.interior = true;
             const std::uint32_t isoOpacity = iso(dq);
             v.opacity = isoOpacity;

@@ -10,15 +10,15 @@
 
 #include "scene/Scene.h"
 #include "shared/interop.h"
-#include "voxel/Octree.h"
+#include "octree/Octree.h"
 
 namespace svogi::cpu {
 
 bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                          const glm::dvec3& centre, const glm::dvec3& halfSize);
 
-// Keys as voxel::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked.
-std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const voxel::Grid& grid,
+// Keys as octree::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked.
+std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const octree::Grid& grid,
                                               bool skipMasked = false);
 
 // A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, agreement
@@ -26,7 +26,7 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const v
 glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal);
 
 // The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
-voxel::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
+octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
                                       float maxEmission);
 
 }  // namespace svogi::cpu

@@ -88,10 +88,9 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
     }
 }
 
-void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow,
-                    platform::Profiler& profiler) {
-    if (!octree.built()) return;
-    const std::uint32_t L = static_cast<std::uint32_t>(octree.stats().levels);
+void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, platform::Profiler& profiler) {
+    if (!tree.built) return;
+    const std::uint32_t L = static_cast<std::uint32_t>(tree.levels());
     {
         platform::Profiler::Scope scope(profiler, "inject");
         gpu::InjectParams p{};
@@ -100,20 +99,19 @@ void GiPass::inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shad
                       settings.punctualShadowInjection ? 1.0f : 0.0f, settings.injectionNormalOffset, 1.0f);
         injectParams_.update(p);
         injectParams_.bind(gpu::kUboPass + 1);
-        shadow.map().bind(gpu::kTexShadowMap);
-        shadow.sampler().bind(gpu::kTexShadowMap);
-        octree.dispatchLevel(inject_, L);
+        shadow.bind();
+        res::dispatchLevel(tree, levelParams_, inject_, L);
     }
     {
         platform::Profiler::Scope scope(profiler, "radiance_mipmap");
         for (int level = static_cast<int>(L) - 1; level >= 0; --level)
-            octree.dispatchLevel(radianceMipmap_, static_cast<std::uint32_t>(level));
+            res::dispatchLevel(tree, levelParams_, radianceMipmap_, static_cast<std::uint32_t>(level));
     }
 }
 
-void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer,
+void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer,
                    platform::Profiler& profiler) {
-    const int w = gbuffer.width(), h = gbuffer.height();
+    const int w = gbuffer.width, h = gbuffer.height;
     if (!diffuse_ || diffuse_.desc().width != w || diffuse_.desc().height != h) {
         diffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.diffuse");
         specular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.specular");
@@ -128,7 +126,7 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
     const gl::Texture& specularTarget = scale > 1 ? halfSpecular_ : specular_;
     {
         platform::Profiler::Scope scope(profiler, "trace");
-        const float side = octree.grid().side;
+        const float side = tree.grid.side;
         gpu::ConeParams c{};
         const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
         const float aperture = glm::radians(settings.apertureDeg);
@@ -146,7 +144,7 @@ void GiPass::trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuf
         coneSet(count, aperture, c.cones);
         coneParams_.update(c);
         coneParams_.bind(gpu::kUboPass + 1);
-        octree.bindForReading();
+        tree.bindForReading();
         gbuffer.bindForReading();
         glBindImageTexture(0, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
         glBindImageTexture(1, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);

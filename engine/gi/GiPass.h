@@ -7,10 +7,9 @@
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
 #include "platform/Profiler.h"
-#include "render/GBufferPass.h"
-#include "render/ShadowPass.h"
+#include "resources/OctreeGpu.h"
+#include "resources/Surfaces.h"
 #include "shared/interop.h"
-#include "voxel/OctreeBuilder.h"
 
 namespace svogi::gi {
 
@@ -46,11 +45,10 @@ class GiPass {
     ~GiPass();
     GiSettings settings;
 
-    // Light injection and radiance mipmap (needs the frame UBO and the shadow map).
-    void inject(voxel::OctreeBuilder& octree, const render::ShadowPass& shadow, platform::Profiler& profiler);
+    // Light injection and radiance mipmap into the tree's nodes (needs the frame UBO bound).
+    void inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, platform::Profiler& profiler);
     // Cone tracing for every G-buffer pixel.
-    void trace(voxel::OctreeBuilder& octree, const render::GBufferPass& gbuffer,
-               platform::Profiler& profiler);
+    void trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer, platform::Profiler& profiler);
 
     const gl::Texture& diffuse() const { return diffuse_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return specular_; }  // rgb indirect specular
@@ -62,6 +60,7 @@ class GiPass {
   private:
     gl::ProgramRegistry& registry_;
     gl::Program inject_, radianceMipmap_, trace_, upsample_;
+    gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;
     gl::Texture diffuse_, specular_;

@@ -10,6 +10,7 @@ class UniformBlock {
     UniformBlock() : buffer_(sizeof(T), nullptr, GL_DYNAMIC_STORAGE_BIT) {}
     void update(const T& value) { buffer_.upload(0, sizeof(T), &value); }
     void bind(GLuint binding) const { buffer_.bindBase(GL_UNIFORM_BUFFER, binding); }
+    GLuint id() const { return buffer_.id(); }
 
   private:
     Buffer buffer_;

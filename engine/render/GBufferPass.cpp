@@ -17,7 +17,7 @@ GBufferPass::~GBufferPass() {
     registry_.remove(&program_);
 }
 
-void GBufferPass::render(const SceneGpu& scene, const glm::mat4& viewProj, int width, int height,
+void GBufferPass::render(const res::SceneGpu& scene, const glm::mat4& viewProj, int width, int height,
                          platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "gbuffer");
     if (width != width_ || height != height_) {
@@ -53,17 +53,6 @@ void GBufferPass::render(const SceneGpu& scene, const glm::mat4& viewProj, int w
     gl::apply(state);
     scene.draw(scene.opaqueDoubleSided);
     scene.draw(scene.masked);
-}
-
-void GBufferPass::bindForReading() const {
-    albedo_.bind(gpu::kTexGbufAlbedo);
-    normal_.bind(gpu::kTexGbufNormal);
-    material_.bind(gpu::kTexGbufMaterial);
-    emission_.bind(gpu::kTexGbufEmission);
-    depth_.bind(gpu::kTexGbufDepth);
-    for (GLuint u : {gpu::kTexGbufAlbedo, gpu::kTexGbufNormal, gpu::kTexGbufMaterial, gpu::kTexGbufEmission,
-                     gpu::kTexGbufDepth})
-        glBindSampler(u, 0);
 }
 
 }  // namespace svogi::render

@@ -7,7 +7,8 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "platform/Profiler.h"
-#include "render/SceneGpu.h"
+#include "resources/SceneGpu.h"
+#include "resources/Surfaces.h"
 
 namespace svogi::render {
 
@@ -16,15 +17,12 @@ class GBufferPass {
     explicit GBufferPass(gl::ProgramRegistry& programs);
     ~GBufferPass();
 
-    void render(const SceneGpu& scene, const glm::mat4& viewProj, int width, int height,
+    void render(const res::SceneGpu& scene, const glm::mat4& viewProj, int width, int height,
                 platform::Profiler& profiler);
-    void bindForReading() const;  // textures at the kTexGbuf* units
-
-    const gl::Texture& albedo() const { return albedo_; }
-    const gl::Texture& normal() const { return normal_; }
-    const gl::Texture& depth() const { return depth_; }
-    int width() const { return width_; }
-    int height() const { return height_; }
+    // The targets as the passes that read them see them.
+    res::GBufferTextures textures() const {
+        return {&albedo_, &normal_, &material_, &emission_, &depth_, width_, height_};
+    }
 
   private:
     gl::ProgramRegistry& registry_;

@@ -10,9 +10,8 @@
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
 #include "platform/Profiler.h"
-#include "render/GBufferPass.h"
-#include "render/ShadowPass.h"
-#include "render/View.h"
+#include "resources/Surfaces.h"
+#include "shared/interop.h"
 
 namespace svogi::render {
 
@@ -34,16 +33,17 @@ class LightingPass {
     ~LightingPass();
     LightingSettings settings;
 
-    void render(const GBufferPass& gbuffer, const ShadowPass& shadow, const IndirectInput& indirect,
-                View view, platform::Profiler& profiler);
+    // `view`: one of the SVOGI_VIEW_* ids (compiled into the shader).
+    void render(const res::GBufferTextures& gbuffer, const res::ShadowMap& shadow,
+                const IndirectInput& indirect, int view, platform::Profiler& profiler);
     const gl::Texture& hdr() const { return hdr_; }
     void drawUi() { settings.drawUi(); }
 
   private:
-    gl::Program& program(ViewKind kind);
+    gl::Program& program(int view);
 
     gl::ProgramRegistry& registry_;
-    std::map<ViewKind, std::unique_ptr<gl::Program>> programs_;
+    std::map<int, std::unique_ptr<gl::Program>> programs_;
     gl::Texture hdr_;
     gl::Framebuffer fbo_;
     gl::VertexArray emptyVao_;

@@ -45,7 +45,8 @@ ShadowPass::~ShadowPass() {
     registry_.remove(&masked_);
 }
 
-void ShadowPass::render(const SceneGpu& scene, const glm::vec3& sunDirection, platform::Profiler& profiler) {
+void ShadowPass::render(const res::SceneGpu& scene, const glm::vec3& sunDirection,
+                        platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "shadow");
     if (!map_ || map_.desc().width != settings.resolution) {
         map_ = gl::Texture(

@@ -6,7 +6,8 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "platform/Profiler.h"
-#include "render/SceneGpu.h"
+#include "resources/SceneGpu.h"
+#include "resources/Surfaces.h"
 
 namespace svogi::render {
 
@@ -26,11 +27,9 @@ class ShadowPass {
     ShadowSettings settings;
 
     // Draws the map for a sun travelling along `sunDirection`.
-    void render(const SceneGpu& scene, const glm::vec3& sunDirection, platform::Profiler& profiler);
-    const gl::Texture& map() const { return map_; }
-    const gl::Sampler& sampler() const { return sampler_; }
-    const glm::mat4& worldToClip() const { return worldToClip_; }
-    float texelWorldSize() const { return texelWorld_; }
+    void render(const res::SceneGpu& scene, const glm::vec3& sunDirection, platform::Profiler& profiler);
+    // The map as the passes that read it see it.
+    res::ShadowMap output() const { return {&map_, &sampler_, worldToClip_, texelWorld_}; }
     void drawUi() { settings.drawUi(); }
 
   private:

@@ -8,7 +8,6 @@
 #include "gl/UniformBlock.h"
 #include "shared/interop.h"
 #include "platform/Profiler.h"
-#include "render/View.h"
 
 namespace svogi::render {
 
@@ -27,15 +26,16 @@ class ToneMapPass {
     ~ToneMapPass();
     ToneMapSettings settings;
 
-    void render(const gl::Texture& hdr, View view, platform::Profiler& profiler);
+    // `view`: one of the SVOGI_VIEW_* ids (compiled into the shader).
+    void render(const gl::Texture& hdr, int view, platform::Profiler& profiler);
     const gl::Texture& output() const { return ldr_; }
     GLuint framebuffer() const { return fbo_.id(); }
     void drawUi() { settings.drawUi(); }
 
   private:
-    gl::Program& program(ViewKind kind);
+    gl::Program& program(int view);
     gl::ProgramRegistry& registry_;
-    std::map<ViewKind, std::unique_ptr<gl::Program>> programs_;
+    std::map<int, std::unique_ptr<gl::Program>> programs_;
     gl::Texture ldr_;
     gl::Framebuffer fbo_;
     gl::VertexArray emptyVao_;

@@ -13,15 +13,6 @@ namespace svogi::voxel {
 
 namespace {
 
-constexpr std::uint32_t kRanges = gpu::kMaxBatches * gpu::kMaxLevels;
-constexpr std::uint32_t kSlotFragments = 0;
-std::uint32_t slotNodes(std::uint32_t r) {
-    return 1 + r;
-}
-std::uint32_t rangeIndex(std::uint32_t batch, std::uint32_t level) {
-    return batch * gpu::kMaxLevels + level;
-}
-
 std::size_t nextPow2(std::size_t v) {
     std::size_t p = 1;
     while (p < v) p <<= 1;
@@ -31,9 +22,6 @@ std::size_t nextPow2(std::size_t v) {
 gl::Program compute(const char* file) {
     return gl::Program({{GL_COMPUTE_SHADER, file}});
 }
-
-constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
-                                 GL_UNIFORM_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
 
 }  // namespace
 
@@ -62,7 +50,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       leafAccumulate_(compute("voxel/leaf_accumulate.comp")),
       leafFinalize_(compute("voxel/leaf_finalize.comp")),
       mipmap_(compute("voxel/mipmap.comp")),
-      maxEmission_(maxEmission(scene)) {
+      maxEmission_(octree::maxEmission(scene)) {
     for (gl::Program* p : {&voxelize_, &reset_, &prepare_, &record_, &tag_, &allocate_, &initTiles_,
                            &leafAccumulate_, &leafFinalize_, &mipmap_})
         registry_.add(p);
@@ -73,11 +61,12 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
     glGetIntegeri_v(GL_MAX_COMPUTE_WORK_GROUP_COUNT, 0, &groups);
     maxGroupsX_ = static_cast<std::uint32_t>(groups);
     counters_ = gl::Buffer(sizeof(gpu::BuildCounters), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.counters");
-    ranges_ = gl::Buffer(kRanges * sizeof(gpu::LevelRange), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.ranges");
-    dispatch_ = gl::Buffer((1 + kRanges) * sizeof(gpu::DispatchArgs), nullptr, GL_DYNAMIC_STORAGE_BIT,
+    ranges_ = gl::Buffer(gpu::kMaxRanges * sizeof(gpu::LevelRange), nullptr, GL_DYNAMIC_STORAGE_BIT,
+                         "octree.ranges");
+    dispatch_ = gl::Buffer(gpu::kDispatchSlots * sizeof(gpu::DispatchArgs), nullptr, GL_DYNAMIC_STORAGE_BIT,
                            "octree.dispatch");
-    drawArgs_ =
-        gl::Buffer(kRanges * sizeof(gpu::DrawArgs), nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.drawArgs");
+    drawArgs_ = gl::Buffer(gpu::kMaxRanges * sizeof(gpu::DrawArgs), nullptr, GL_DYNAMIC_STORAGE_BIT,
+                           "octree.drawArgs");
 }
 
 OctreeBuilder::~OctreeBuilder() {
@@ -126,8 +115,8 @@ std::size_t OctreeBuilder::workingBytes() const {
     return b;
 }
 
-MemoryReport OctreeBuilder::memory() const {
-    return memoryReport(stats_, workingBytes());
+octree::MemoryReport OctreeBuilder::memory() const {
+    return octree::memoryReport(stats_, workingBytes());
 }
 
 void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range) {
@@ -138,13 +127,21 @@ void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uin
 void OctreeBuilder::dispatch(gl::Program& p, std::uint32_t slot) {
     p.use();
     glDispatchComputeIndirect(static_cast<GLintptr>(slot * sizeof(gpu::DispatchArgs)));
-    glMemoryBarrier(kBarriers);
+    glMemoryBarrier(res::kOctreeBarriers);
 }
 
 void OctreeBuilder::dispatchOne(gl::Program& p) {
     p.use();
     glDispatchCompute(1, 1, 1);
-    glMemoryBarrier(kBarriers);
+    glMemoryBarrier(res::kOctreeBarriers);
+}
+
+void OctreeBuilder::dispatchLevel(gl::Program& p, std::uint32_t level) {
+    for (std::uint32_t b = 0; b < batches_.size(); ++b) {
+        const std::uint32_t r = gpu::rangeIndex(b, level);
+        setParams(b, level, r);
+        dispatch(p, gpu::slotNodes(r));
+    }
 }
 
 std::uint32_t OctreeBuilder::readCounter(std::size_t offset) const {
@@ -153,30 +150,43 @@ std::uint32_t OctreeBuilder::readCounter(std::size_t offset) const {
     return v;
 }
 
-void OctreeBuilder::bindForReading() const {
-    params_.bind(gpu::kUboPass);
-    child_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeChild);
-    tilePos_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTilePos);
-    ranges_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLevelInfo);
-    albedo_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeAlbedo);
-    normal_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeNormal);
-    emission_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeEmission);
-    radiance_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboNodeRadiance);
-    tileData_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTileData);
+// The tree's buffers as readers see them (buffers are reallocated when they grow).
+void OctreeBuilder::publishTree() {
+    tree_.grid = grid_;
+    tree_.batches = static_cast<std::uint32_t>(stats_.batches);
+    tree_.fragmentCount = lastBatchFragments_;
+    tree_.params = paramValues_;
+    tree_.params.batch = glm::uvec4(0u, 0u, 0u, maxGroupsX_);
+    tree_.paramsBlock = params_.id();
+    tree_.child = child_.id();
+    tree_.tilePos = tilePos_.id();
+    tree_.ranges = ranges_.id();
+    tree_.albedo = albedo_.id();
+    tree_.normal = normal_.id();
+    tree_.emission = emission_.id();
+    tree_.radiance = radiance_.id();
+    tree_.tileData = tileData_.id();
+    tree_.fragments = fragments_.id();
+    tree_.dispatchArgs = dispatch_.id();
+    tree_.drawArgs = drawArgs_.id();
 }
 
-void OctreeBuilder::dispatchLevel(gl::Program& program, std::uint32_t level) {
-    bindForReading();
+// Everything the build's shaders read or write, at their bindings.
+void OctreeBuilder::bindBuild() {
+    publishTree();
+    tree_.bindForReading();
+    fragments_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments);
+    counters_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCounters);
+    fragNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
+    dispatch_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboIndirect);
+    drawArgs_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboDrawArgs);
+    for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i)
+        accum_[i].bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboAccumBase + i);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
-    for (std::uint32_t b = 0; b < static_cast<std::uint32_t>(stats_.batches); ++b) {
-        const std::uint32_t r = rangeIndex(b, level);
-        setParams(b, level, r);
-        dispatch(program, slotNodes(r));
-    }
 }
 
-void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& profiler) {
-    const bool changed = !built_ || builtWith_.levels != settings.levels ||
+void OctreeBuilder::update(const res::SceneGpu& scene, platform::Profiler& profiler) {
+    const bool changed = !tree_.built || builtWith_.levels != settings.levels ||
                          builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest;
     if (!settings.rebuildEveryFrame && !changed) return;
     try {
@@ -184,7 +194,7 @@ void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& pr
     } catch (const std::runtime_error& e) {
         // The first build fails loudly (a command-line resolution the device cannot hold is an error). Later,
         // a setting changed in the panel falls back to the last settings that built, and says so.
-        if (!built_) throw;
+        if (!tree_.built) throw;
         spdlog::error("octree: {}; back to {}^3", e.what(), 1 << builtWith_.levels);
         const std::string reason = e.what();
         settings = builtWith_;
@@ -193,11 +203,11 @@ void OctreeBuilder::update(const render::SceneGpu& scene, platform::Profiler& pr
     }
 }
 
-void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& profiler) {
+void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profiler) {
     if (settings.levels < 1 || settings.levels > static_cast<int>(gpu::kMaxLevels) - 1)
         throw std::invalid_argument("octree levels must be 1.." + std::to_string(gpu::kMaxLevels - 1));
     const int L = settings.levels;
-    grid_ = Grid::around(scene.bounds(), L);
+    grid_ = octree::Grid::around(scene.bounds(), L);
     if (grid_.resolution() != voxelFboSize_) {
         voxelFbo_ = gl::Framebuffer::empty(grid_.resolution(), grid_.resolution(), "octree.voxelize");
         voxelFboSize_ = grid_.resolution();
@@ -210,7 +220,7 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
     if (batches_.empty() || batches_.front().firstIndex != 0 || settings.maxFragmentCapacity)
         batches_ = {scene.all()};
 
-    stats_ = OctreeStats{};
+    stats_ = octree::OctreeStats{};
     stats_.levels = L;
     paramValues_.grid = glm::vec4(grid_.origin, grid_.side);
     paramValues_.dims =
@@ -221,8 +231,9 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
     for (int attempt = 0; attempt < 16; ++attempt) {
         const bool atLimit = nodeCapacity_ >= maxNodes;
         if (buildOnce(scene, profiler)) {
-            built_ = true;
             builtWith_ = settings;
+            publishTree();
+            tree_.built = true;
             return;
         }
         if (atLimit) break;  // it overflowed with the largest pool a storage block allows
@@ -233,39 +244,12 @@ void OctreeBuilder::build(const render::SceneGpu& scene, platform::Profiler& pro
 }
 
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).
-bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler& profiler) {
+bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& profiler) {
     const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
-    const std::size_t maxFragments = maxFragmentCapacity();
-    const std::size_t maxNodes = maxNodeCapacity();
-
-    auto bindBuild = [&] {
-        bindForReading();
-        fragments_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments);
-        counters_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCounters);
-        fragNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
-        dispatch_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboIndirect);
-        drawArgs_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboDrawArgs);
-        for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i)
-            accum_[i].bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboAccumBase + i);
-        glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
-    };
-
     {
         platform::Profiler::Scope scope(profiler, "build");
-        gpu::BuildCounters c{};
-        c.fragmentCapacity = static_cast<std::uint32_t>(fragmentCapacity_);
-        c.tileCapacity = static_cast<std::uint32_t>(nodeCapacity_ / 8);
-        counters_.upload(0, sizeof(c), &c);
-        ranges_.clearToZero();
-        dispatch_.clearToZero();
-        drawArgs_.clearToZero();
-        setParams(0, 0, 0);
-        bindBuild();
-        dispatchOne(reset_);
-        setParams(0, 0, 0);
-        dispatch(initTiles_, slotNodes(0));
+        resetTree();
     }
-
     stats_.fragments = 0;
     for (std::size_t b = 0; b < batches_.size(); ++b) {
         if (b >= gpu::kMaxBatches)
@@ -275,135 +259,177 @@ bool OctreeBuilder::buildOnce(const render::SceneGpu& scene, platform::Profiler&
         std::uint32_t count = 0;
         {
             platform::Profiler::Scope scope(profiler, "voxelize");
-            const std::uint32_t zero = 0;
-            counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
-            const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
-            counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
-            setParams(batch, 0, 0);
-            gl::RasterState state;
-            state.colorWrite = false;
-            state.viewportWidth = state.viewportHeight = grid_.resolution();
-            glBindFramebuffer(GL_FRAMEBUFFER, voxelFbo_.id());
-            gl::apply(state);
-            scene.bind();
-            bindBuild();
-            voxelize_.use();
-            scene.draw(batches_[b]);
-            glMemoryBarrier(kBarriers);
-            count = readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+            count = voxelizeBatch(scene, batch);
         }
         if (count > fragmentCapacity_) {
-            if (fragmentCapacity_ < maxFragments) {
-                const std::size_t grown = std::min(maxFragments, nextPow2(count + count / 8));
-                stats_.lastEvent = "fragment list grew from " + std::to_string(fragmentCapacity_) + " to " +
-                                   std::to_string(grown) + " (batch needed " + std::to_string(count) + ")";
-                ensureFragmentCapacity(grown);
-                ++stats_.fragmentGrows;
-                spdlog::info("octree: {}", stats_.lastEvent);
-            } else {
-                const render::DrawRange r = batches_[b];
-                const std::uint32_t tris = r.indexCount / 3;
-                if (tris < 2)
-                    throw std::runtime_error(
-                        "octree: one triangle makes more fragments than the list can hold");
-                const render::DrawRange first{r.firstIndex, (tris / 2) * 3};
-                const render::DrawRange second{r.firstIndex + first.indexCount,
-                                               r.indexCount - first.indexCount};
-                batches_[b] = first;
-                batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, second);
-                ++stats_.batchSplits;
-                stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
-                                   " fragments: triangles split into " + std::to_string(batches_.size()) +
-                                   " batches";
-                spdlog::info("octree: {}", stats_.lastEvent);
-            }
+            growOrSplitFragments(b, count);
             --b;  // redo this batch; the tree built by earlier batches stays
             continue;
         }
         stats_.fragments += count;
+        lastBatchFragments_ = count;
         {
             platform::Profiler::Scope scope(profiler, "build");
             bindBuild();
             setParams(batch, 0, 0);
             dispatchOne(prepare_);
-            for (std::uint32_t level = 0; level < L; ++level) {
-                setParams(batch, level, 0);
-                dispatch(tag_, kSlotFragments);
-                record_.use();
-                glProgramUniform1ui(record_.id(), 0, 0u);
-                dispatchOne(record_);
-                for (std::uint32_t b2 = 0; b2 <= batch; ++b2) {
-                    const std::uint32_t r = rangeIndex(b2, level);
-                    setParams(batch, level, r);
-                    dispatch(allocate_, slotNodes(r));
-                }
-                setParams(batch, level, 0);
-                glProgramUniform1ui(record_.id(), 0, 1u);
-                dispatchOne(record_);
-                const std::uint32_t next = rangeIndex(batch, level + 1);
-                setParams(batch, level + 1, next);
-                dispatch(initTiles_, slotNodes(next));  // a thread per node of the new tiles
-            }
+            for (std::uint32_t level = 0; level < L; ++level) subdivideLevel(batch, level);
         }
         {
             platform::Profiler::Scope scope(profiler, "leaves");
-            setParams(batch, L, 0);
-            dispatch(leafAccumulate_, kSlotFragments);
+            accumulateLeaves(batch);
         }
     }
-
-    const std::uint32_t tiles = readCounter(offsetof(gpu::BuildCounters, tileCount));
     stats_.batches = static_cast<int>(batches_.size());
     stats_.fragmentCapacity = fragmentCapacity_;
-    if (static_cast<std::size_t>(tiles) * 8 > nodeCapacity_) {
-        const std::size_t grown =
-            std::min(maxNodes, nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
-        stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " +
-                           std::to_string(grown) + " nodes (build needed " +
-                           std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
-        spdlog::info("octree: {}", stats_.lastEvent);
-        ++stats_.nodeGrows;
-        const int grows = stats_.nodeGrows;
-        ensureNodeCapacity(grown);
-        stats_.nodeGrows = grows;
-        return false;
-    }
-
+    if (growNodePoolIfFull()) return false;
     {
         platform::Profiler::Scope scope(profiler, "leaves");
-        bindBuild();
-        for (std::uint32_t b = 0; b < batches_.size(); ++b) {
-            const std::uint32_t r = rangeIndex(b, L);
-            setParams(b, L, r);
-            dispatch(leafFinalize_, slotNodes(r));
-        }
+        finalizeLeaves();
     }
     {
         platform::Profiler::Scope scope(profiler, "mipmap");
-        bindBuild();
-        for (int level = static_cast<int>(L) - 1; level >= 0; --level)
-            for (std::uint32_t b = 0; b < batches_.size(); ++b) {
-                const std::uint32_t r = rangeIndex(b, static_cast<std::uint32_t>(level));
-                setParams(b, static_cast<std::uint32_t>(level), r);
-                dispatch(mipmap_, slotNodes(r));
-            }
+        mipmap();
     }
+    collectStatistics();
+    return true;
+}
 
-    std::vector<gpu::LevelRange> ranges(kRanges);
+// An empty tree: the counters at their capacities, no ranges, the root tile initialized.
+void OctreeBuilder::resetTree() {
+    gpu::BuildCounters c{};
+    c.fragmentCapacity = static_cast<std::uint32_t>(fragmentCapacity_);
+    c.tileCapacity = static_cast<std::uint32_t>(nodeCapacity_ / 8);
+    counters_.upload(0, sizeof(c), &c);
+    ranges_.clearToZero();
+    dispatch_.clearToZero();
+    drawArgs_.clearToZero();
+    setParams(0, 0, 0);
+    bindBuild();
+    dispatchOne(reset_);
+    setParams(0, 0, 0);
+    dispatch(initTiles_, gpu::slotNodes(0));
+}
+
+// One draw of the batch's triangles into the fragment list; returns the fragments it needed (more than the
+// list holds when it overflowed).
+std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
+    const std::uint32_t zero = 0;
+    counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
+    const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
+    counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
+    setParams(batch, 0, 0);
+    gl::RasterState state;
+    state.colorWrite = false;
+    state.viewportWidth = state.viewportHeight = grid_.resolution();
+    glBindFramebuffer(GL_FRAMEBUFFER, voxelFbo_.id());
+    gl::apply(state);
+    scene.bind();
+    bindBuild();
+    voxelize_.use();
+    scene.draw(batches_[batch]);
+    glMemoryBarrier(res::kOctreeBarriers);
+    return readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+}
+
+// The batch overflowed the fragment list: grow the list, or, at the storage-block limit, split the batch.
+void OctreeBuilder::growOrSplitFragments(std::size_t b, std::uint32_t needed) {
+    const std::size_t maxFragments = maxFragmentCapacity();
+    if (fragmentCapacity_ < maxFragments) {
+        const std::size_t grown = std::min(maxFragments, nextPow2(needed + needed / 8));
+        stats_.lastEvent = "fragment list grew from " + std::to_string(fragmentCapacity_) + " to " +
+                           std::to_string(grown) + " (batch needed " + std::to_string(needed) + ")";
+        ensureFragmentCapacity(grown);
+        ++stats_.fragmentGrows;
+        spdlog::info("octree: {}", stats_.lastEvent);
+        return;
+    }
+    const res::DrawRange r = batches_[b];
+    const std::uint32_t tris = r.indexCount / 3;
+    if (tris < 2)
+        throw std::runtime_error("octree: one triangle makes more fragments than the list can hold");
+    const res::DrawRange first{r.firstIndex, (tris / 2) * 3};
+    const res::DrawRange second{r.firstIndex + first.indexCount, r.indexCount - first.indexCount};
+    batches_[b] = first;
+    batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, second);
+    ++stats_.batchSplits;
+    stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
+                       " fragments: triangles split into " + std::to_string(batches_.size()) + " batches";
+    spdlog::info("octree: {}", stats_.lastEvent);
+}
+
+// Tag the nodes of `level` that the batch's fragments reach, give each tagged node a tile of children (in
+// every batch's range of the level: a later batch reaches nodes an earlier one made), initialize the tiles.
+void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level) {
+    setParams(batch, level, 0);
+    dispatch(tag_, gpu::kSlotFragments);
+    record_.use();
+    glProgramUniform1ui(record_.id(), 0, 0u);
+    dispatchOne(record_);
+    for (std::uint32_t b = 0; b <= batch; ++b) {
+        const std::uint32_t r = gpu::rangeIndex(b, level);
+        setParams(batch, level, r);
+        dispatch(allocate_, gpu::slotNodes(r));
+    }
+    setParams(batch, level, 0);
+    glProgramUniform1ui(record_.id(), 0, 1u);
+    dispatchOne(record_);
+    const std::uint32_t next = gpu::rangeIndex(batch, level + 1);
+    setParams(batch, level + 1, next);
+    dispatch(initTiles_, gpu::slotNodes(next));  // a thread per node of the new tiles
+}
+
+// Each fragment of the batch adds its values to its leaf's integer sums.
+void OctreeBuilder::accumulateLeaves(std::uint32_t batch) {
+    setParams(batch, static_cast<std::uint32_t>(settings.levels), 0);
+    dispatch(leafAccumulate_, gpu::kSlotFragments);
+}
+
+// Reads the tile counter; when the tree did not fit, grows the pool and returns true (build again).
+bool OctreeBuilder::growNodePoolIfFull() {
+    const std::uint32_t tiles = readCounter(offsetof(gpu::BuildCounters, tileCount));
+    if (static_cast<std::size_t>(tiles) * 8 <= nodeCapacity_) return false;
+    const std::size_t grown =
+        std::min(maxNodeCapacity(), nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
+    stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " +
+                       std::to_string(grown) + " nodes (build needed " +
+                       std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
+    spdlog::info("octree: {}", stats_.lastEvent);
+    ++stats_.nodeGrows;
+    ensureNodeCapacity(grown);
+    return true;
+}
+
+// Leaf sums to rounded means, over every batch's leaves.
+void OctreeBuilder::finalizeLeaves() {
+    bindBuild();
+    dispatchLevel(leafFinalize_, static_cast<std::uint32_t>(settings.levels));
+}
+
+// Interior nodes from their children, bottom-up.
+void OctreeBuilder::mipmap() {
+    bindBuild();
+    for (int level = settings.levels - 1; level >= 0; --level)
+        dispatchLevel(mipmap_, static_cast<std::uint32_t>(level));
+}
+
+// Nodes per level, from the level ranges.
+void OctreeBuilder::collectStatistics() {
+    const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
+    std::vector<gpu::LevelRange> ranges(gpu::kMaxRanges);
     ranges_.download(0, ranges.size() * sizeof(gpu::LevelRange), ranges.data());
     stats_.nodesPerLevel.assign(L + 1, 0);
     stats_.nodesPerLevel[0] = 1;
     for (std::uint32_t b = 0; b < batches_.size(); ++b)
         for (std::uint32_t level = 1; level <= L; ++level)
-            stats_.nodesPerLevel[level] += 8ull * ranges[rangeIndex(b, level)].tileCount;
+            stats_.nodesPerLevel[level] += 8ull * ranges[gpu::rangeIndex(b, level)].tileCount;
     stats_.nodes = 0;
     for (auto n : stats_.nodesPerLevel) stats_.nodes += n;
     stats_.nodeCapacity = nodeCapacity_;
-    return true;
 }
 
-OctreeSnapshot OctreeBuilder::readBack() const {
-    OctreeSnapshot s;
+octree::OctreeSnapshot OctreeBuilder::readBack() const {
+    octree::OctreeSnapshot s;
     const std::uint32_t L = static_cast<std::uint32_t>(stats_.levels);
     s.levels = stats_.levels;
     s.nodesPerLevel = stats_.nodesPerLevel;
@@ -419,17 +445,16 @@ OctreeSnapshot OctreeBuilder::readBack() const {
     normal_.download(0, n * 4, normal.data());
     emission_.download(0, n * 4, emission.data());
     tilePos_.download(0, tiles * 4, tilePos.data());
-    std::vector<gpu::LevelRange> ranges(kRanges);
+    std::vector<gpu::LevelRange> ranges(gpu::kMaxRanges);
     ranges_.download(0, ranges.size() * sizeof(gpu::LevelRange), ranges.data());
-    auto unpack = [](std::uint32_t p) { return glm::uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); };
     for (std::uint32_t b = 0; b < static_cast<std::uint32_t>(stats_.batches); ++b)
         for (std::uint32_t level = 0; level <= L; ++level) {
-            const gpu::LevelRange& r = ranges[rangeIndex(b, level)];
+            const gpu::LevelRange& r = ranges[gpu::rangeIndex(b, level)];
             for (std::uint32_t t = r.firstTile; t < r.firstTile + r.tileCount; ++t)
                 for (std::uint32_t i = 0; i < 8; ++i) {
                     const std::uint32_t node = t * 8 + i;
                     if (level == 0 && node != 0) continue;
-                    NodeValue v;
+                    octree::NodeValue v;
                     v.interior = level < L && (child[node] & gpu::kTileMask) != 0;  // leaves: facing bits
                     v.opacity = child[node] >> gpu::kOpacityShift;
                     v.albedo = albedo[node];
@@ -440,10 +465,10 @@ OctreeSnapshot OctreeBuilder::readBack() const {
                                        ? 0
                                        : tileData[ct * gpu::kTileDataWords + gpu::kTileOpacityWord];
                     if (!v.interior && v.opacity == 0 && v.albedo == 0) continue;
-                    const glm::uvec3 pos =
-                        level == 0 ? glm::uvec3(0)
-                                   : 2u * unpack(tilePos[t]) + glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);
-                    s.nodes[level][OctreeSnapshot::key(pos)] = v;
+                    const glm::uvec3 pos = level == 0 ? glm::uvec3(0)
+                                                      : 2u * gpu::unpackPos(tilePos[t]) +
+                                                            glm::uvec3(i & 1, (i >> 1) & 1, i >> 2);
+                    s.nodes[level][octree::OctreeSnapshot::key(pos)] = v;
                 }
         }
     return s;
@@ -482,7 +507,7 @@ void OctreeBuilder::drawUi() {
         }
         ImGui::EndTable();
     }
-    const MemoryReport m = memory();
+    const octree::MemoryReport m = memory();
     if (ImGui::BeginTable("memory", 2, ImGuiTableFlags_SizingStretchProp)) {
         auto row = [](const char* name, double mb) {
             ImGui::TableNextRow();

@@ -1,11 +1,12 @@
 #pragma once
-// The sparse voxel octree, rebuilt on the GPU every frame (Crassin & Green 2012):
-//   voxelize (one draw of the scene into a fragment list) -> per level: tag, allocate, initialize ->
-//   leaf values (integer sums, then means) -> mipmap to the interior nodes.
-// Work sizes flow between levels through indirect dispatch; the CPU reads two counters per build (the
-// fragment count after voxelizing, the tile count at the end) to detect overflow. An overflowing fragment
-// list grows (up to the storage-block limit, then the triangles are split into batches that share one tree),
-// an overflowing node pool grows, and the build is redone in the same frame: nothing is dropped.
+// The sparse voxel octree, rebuilt on the GPU every frame (Crassin & Green 2012), in named steps:
+//   reset the tree -> for each triangle batch: voxelize it into the fragment list, subdivide each level (tag,
+//   allocate, initialize), add its fragments to the leaves' sums -> turn the sums into leaf values ->
+//   mipmap to the interior nodes -> statistics.
+// Work sizes flow between levels through indirect dispatch; the CPU reads the fragment count after each
+// batch's voxelization and the tile count at the end, to detect overflow. An overflowing fragment list grows
+// (up to the storage-block limit, then the triangles are split into batches that share one tree), an
+// overflowing node pool grows, and the build is redone in the same frame: nothing is dropped.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -13,12 +14,29 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
+#include "octree/Octree.h"
 #include "platform/Profiler.h"
-#include "render/SceneGpu.h"
+#include "resources/OctreeGpu.h"
+#include "resources/SceneGpu.h"
 #include "shared/interop.h"
-#include "voxel/Octree.h"
 
 namespace svogi::voxel {
+
+enum class VoxelizationMode : int { Thin = 0, Conservative = 1 };
+
+struct OctreeSettings {
+    int levels = 8;                                          //!< leaf resolution 2^levels per side, 5..11
+    VoxelizationMode mode = VoxelizationMode::Conservative;  //!< conservative: every voxel a triangle touches
+    bool alphaTest = true;                           //!< cut out alpha-masked materials while voxelizing
+    bool rebuildEveryFrame = true;                   //!< false freezes the octree at the last build
+    std::size_t initialFragmentCapacity = 1u << 20;  //!< fragments; the list grows when a count overflows
+    std::size_t initialNodeCapacity = 1u << 20;      //!< nodes; the pool grows when the counter overflows
+    std::size_t maxFragmentCapacity = 0;  //!< 0: the GL storage-block limit; past it, batches split
+    void drawUi();
+};
+
+// The profiler stages of a rebuild, in order (the bench's `rebuild` is their sum).
+inline constexpr std::array<const char*, 4> kRebuildStages = {"voxelize", "build", "leaves", "mipmap"};
 
 class OctreeBuilder {
   public:
@@ -30,30 +48,22 @@ class OctreeBuilder {
     OctreeSettings settings;
 
     // Builds when the settings ask for it (every frame, or once after a change while frozen).
-    void update(const render::SceneGpu& scene, platform::Profiler& profiler);
-    void build(const render::SceneGpu& scene, platform::Profiler& profiler);
+    void update(const res::SceneGpu& scene, platform::Profiler& profiler);
+    void build(const res::SceneGpu& scene, platform::Profiler& profiler);
 
-    // Binds the tree for the passes that read it: params UBO, child words, tile positions, ranges, values.
-    void bindForReading() const;
-    const Grid& grid() const { return grid_; }
-    const OctreeStats& stats() const { return stats_; }
-    MemoryReport memory() const;
+    // The built tree as the passes that read it see it.
+    const res::OctreeGpu& tree() const { return tree_; }
+    const octree::Grid& grid() const { return grid_; }
+    const octree::OctreeStats& stats() const { return stats_; }
+    octree::MemoryReport memory() const;
     std::size_t workingBytes() const;
-    bool built() const { return built_; }
+    bool built() const { return tree_.built; }
     void drawUi();
 
     // For tests and tools (synchronous read-backs).
-    OctreeSnapshot readBack() const;
+    octree::OctreeSnapshot readBack() const;
     std::vector<gpu::VoxelFragment> readFragments() const;  // the last batch's list
     std::uint32_t readFragmentCount() const;                // fragments in the list (the last batch)
-    void bindFragments() const { fragments_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments); }
-
-    // The draw-argument buffer (one glDrawArraysIndirect record per level range) for debug views.
-    const gl::Buffer& drawArgs() const { return drawArgs_; }
-
-    // Runs `program` once per level range of `level` (one per batch), a thread per node, with the params UBO
-    // naming the range. For passes that walk the tree level by level (light injection, radiance mipmap).
-    void dispatchLevel(gl::Program& program, std::uint32_t level);
 
   private:
     std::size_t maxFragmentCapacity() const;  // the setting's cap, or what one storage block holds
@@ -63,8 +73,22 @@ class OctreeBuilder {
     void setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range);
     void dispatch(gl::Program& p, std::uint32_t slot);
     void dispatchOne(gl::Program& p);
+    void dispatchLevel(gl::Program& p, std::uint32_t level);  // every batch's range of `level`
     std::uint32_t readCounter(std::size_t offset) const;
-    bool buildOnce(const render::SceneGpu& scene, platform::Profiler& profiler);
+    void bindBuild();
+    void publishTree();
+
+    // The steps of one build attempt (buildOnce); each is one profiler stage or part of one.
+    bool buildOnce(const res::SceneGpu& scene, platform::Profiler& profiler);
+    void resetTree();
+    std::uint32_t voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
+    void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
+    void subdivideLevel(std::uint32_t batch, std::uint32_t level);
+    void accumulateLeaves(std::uint32_t batch);
+    bool growNodePoolIfFull();
+    void finalizeLeaves();
+    void mipmap();
+    void collectStatistics();
 
     gl::ProgramRegistry& registry_;
     gl::Program voxelize_, reset_, prepare_, record_, tag_, allocate_, initTiles_, leafAccumulate_,
@@ -83,11 +107,12 @@ class OctreeBuilder {
     gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
-    std::vector<render::DrawRange> batches_;
+    std::vector<res::DrawRange> batches_;
+    std::uint32_t lastBatchFragments_ = 0;
 
-    Grid grid_;
-    OctreeStats stats_;
-    bool built_ = false;
+    octree::Grid grid_;
+    octree::OctreeStats stats_;
+    res::OctreeGpu tree_;
     OctreeSettings builtWith_;
 };
 

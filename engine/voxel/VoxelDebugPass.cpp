@@ -33,7 +33,7 @@ VoxelDebugPass::~VoxelDebugPass() {
     registry_.remove(&program_);
 }
 
-void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target,
+void VoxelDebugPass::render(const res::OctreeGpu& octree, bool fragments, const gl::Texture& target,
                             const gl::Texture& sceneDepth, const glm::mat4& viewProj,
                             platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "voxel_debug");
@@ -64,24 +64,24 @@ void VoxelDebugPass::render(const OctreeBuilder& octree, bool fragments, const g
         const float one = 1.0f;
         glClearNamedFramebufferfv(fbo_.id(), GL_DEPTH, 0, &one);
     }
-    if (!octree.built()) return;
+    if (!octree.built) return;
     glEnable(GL_PROGRAM_POINT_SIZE);
     octree.bindForReading();
     glBindVertexArray(vao_.id());
     program_.use();
     glProgramUniformMatrix4fv(program_.id(), 1, 1, GL_FALSE, glm::value_ptr(viewProj));
-    const int L = octree.stats().levels;
+    const int L = octree.levels();
     const std::uint32_t color = static_cast<std::uint32_t>(settings.color);
     if (fragments) {
         octree.bindFragments();
         glProgramUniform4ui(program_.id(), 0, 0, static_cast<std::uint32_t>(L), color, 2);
-        glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(octree.readFragmentCount()));
+        glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(octree.fragmentCount));
     } else {
         const std::uint32_t level =
             static_cast<std::uint32_t>(settings.level < 0 ? L : std::min(settings.level, L));
-        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, octree.drawArgs().id());
-        for (int b = 0; b < octree.stats().batches; ++b) {
-            const std::uint32_t range = static_cast<std::uint32_t>(b) * gpu::kMaxLevels + level;
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, octree.drawArgs);
+        for (std::uint32_t b = 0; b < octree.batches; ++b) {
+            const std::uint32_t range = gpu::rangeIndex(b, level);
             glProgramUniform4ui(program_.id(), 0, range, level, color, settings.wireframe ? 1u : 0u);
             glDrawArraysIndirect(
                 settings.wireframe ? GL_LINES : GL_TRIANGLES,

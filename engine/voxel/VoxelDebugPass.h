@@ -7,7 +7,7 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "platform/Profiler.h"
-#include "voxel/OctreeBuilder.h"
+#include "resources/OctreeGpu.h"
 
 namespace svogi::voxel {
 
@@ -28,7 +28,7 @@ class VoxelDebugPass {
     VoxelDebugSettings settings;
 
     // `fragments`: draw the fragment list instead of a level. `sceneDepth`: the G-buffer depth for overScene.
-    void render(const OctreeBuilder& octree, bool fragments, const gl::Texture& target,
+    void render(const res::OctreeGpu& octree, bool fragments, const gl::Texture& target,
                 const gl::Texture& sceneDepth, const glm::mat4& viewProj, platform::Profiler& profiler);
     void drawUi(int maxLevel) { settings.drawUi(maxLevel); }
 

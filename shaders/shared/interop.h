@@ -13,9 +13,12 @@ using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
+using uvec3 = glm::uvec3;
 #define SVOGI_CONST(type, name, value) inline constexpr type name = value
+#define SVOGI_FN inline  // a helper written once in the common subset of C++ and GLSL
 #else
 #define SVOGI_CONST(type, name, value) const type name = value
+#define SVOGI_FN
 #endif
 
 // ---- binding points ------------------------------------------------------------------------------------
@@ -138,6 +141,22 @@ SVOGI_CONST(uint, kNodeFlag, 0x80000000u);
 SVOGI_CONST(uint, kOpacityShift, 24u);
 SVOGI_CONST(uint, kGroupSize, 64u);   // compute work-group width of every octree pass
 SVOGI_CONST(uint, kInvalidNode, 0xFFFFFFFFu);
+
+// Level ranges: the tiles one batch added at one level, indexed batch-major.
+SVOGI_CONST(uint, kMaxRanges, kMaxBatches * kMaxLevels);
+SVOGI_FN uint rangeIndex(uint batch, uint level) { return batch * kMaxLevels + level; }
+// Indirect dispatch slots: slot 0 a thread per fragment, slot 1 + r a thread per node of range r.
+SVOGI_CONST(uint, kSlotFragments, 0u);
+SVOGI_FN uint slotNodes(uint range) { return 1u + range; }
+SVOGI_CONST(uint, kDispatchSlots, 1u + kMaxRanges);
+
+// A tile's position (its parent node's, level-local): 10 bits per axis, so levels up to 10 below the tile.
+SVOGI_CONST(uint, kPosBits, 10u);
+SVOGI_CONST(uint, kPosMask, 1023u);
+SVOGI_FN uint packPos(uvec3 p) { return p.x | (p.y << kPosBits) | (p.z << (2u * kPosBits)); }
+SVOGI_FN uvec3 unpackPos(uint p) {
+    return uvec3(p & kPosMask, (p >> kPosBits) & kPosMask, p >> (2u * kPosBits));
+}
 
 // Accumulator planes (one uint per node each): sums over a leaf's fragments. Integer sums make the leaf
 // average independent of the order in which threads add (GUIDE.md §6, determinism).

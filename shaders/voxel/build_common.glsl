@@ -15,10 +15,6 @@ layout(std430, binding = kSsboDrawArgs) buffer DrawArgsBlock { DrawArgs drawArgs
 
 #include "dispatch.glsl"
 
-// Indirect slots: 0 the fragments, 1 + r the nodes of range r (a thread per node).
-const uint kSlotFragments = 0u;
-uint slotNodes(uint r) { return 1u + r; }
-
 DispatchArgs argsFor(uint threads) {
     uint groups = (threads + kGroupSize - 1u) / kGroupSize;
     uint x = min(groups, octree.batch.w);

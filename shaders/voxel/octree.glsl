@@ -73,8 +73,6 @@ uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
     return (opacity * p + 127u) / 255u;
 }
 
-uvec3 unpackPos(uint p) { return uvec3(p & 1023u, (p >> 10) & 1023u, p >> 20); }
-uint packPos(uvec3 p) { return p.x | (p.y << 10) | (p.z << 20); }
 uvec3 octantOffset(uint i) { return uvec3(i & 1u, (i >> 1) & 1u, i >> 2); }
 uint octantOf(uvec3 p) { return (p.x & 1u) | ((p.y & 1u) << 1) | ((p.z & 1u) << 2); }
 
@@ -85,8 +83,6 @@ uvec3 nodePosition(uint node, uint level) {
     return 2u * unpackPos(tilePos[node >> 3]) + octantOffset(node & 7u);
 }
 #endif
-
-uint rangeIndex(uint batch, uint level) { return batch * kMaxLevels + level; }
 
 // Shared-exponent RGB (9 bits of mantissa each, 5-bit exponent), the node emission/radiance format.
 uint packRgb9e5(vec3 rgb) {

@@ -22,7 +22,7 @@ class DirectLighting : public test::GpuTest {};
 
 TEST_F(DirectLighting, CornellSunMatchesAnalyticSunlightAndShadow) {
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     const scene::Camera& cam = *s.findCamera("front");
     const int N = 128;
     const auto gpu = test::renderView(r, cam, N, N, "direct-diffuse");
@@ -97,7 +97,7 @@ TEST_F(DirectLighting, AlphaMaskCutsHolesInImageAndShadow) {
     const glm::vec3 eye(0.0f, 2.6f, 1.6f);
     w.addCamera("view", eye, {0, 0.3f, 0}, 1.0f);
     const scene::Scene s = scene::loadScene(w.write(dir, "masked-quad"));
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     const scene::Camera& cam = *s.findCamera("view");
     const int N = 128;
     const auto direct = test::renderView(r, cam, N, N, "direct-diffuse");
@@ -170,7 +170,7 @@ TEST_F(DirectLighting, PointAndSpotLightsMatchTheReference) {
     w.addCamera("top", {0.0f, 4.0f, 0.01f}, {0, 0, 0}, 0.9f);
     const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("punctual"), "floor-lights"));
     ASSERT_EQ(s.lights.size(), 2u);
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     const scene::Camera& cam = *s.findCamera("top");
     const int N = 96;
     const auto gpu = test::renderView(r, cam, N, N, "direct-diffuse");

@@ -11,7 +11,7 @@
 #include <map>
 
 #include "cpu/RayTracer.h"
-#include "render/Readback.h"
+#include "gl/Readback.h"
 #include "support/GltfWriter.h"
 #include "support/GpuTest.h"
 
@@ -52,7 +52,7 @@ const cpu::ImageF& referenceIndirect(const std::string& file, const std::string&
 Comparison compareIndirect(const std::string& file, const std::string& camera, int cones = 0,
                            float apertureDeg = 0.0f) {
     const scene::Scene s = scene::loadScene(kScenes / file);
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 7;  // 128^3
     if (cones > 0) r.gi().settings.coneCount = cones;
     if (apertureDeg > 0.0f) r.gi().settings.apertureDeg = apertureDeg;
@@ -99,7 +99,7 @@ TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
 
 TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 7;
     const scene::Camera& cam = *s.findCamera("front");
     const auto out = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
@@ -140,7 +140,7 @@ TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
 
 TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
     const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 7;
     const auto inside = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
     const auto outside = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
@@ -157,7 +157,7 @@ TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
     // the full-resolution trace; the emissive scene's sharp panel edges cost it most.
     for (const auto& [file, bound] : {std::pair{"cornell-sun.gltf", 0.06}, {"cornell-emissive.gltf", 0.15}}) {
         const scene::Scene s = scene::loadScene(kScenes / file);
-        render::Renderer r(test::glContext().info(), s);
+        frame::Renderer r(test::glContext().info(), s);
         r.octree().settings.levels = 7;
         const scene::Camera& cam = *s.findCamera("front");
         const auto full = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
@@ -192,7 +192,7 @@ TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
 
 TEST_F(IndirectAccuracy, StaticSceneRebuiltEveryFrameIsStable) {
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
     ASSERT_TRUE(r.octree().settings.rebuildEveryFrame);
     const scene::Camera& cam = *s.findCamera("front");

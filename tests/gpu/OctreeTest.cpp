@@ -23,7 +23,7 @@ const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / 
 struct OctreeRig {
     gl::ProgramRegistry programs;
     platform::Profiler profiler{false};
-    render::SceneGpu gpu;
+    res::SceneGpu gpu;
     voxel::OctreeBuilder builder;
     explicit OctreeRig(const scene::Scene& s, int levels) : gpu(s, {256, 1.0f}), builder(programs, s) {
         builder.settings.levels = levels;
@@ -37,18 +37,18 @@ struct OctreeRig {
 
 std::unordered_set<std::uint64_t> voxelSet(const std::vector<gpu::VoxelFragment>& f) {
     std::unordered_set<std::uint64_t> s;
-    for (const auto& v : f) s.insert(voxel::OctreeSnapshot::key({v.posXY & 0xFFFF, v.posXY >> 16, v.posZ}));
+    for (const auto& v : f) s.insert(octree::OctreeSnapshot::key({v.posXY & 0xFFFF, v.posXY >> 16, v.posZ}));
     return s;
 }
 
 bool touchesAny(std::uint64_t key, const std::unordered_set<std::uint64_t>& set) {
-    const glm::ivec3 p(voxel::OctreeSnapshot::position(key));
+    const glm::ivec3 p(octree::OctreeSnapshot::position(key));
     for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
                 const glm::ivec3 q = p + glm::ivec3(dx, dy, dz);
                 if (glm::any(glm::lessThan(q, glm::ivec3(0)))) continue;
-                if (set.count(voxel::OctreeSnapshot::key(glm::uvec3(q)))) return true;
+                if (set.count(octree::OctreeSnapshot::key(glm::uvec3(q)))) return true;
             }
     return false;
 }
@@ -90,7 +90,7 @@ scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, g
 
 constexpr int kOpacitySlack = 4;
 
-void expectSameTree(const voxel::OctreeSnapshot& a, const voxel::OctreeSnapshot& b, const std::string& what,
+void expectSameTree(const octree::OctreeSnapshot& a, const octree::OctreeSnapshot& b, const std::string& what,
                     bool exactNormals = true) {
     ASSERT_EQ(a.levels, b.levels);
     EXPECT_EQ(a.nodesPerLevel, b.nodesPerLevel) << what;
@@ -173,7 +173,7 @@ TEST_F(Octree, FragmentCoverageIsTheTrianglesShareOfTheVoxel) {
     // depth there: a quad over whole voxels covers them fully, one starting half-way a column by half, and a
     // tilted one splits each pixel's area between the voxels of its column.
     const int levels = 3;
-    const voxel::Grid grid = voxel::Grid::around({glm::vec3(0.0f), glm::vec3(8.0f)}, levels);
+    const octree::Grid grid = octree::Grid::around({glm::vec3(0.0f), glm::vec3(8.0f)}, levels);
     const auto at = [&](float x, float y, float z) {
         return grid.origin + glm::vec3(x, y, z) * grid.voxelSize();
     };
@@ -189,11 +189,11 @@ TEST_F(Octree, FragmentCoverageIsTheTrianglesShareOfTheVoxel) {
         rig.build();
         std::map<std::uint64_t, std::uint32_t> c;  // voxel -> coverage (0..255)
         for (const auto& f : rig.builder.readFragments())
-            c[voxel::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})] += f.albedo >> 24;
+            c[octree::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})] += f.albedo >> 24;
         return c;
     };
     const auto key = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-        return voxel::OctreeSnapshot::key({x, y, z});
+        return octree::OctreeSnapshot::key({x, y, z});
     };
     const auto full = coverage({at(2, 2, 3.5f), at(6, 2, 3.5f), at(6, 6, 3.5f), at(2, 6, 3.5f)});
     for (std::uint32_t y = 2; y < 6; ++y)
@@ -239,7 +239,7 @@ TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
         const scene::Scene s = scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf"));
         OctreeRig rig(s, 7);
         rig.build();
-        const auto ref = cpu::referenceOctree(rig.builder.readFragments(), 7, voxel::maxEmission(s));
+        const auto ref = cpu::referenceOctree(rig.builder.readFragments(), 7, octree::maxEmission(s));
         expectSameTree(rig.builder.readBack(), ref, name, /*exactNormals=*/false);
         EXPECT_EQ(rig.builder.stats().nodesPerLevel, ref.nodesPerLevel);
     }

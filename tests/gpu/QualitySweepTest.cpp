@@ -30,7 +30,7 @@ TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
         const auto ref =
             cpu::renderIndirectDiffuse(rt, cpu::ReferenceCamera::from(cam, N, N), N, N, {1024, 1});
         for (const auto& c : configs) {
-            render::Renderer r(test::glContext().info(), s);
+            frame::Renderer r(test::glContext().info(), s);
             r.octree().settings.levels = c.levels;
             r.gi().settings.coneCount = c.cones;
             r.gi().settings.apertureDeg = c.aperture;
@@ -52,7 +52,7 @@ TEST(QualitySweep, DISABLED_IndirectErrorAndLeak) {
     }
     const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
     for (const auto& c : configs) {
-        render::Renderer r(test::glContext().info(), s);
+        frame::Renderer r(test::glContext().info(), s);
         r.octree().settings.levels = c.levels;
         r.gi().settings.coneCount = c.cones;
         r.gi().settings.apertureDeg = c.aperture;

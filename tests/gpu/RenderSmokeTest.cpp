@@ -15,7 +15,7 @@ const std::filesystem::path kAssets = std::filesystem::path(SVOGI_SOURCE_DIR) / 
 class RenderSmoke : public test::GpuTest {};
 
 TEST_F(RenderSmoke, SponzaIsLitAndFinite) {
-    render::Renderer r(test::glContext().info(), test::sponza());
+    frame::Renderer r(test::glContext().info(), test::sponza());
     const auto out = test::renderView(r, scene::defaultCamera(test::sponza().bounds), 256, 144, "final");
     size_t nonFinite = 0, lit = 0;
     double sum = 0.0;
@@ -35,14 +35,14 @@ TEST_F(RenderSmoke, SponzaIsLitAndFinite) {
 
 TEST_F(RenderSmoke, CornellSunGolden) {
     const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     const auto out = test::renderView(r, *s.findCamera("front"), 128, 128, "final");
     test::expectMatchesGolden(out.ldr, "cornell-sun-final-128", 0.01, 0.01);
 }
 
 TEST_F(RenderSmoke, DataViewsShowTheGBuffer) {
     const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
-    render::Renderer r(test::glContext().info(), s);
+    frame::Renderer r(test::glContext().info(), s);
     const scene::Camera& cam = *s.findCamera("front");
     const auto albedo = test::renderView(r, cam, 64, 64, "albedo");
     // Left wall red, right wall green (the Cornell reflectances), straight from the material factors.

@@ -83,8 +83,8 @@ TEST_F(Shaders, EveryShippedProgramBuilds) {
     w.addQuad({-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, {-1, 0, -1}, m);
     w.addCamera("c", {0, 2, 2}, {0, 0, 0}, 1.0f);
     const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("shaders"), "quad"));
-    render::Renderer r(test::glContext().info(), s);
-    for (const auto& name : render::viewNames()) {
+    frame::Renderer r(test::glContext().info(), s);
+    for (const auto& name : frame::viewNames()) {
         EXPECT_NO_THROW(test::renderView(r, *s.findCamera("c"), 16, 16, name)) << name;
     }
 }

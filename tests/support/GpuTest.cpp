@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <memory>
 
-#include "render/Readback.h"
+#include "gl/Readback.h"
 #include "support/GltfWriter.h"
 
 namespace svogi::test {
@@ -19,17 +19,17 @@ const scene::Scene& sponza() {
     return s;
 }
 
-Rendered renderView(render::Renderer& renderer, const scene::Camera& camera, int width, int height,
+Rendered renderView(frame::Renderer& renderer, const scene::Camera& camera, int width, int height,
                     const std::string& viewName, int frames) {
-    const auto view = render::parseView(viewName);
+    const auto view = frame::parseView(viewName);
     if (!view) throw std::invalid_argument("unknown view " + viewName);
-    render::FrameInput in;
-    in.camera = render::makeCameraView(camera, width, height);
+    frame::FrameInput in;
+    in.camera = frame::makeCameraView(camera, width, height);
     in.width = width;
     in.height = height;
     in.view = *view;
     for (int f = 0; f < frames; ++f) renderer.render(in);
-    return {render::readRgbaFloat(renderer.hdr()), render::readRgba8(renderer.output())};
+    return {gl::readRgbaFloat(renderer.hdr()), gl::readRgba8(renderer.output())};
 }
 
 void expectMatchesGolden(const cpu::Image8& actual, const std::string& name, double maxMeanAbs,

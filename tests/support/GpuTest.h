@@ -6,8 +6,8 @@
 
 #include "cpu/Image.h"
 #include "platform/HeadlessContext.h"
-#include "render/Renderer.h"
-#include "render/View.h"
+#include "frame/Renderer.h"
+#include "frame/View.h"
 #include "scene/Scene.h"
 
 namespace svogi::test {
@@ -31,7 +31,7 @@ struct Rendered {
 };
 
 // Renders `view` of a scene through a named glTF camera (or the renderer's default).
-Rendered renderView(render::Renderer& renderer, const scene::Camera& camera, int width, int height,
+Rendered renderView(frame::Renderer& renderer, const scene::Camera& camera, int width, int height,
                     const std::string& view, int frames = 1);
 
 // Compares with tests/goldens/<name>.png; writes expected/actual/diff under the test output on failure;

@@ -1,9 +1,9 @@
-#include "render/View.h"
+#include "frame/View.h"
 
 #include <array>
 #include <utility>
 
-namespace svogi::render {
+namespace svogi::frame {
 
 namespace {
 constexpr std::array<std::pair<const char*, ViewKind>, 9> kNames = {{
@@ -52,4 +52,4 @@ std::vector<std::string> viewNames() {
     return names;
 }
 
-}  // namespace svogi::render
+}  // namespace svogi::frame

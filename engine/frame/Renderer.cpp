@@ -1,4 +1,4 @@
-#include "render/Renderer.h"
+#include "frame/Renderer.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace svogi::render {
+namespace svogi::frame {
 
 namespace {
 glm::mat4 perspective(float yfov, float aspect, float znear, float zfar) {
@@ -62,7 +62,7 @@ void SunSettings::drawUi() {
 Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& scene)
     : scene_(scene),
       profiler_(context.timerQueriesTrusted),
-      sceneGpu_(scene, SceneGpuSettings{1024, context.softwareRenderer ? 1.0f : 8.0f}),
+      sceneGpu_(scene, res::SceneGpuSettings{1024, context.softwareRenderer ? 1.0f : 8.0f}),
       shadow_(programs_),
       gbuffer_(programs_),
       lighting_(programs_),
@@ -83,39 +83,42 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     if (gi_.settings.enabled || debugView) octree_.update(sceneGpu_, profiler_);  // GI off: direct light only
     const glm::vec3 sunDir = sun.direction();
     shadow_.render(sceneGpu_, sunDir, profiler_);
+    const res::ShadowMap shadowMap = shadow_.output();
 
     gpu::FrameUniforms f{};
     f.view = in.camera.view;
     f.proj = in.camera.proj;
     f.viewProj = in.camera.proj * in.camera.view;
     f.invViewProj = glm::inverse(f.viewProj);
-    f.sunShadow = shadow_.worldToClip();
+    f.sunShadow = shadowMap.worldToClip;
     f.cameraPos = glm::vec4(in.camera.position, 1.0f);
     f.sunDirection = glm::vec4(sunDir, sun.enabled ? 1.0f : 0.0f);
     f.sunIlluminance = glm::vec4(sun.color * sun.illuminance, 0.0f);
     f.viewport = glm::vec4(in.width, in.height, 1.0f / in.width, 1.0f / in.height);
-    f.shadowParams = glm::vec4(shadow_.texelWorldSize(), shadow_.settings.pcfRadius,
+    f.shadowParams = glm::vec4(shadowMap.texelWorldSize, shadow_.settings.pcfRadius,
                                shadow_.settings.normalOffset, shadow_.settings.depthBias);
     f.counts = glm::uvec4(sceneGpu_.punctualLightCount(), frameIndex_, 0, 0);
     frameBlock_.update(f);
     frameBlock_.bind(gpu::kUboFrame);
 
     gbuffer_.render(sceneGpu_, f.viewProj, in.width, in.height, profiler_);
-    IndirectInput indirect;
+    const res::GBufferTextures gbuffer = gbuffer_.textures();
+    render::IndirectInput indirect;
     if (gi_.settings.enabled) {
-        gi_.inject(octree_, shadow_, profiler_);
-        gi_.trace(octree_, gbuffer_, profiler_);
+        gi_.inject(octree_.tree(), shadowMap, profiler_);
+        gi_.trace(octree_.tree(), gbuffer, profiler_);
         indirect = {&gi_.diffuse(), &gi_.specular(), gi_.settings.diffuseStrength,
                     gi_.settings.specularStrength, gi_.settings.aoStrength};
     }
-    lighting_.render(gbuffer_, shadow_, indirect, debugView ? View{ViewKind::Final, -1} : in.view, profiler_);
+    lighting_.render(gbuffer, shadowMap, indirect,
+                     static_cast<int>(debugView ? ViewKind::Final : in.view.kind), profiler_);
     if (debugView) {
         if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0)
             voxelDebug_.settings.level = in.view.voxelLevel;
-        voxelDebug_.render(octree_, in.view.kind == ViewKind::Fragments, lighting_.hdr(), gbuffer_.depth(),
-                           f.viewProj, profiler_);
+        voxelDebug_.render(octree_.tree(), in.view.kind == ViewKind::Fragments, lighting_.hdr(),
+                           *gbuffer.depth, f.viewProj, profiler_);
     }
-    toneMap_.render(lighting_.hdr(), in.view, profiler_);
+    toneMap_.render(lighting_.hdr(), static_cast<int>(in.view.kind), profiler_);
     if (overlay) {
         platform::Profiler::Scope scope(profiler_, "ui");
         overlay(toneMap_.framebuffer(), in.width, in.height);
@@ -134,4 +137,4 @@ void Renderer::drawUi() {
     if (ImGui::CollapsingHeader("Tone mapping", ImGuiTreeNodeFlags_DefaultOpen)) toneMap_.drawUi();
 }
 
-}  // namespace svogi::render
+}  // namespace svogi::frame

@@ -8,7 +8,7 @@
 #include "gl/Objects.h"
 #include "scene/Scene.h"
 
-namespace svogi::render {
+namespace svogi::res {
 
 struct DrawRange {
     std::uint32_t firstIndex = 0;
@@ -49,4 +49,4 @@ class SceneGpu {
     scene::Bounds bounds_;
 };
 
-}  // namespace svogi::render
+}  // namespace svogi::res

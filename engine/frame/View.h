@@ -6,7 +6,7 @@
 
 #include "shared/interop.h"
 
-namespace svogi::render {
+namespace svogi::frame {
 
 enum class ViewKind : int {
     Final = SVOGI_VIEW_FINAL,
@@ -31,5 +31,4 @@ std::optional<View> parseView(const std::string& name);
 std::string viewName(const View& v);
 std::vector<std::string> viewNames();  // for --help and the UI ("voxels" takes an optional ":K")
 
-
-}  // namespace svogi::render
+}  // namespace svogi::frame

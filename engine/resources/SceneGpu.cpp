@@ -1,4 +1,4 @@
-#include "render/SceneGpu.h"
+#include "resources/SceneGpu.h"
 
 #include <spdlog/spdlog.h>
 #include <stb_image_resize.h>
@@ -9,7 +9,7 @@
 
 #include "shared/interop.h"
 
-namespace svogi::render {
+namespace svogi::res {
 
 namespace {
 
@@ -177,4 +177,4 @@ void SceneGpu::draw(const DrawRange& r) const {
         reinterpret_cast<const void*>(static_cast<uintptr_t>(r.firstIndex) * sizeof(std::uint32_t)));
 }
 
-}  // namespace svogi::render
+}  // namespace svogi::res

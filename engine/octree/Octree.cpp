@@ -1,9 +1,9 @@
-#include "voxel/Octree.h"
+#include "octree/Octree.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace svogi::voxel {
+namespace svogi::octree {
 
 Grid Grid::around(const scene::Bounds& b, int levels) {
     Grid g;
@@ -40,4 +40,4 @@ float maxEmission(const scene::Scene& scene) {
     return m > 0.0f ? m : 1.0f;
 }
 
-}  // namespace svogi::voxel
+}  // namespace svogi::octree

@@ -1,8 +1,8 @@
-#include "render/Readback.h"
+#include "gl/Readback.h"
 
 #include <algorithm>
 
-namespace svogi::render {
+namespace svogi::gl {
 
 namespace {
 template <class T>
@@ -35,4 +35,4 @@ cpu::ImageF readRgbaFloat(const gl::Texture& t) {
     return img;
 }
 
-}  // namespace svogi::render
+}  // namespace svogi::gl

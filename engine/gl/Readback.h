@@ -3,9 +3,9 @@
 #include "cpu/Image.h"
 #include "gl/Objects.h"
 
-namespace svogi::render {
+namespace svogi::gl {
 
 cpu::Image8 readRgba8(const gl::Texture& texture);
 cpu::ImageF readRgbaFloat(const gl::Texture& texture);
 
-}  // namespace svogi::render
+}  // namespace svogi::gl

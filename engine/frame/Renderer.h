@@ -1,6 +1,7 @@
 #pragma once
-// The frame as a chain of passes: shadow map -> G-buffer -> (GI, later) -> lighting -> tone map.
-// The renderer is given a current GL context and a scene; it never creates either.
+// The frame as a chain of passes: octree rebuild -> shadow map -> G-buffer -> light injection and cone
+// tracing -> lighting -> (octree debug view) -> tone map -> overlay. The only place that hands one pass's
+// outputs to another's inputs. It is given a current GL context and a scene; it never creates either.
 #include <glm/glm.hpp>
 
 #include <functional>
@@ -13,16 +14,16 @@
 #include "platform/Profiler.h"
 #include "render/GBufferPass.h"
 #include "render/LightingPass.h"
-#include "render/SceneGpu.h"
+#include "resources/SceneGpu.h"
 #include "render/ShadowPass.h"
 #include "render/ToneMapPass.h"
-#include "render/View.h"
+#include "frame/View.h"
 #include "scene/Scene.h"
 #include "shared/interop.h"
 #include "voxel/OctreeBuilder.h"
 #include "voxel/VoxelDebugPass.h"
 
-namespace svogi::render {
+namespace svogi::frame {
 
 struct CameraView {
     glm::vec3 position{0.0f};
@@ -70,12 +71,12 @@ class Renderer {
 
     platform::Profiler& profiler() { return profiler_; }
     gl::ProgramRegistry& programs() { return programs_; }
-    const SceneGpu& sceneGpu() const { return sceneGpu_; }
+    const res::SceneGpu& sceneGpu() const { return sceneGpu_; }
     const scene::Scene& scene() const { return scene_; }
     SunSettings sun;
-    ShadowPass& shadow() { return shadow_; }
-    LightingPass& lighting() { return lighting_; }
-    ToneMapPass& toneMap() { return toneMap_; }
+    render::ShadowPass& shadow() { return shadow_; }
+    render::LightingPass& lighting() { return lighting_; }
+    render::ToneMapPass& toneMap() { return toneMap_; }
     voxel::OctreeBuilder& octree() { return octree_; }
     voxel::VoxelDebugPass& voxelDebug() { return voxelDebug_; }
     gi::GiPass& gi() { return gi_; }
@@ -84,11 +85,11 @@ class Renderer {
     const scene::Scene& scene_;
     platform::Profiler profiler_;
     gl::ProgramRegistry programs_;
-    SceneGpu sceneGpu_;
-    ShadowPass shadow_;
-    GBufferPass gbuffer_;
-    LightingPass lighting_;
-    ToneMapPass toneMap_;
+    res::SceneGpu sceneGpu_;
+    render::ShadowPass shadow_;
+    render::GBufferPass gbuffer_;
+    render::LightingPass lighting_;
+    render::ToneMapPass toneMap_;
     voxel::OctreeBuilder octree_;
     voxel::VoxelDebugPass voxelDebug_;
     gi::GiPass gi_;
@@ -96,4 +97,4 @@ class Renderer {
     std::uint32_t frameIndex_ = 0;
 };
 
-}  // namespace svogi::render
+}  // namespace svogi::frame

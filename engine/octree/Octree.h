@@ -11,7 +11,7 @@
 
 #include "scene/Scene.h"
 
-namespace svogi::voxel {
+namespace svogi::octree {
 
 // The cube the octree covers: around the scene's bounds, slightly enlarged so no surface lies on its faces.
 struct Grid {
@@ -21,19 +21,6 @@ struct Grid {
     int resolution() const { return 1 << levels; }
     float voxelSize() const { return side / static_cast<float>(resolution()); }
     static Grid around(const scene::Bounds& b, int levels);
-};
-
-enum class VoxelizationMode : int { Thin = 0, Conservative = 1 };
-
-struct OctreeSettings {
-    int levels = 8;                                          //!< leaf resolution 2^levels per side, 5..11
-    VoxelizationMode mode = VoxelizationMode::Conservative;  //!< conservative: every voxel a triangle touches
-    bool alphaTest = true;                           //!< cut out alpha-masked materials while voxelizing
-    bool rebuildEveryFrame = true;                   //!< false freezes the octree at the last build
-    std::size_t initialFragmentCapacity = 1u << 20;  //!< fragments; the list grows when a count overflows
-    std::size_t initialNodeCapacity = 1u << 20;      //!< nodes; the pool grows when the counter overflows
-    std::size_t maxFragmentCapacity = 0;  //!< 0: the GL storage-block limit; past it, batches split
-    void drawUi();
 };
 
 struct OctreeStats {
@@ -89,4 +76,4 @@ struct OctreeSnapshot {
 // Largest emitted radiance of any material (the fragment emission scale); 1 when nothing emits.
 float maxEmission(const scene::Scene& scene);
 
-}  // namespace svogi::voxel
+}  // namespace svogi::octree
