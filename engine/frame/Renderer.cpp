@@ -91,13 +91,15 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     f.viewProj = in.camera.proj * in.camera.view;
     f.invViewProj = glm::inverse(f.viewProj);
     f.sunShadow = shadowMap.worldToClip;
-    f.cameraPos = glm::vec4(in.camera.position, 1.0f);
-    f.sunDirection = glm::vec4(sunDir, sun.enabled ? 1.0f : 0.0f);
-    f.sunIlluminance = glm::vec4(sun.color * sun.illuminance, 0.0f);
-    f.viewport = glm::vec4(in.width, in.height, 1.0f / in.width, 1.0f / in.height);
-    f.shadowParams = glm::vec4(shadowMap.texelWorldSize, shadow_.settings.pcfRadius,
-                               shadow_.settings.normalOffset, shadow_.settings.depthBias);
-    f.counts = glm::uvec4(sceneGpu_.punctualLightCount(), frameIndex_, 0, 0);
+    f.cameraPos = in.camera.position;
+    f.punctualLightCount = sceneGpu_.punctualLightCount();
+    f.sunDirection = sunDir;
+    f.sunEnabled = sun.enabled ? 1u : 0u;
+    f.sunIlluminance = sun.color * sun.illuminance;
+    f.shadowTexelWorld = shadowMap.texelWorldSize;
+    f.shadowPcfRadius = shadow_.settings.pcfRadius;
+    f.shadowNormalOffset = shadow_.settings.normalOffset;
+    f.shadowDepthBias = shadow_.settings.depthBias;
     frameBlock_.update(f);
     frameBlock_.bind(gpu::kUboFrame);
 
@@ -123,7 +125,6 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
         platform::Profiler::Scope scope(profiler_, "ui");
         overlay(toneMap_.framebuffer(), in.width, in.height);
     }
-    ++frameIndex_;
     profiler_.endFrame();
 }
 

@@ -94,7 +94,6 @@ class Renderer {
     voxel::VoxelDebugPass voxelDebug_;
     gi::GiPass gi_;
     gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
-    std::uint32_t frameIndex_ = 0;
 };
 
 }  // namespace svogi::frame

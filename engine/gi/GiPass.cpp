@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/Dispatch.h"
 #include "gl/State.h"
 
 namespace svogi::gi {
@@ -94,11 +95,11 @@ void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, pl
     {
         platform::Profiler::Scope scope(profiler, "inject");
         gpu::InjectParams p{};
-        p.options =
-            glm::vec4(settings.sunShadowInjection ? 1.0f : 0.0f,
-                      settings.punctualShadowInjection ? 1.0f : 0.0f, settings.injectionNormalOffset, 1.0f);
+        p.sunShadows = settings.sunShadowInjection ? 1u : 0u;
+        p.punctualShadows = settings.punctualShadowInjection ? 1u : 0u;
+        p.normalOffset = settings.injectionNormalOffset;
         injectParams_.update(p);
-        injectParams_.bind(gpu::kUboPass + 1);
+        injectParams_.bind(gpu::kUboPassExtra);
         shadow.bind();
         res::dispatchLevel(tree, levelParams_, inject_, L);
     }
@@ -130,31 +131,37 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         gpu::ConeParams c{};
         const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
         const float aperture = glm::radians(settings.apertureDeg);
-        c.diffuse = glm::vec4(static_cast<float>(count), aperture,
-                              settings.maxDistance > 0.0f ? settings.maxDistance : side, settings.stepFactor);
-        c.start =
-            glm::vec4(settings.startOffset, settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f,
-                      settings.specular ? 1.0f : 0.0f, 1.0f);
-        c.strength = glm::vec4(settings.diffuseStrength, settings.specularStrength, settings.aoStrength,
-                               glm::radians(settings.minSpecularApertureDeg));
-        c.stop = glm::vec4(settings.stopAtWall ? 1.0f : 0.0f, settings.wallTransmittance, settings.wallMargin,
-                           0.0f);
-        c.trace = glm::vec4(static_cast<float>(scale), settings.wideFootprint ? 1.0f : 0.0f,
-                            settings.nearField ? 1.0f : 0.0f, 0.0f);
+        c.coneCount = static_cast<std::uint32_t>(count);
+        c.aperture = aperture;
+        c.maxDistance = settings.maxDistance > 0.0f ? settings.maxDistance : side;
+        c.stepFactor = settings.stepFactor;
+        c.startOffset = settings.startOffset;
+        c.aoDistance = settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f;
+        c.minSpecularAperture = glm::radians(settings.minSpecularApertureDeg);
+        c.specular = settings.specular ? 1u : 0u;
+        c.stopAtWall = settings.stopAtWall ? 1u : 0u;
+        c.wallTransmittance = settings.wallTransmittance;
+        c.wallMargin = settings.wallMargin;
+        c.pixelScale = static_cast<std::uint32_t>(scale);
+        c.footprint = settings.wideFootprint ? gpu::kFootprintWide : gpu::kFootprintNarrow;
+        c.nearField = settings.nearField ? 1u : 0u;
         coneSet(count, aperture, c.cones);
         coneParams_.update(c);
-        coneParams_.bind(gpu::kUboPass + 1);
+        coneParams_.bind(gpu::kUboPassExtra);
         tree.bindForReading();
         gbuffer.bindForReading();
-        glBindImageTexture(0, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-        glBindImageTexture(1, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(gpu::kImageDiffuseOut, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                           GL_RGBA16F);
+        glBindImageTexture(gpu::kImageSpecularOut, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                           GL_RGBA16F);
         trace_.use();
-        glDispatchCompute(static_cast<GLuint>((tw + 7) / 8), static_cast<GLuint>((th + 7) / 8), 1);
+        glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize), gl::groupCount(th, gpu::kTraceGroupSize),
+                          1);
         glMemoryBarrier(kBarriers);
     }
     // No image bindings outlive the pass.
     const auto unbindImages = [] {
-        for (GLuint unit = 0; unit < 4; ++unit)
+        for (GLuint unit = 0; unit < gpu::kImageUnits; ++unit)
             glBindImageTexture(unit, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     };
     if (scale == 1) {
@@ -162,12 +169,12 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         return;
     }
     platform::Profiler::Scope scope(profiler, "upsample");
-    glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(1, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(2, halfDiffuse_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
-    glBindImageTexture(3, halfSpecular_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageDiffuseOut, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSpecularOut, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageDiffuseIn, halfDiffuse_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSpecularIn, halfSpecular_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     upsample_.use();
-    glDispatchCompute(static_cast<GLuint>((w + 7) / 8), static_cast<GLuint>((h + 7) / 8), 1);
+    glDispatchCompute(gl::groupCount(w, gpu::kTraceGroupSize), gl::groupCount(h, gpu::kTraceGroupSize), 1);
     glMemoryBarrier(kBarriers);
     unbindImages();
 }

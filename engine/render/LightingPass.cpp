@@ -60,9 +60,11 @@ void LightingPass::render(const res::GBufferTextures& gbuffer, const res::Shadow
     gl::Program& p = program(view);
     p.use();
     gpu::LightingParams params{};
-    params.sky = glm::vec4(settings.skyRadiance, 0.0f);
-    params.indirect = glm::vec4(indirect.diffuse ? 1.0f : 0.0f, indirect.diffuseStrength,
-                                indirect.specularStrength, indirect.aoStrength);
+    params.skyRadiance = settings.skyRadiance;
+    params.indirectEnabled = indirect.diffuse ? 1u : 0u;
+    params.diffuseStrength = indirect.diffuseStrength;
+    params.specularStrength = indirect.specularStrength;
+    params.aoStrength = indirect.aoStrength;
     params_.update(params);
     params_.bind(gpu::kUboPass);
     glBindVertexArray(emptyVao_.id());

@@ -55,8 +55,11 @@ void ToneMapPass::render(const gl::Texture& hdr, int view, platform::Profiler& p
     glBindSampler(gpu::kTexHdr, 0);
     gl::Program& p = program(view);
     p.use();
-    params_.update({glm::vec4(std::exp2(settings.exposureEv), static_cast<float>(settings.op),
-                              settings.depthScale, 0.0f)});
+    gpu::ToneMapParams params{};
+    params.exposure = std::exp2(settings.exposureEv);
+    params.toneOperator = static_cast<std::uint32_t>(settings.op);
+    params.depthScale = settings.depthScale;
+    params_.update(params);
     params_.bind(gpu::kUboPass);
     glBindVertexArray(emptyVao_.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -11,7 +11,11 @@
 
 namespace svogi::render {
 
-enum class ToneOperator : int { None = 0, Reinhard = 1, Aces = 2 };
+enum class ToneOperator : std::uint32_t {
+    None = gpu::kToneNone,
+    Reinhard = gpu::kToneReinhard,
+    Aces = gpu::kToneAces
+};
 
 struct ToneMapSettings {
     float exposureEv = 0.0f;               //!< exposure in stops (x 2^EV) for radiance views, -10..10

@@ -20,7 +20,9 @@ void dispatchLevel(const OctreeGpu& tree, gl::UniformBlock<gpu::OctreeParams>& b
     gpu::OctreeParams p = tree.params;
     for (std::uint32_t b = 0; b < tree.batches; ++b) {
         const std::uint32_t r = gpu::rangeIndex(b, level);
-        p.batch = glm::uvec4(b, level, r, tree.params.batch.w);
+        p.batch = b;
+        p.level = level;
+        p.range = r;
         block.update(p);
         program.use();
         glDispatchComputeIndirect(static_cast<GLintptr>(gpu::slotNodes(r) * sizeof(gpu::DispatchArgs)));

@@ -67,13 +67,18 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
     for (const auto& m : s.materials) {
         gpu::GpuMaterial g{};
         g.baseColorFactor = m.baseColorFactor;
-        g.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
-        g.params = glm::vec4(m.metallic, m.roughness, m.alphaCutoff, m.normalScale);
+        g.emissive = m.emissiveFactor * m.emissiveStrength;
+        g.metallic = m.metallic;
+        g.roughness = m.roughness;
+        g.alphaCutoff = m.alphaCutoff;
+        g.normalScale = m.normalScale;
         g.layers = glm::ivec4(srgb.add(s, m.baseColor.image), linear.add(s, m.metallicRoughness.image),
                               linear.add(s, m.normal.image), srgb.add(s, m.emissive.image));
         const std::uint32_t wrap = wrapBits(m.baseColor) | (wrapBits(m.metallicRoughness) << 4) |
                                    (wrapBits(m.normal) << 8) | (wrapBits(m.emissive) << 12);
-        g.flags = glm::uvec4(static_cast<std::uint32_t>(m.alphaMode), m.doubleSided ? 1u : 0u, wrap, 0u);
+        g.alphaMode = static_cast<std::uint32_t>(m.alphaMode);
+        g.doubleSided = m.doubleSided ? 1u : 0u;
+        g.wrapBits = wrap;
         mats.push_back(g);
     }
     materials_ = gl::Buffer(mats.size() * sizeof(gpu::GpuMaterial), mats.data(), 0, "materials");
@@ -137,17 +142,18 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
     for (const auto& l : s.lights) {
         if (l.type == scene::LightType::Directional) continue;  // the sun travels in FrameUniforms
         gpu::GpuLight g{};
-        g.position = glm::vec4(l.position, l.range);
-        const float type =
-            l.type == scene::LightType::Point ? float(gpu::kLightPoint) : float(gpu::kLightSpot);
-        g.direction = glm::vec4(l.direction, type);
-        g.radiant = glm::vec4(l.color * l.intensity, 0.0f);
+        g.position = l.position;
+        g.range = l.range;
+        g.type = l.type == scene::LightType::Point ? gpu::kLightPoint : gpu::kLightSpot;
+        g.direction = l.direction;
+        g.radiant = l.color * l.intensity;
         // KHR_lights_punctual's recommended smooth cone falloff, as scale and offset on cos(angle).
         const float cosOuter = std::cos(l.outerConeAngle);
         const float cosInner = std::cos(l.innerConeAngle);
         const float scale = 1.0f / std::max(0.001f, cosInner - cosOuter);
-        g.spot = l.type == scene::LightType::Spot ? glm::vec4(scale, -cosOuter * scale, 0.0f, 0.0f)
-                                                  : glm::vec4(0.0f, 1.0f, 0.0f, 0.0f);
+        const bool spot = l.type == scene::LightType::Spot;
+        g.spotScale = spot ? scale : 0.0f;
+        g.spotOffset = spot ? -cosOuter * scale : 1.0f;
         lights.push_back(g);
     }
     punctualLights_ = static_cast<std::uint32_t>(lights.size());

@@ -120,7 +120,10 @@ octree::MemoryReport OctreeBuilder::memory() const {
 }
 
 void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uint32_t range) {
-    paramValues_.batch = glm::uvec4(batch, level, range, maxGroupsX_);
+    paramValues_.batch = batch;
+    paramValues_.level = level;
+    paramValues_.range = range;
+    paramValues_.maxGroupsX = maxGroupsX_;
     params_.update(paramValues_);
 }
 
@@ -156,7 +159,8 @@ void OctreeBuilder::publishTree() {
     tree_.batches = static_cast<std::uint32_t>(stats_.batches);
     tree_.fragmentCount = lastBatchFragments_;
     tree_.params = paramValues_;
-    tree_.params.batch = glm::uvec4(0u, 0u, 0u, maxGroupsX_);
+    tree_.params.batch = tree_.params.level = tree_.params.range = 0;
+    tree_.params.maxGroupsX = maxGroupsX_;
     tree_.paramsBlock = params_.id();
     tree_.child = child_.id();
     tree_.tilePos = tilePos_.id();
@@ -222,11 +226,13 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
 
     stats_ = octree::OctreeStats{};
     stats_.levels = L;
-    paramValues_.grid = glm::vec4(grid_.origin, grid_.side);
-    paramValues_.dims =
-        glm::uvec4(static_cast<std::uint32_t>(grid_.resolution()), static_cast<std::uint32_t>(L),
-                   static_cast<std::uint32_t>(settings.mode), settings.alphaTest ? 1u : 0u);
-    paramValues_.emission = glm::vec4(maxEmission_, 0.0f, 0.0f, 0.0f);
+    paramValues_.origin = grid_.origin;
+    paramValues_.side = grid_.side;
+    paramValues_.resolution = static_cast<std::uint32_t>(grid_.resolution());
+    paramValues_.levels = static_cast<std::uint32_t>(L);
+    paramValues_.voxelization = static_cast<std::uint32_t>(settings.mode);
+    paramValues_.alphaTest = settings.alphaTest ? 1u : 0u;
+    paramValues_.maxEmission = maxEmission_;
 
     for (int attempt = 0; attempt < 16; ++attempt) {
         const bool atLimit = nodeCapacity_ >= maxNodes;

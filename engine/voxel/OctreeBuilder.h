@@ -22,7 +22,10 @@
 
 namespace svogi::voxel {
 
-enum class VoxelizationMode : int { Thin = 0, Conservative = 1 };
+enum class VoxelizationMode : std::uint32_t {
+    Thin = gpu::kVoxelizeThin,
+    Conservative = gpu::kVoxelizeConservative
+};
 
 struct OctreeSettings {
     int levels = 8;                                          //!< leaf resolution 2^levels per side, 5..11

@@ -18,7 +18,7 @@ vec2 wrapUv(vec2 uv, uint bits) {
     return r;
 }
 
-uint slotWrap(GpuMaterial m, uint slot) { return (m.flags.z >> (4u * slot)) & 15u; }
+uint slotWrap(GpuMaterial m, uint slot) { return (m.wrapBits >> (4u * slot)) & 15u; }
 
 // Texture fetch with explicit gradients, so that wrapping does not disturb mip selection.
 vec4 sampleSrgb(GpuMaterial m, uint slot, int layer, vec2 uv, vec2 dx, vec2 dy) {
@@ -35,16 +35,16 @@ vec4 materialBaseColor(GpuMaterial m, vec2 uv, vec2 dx, vec2 dy) {
 }
 
 vec3 materialEmission(GpuMaterial m, vec2 uv, vec2 dx, vec2 dy) {
-    vec3 e = m.emissive.rgb;
+    vec3 e = m.emissive;
     if (m.layers.w >= 0) e *= sampleSrgb(m, kSlotEmissive, m.layers.w, uv, dx, dy).rgb;
     return e;
 }
 
 // x roughness, y metallic (glTF: G roughness, B metallic).
 vec2 materialRoughnessMetallic(GpuMaterial m, vec2 uv, vec2 dx, vec2 dy) {
-    vec2 rm = vec2(m.params.y, m.params.x);
+    vec2 rm = vec2(m.roughness, m.metallic);
     if (m.layers.y >= 0) rm *= sampleLinear(m, kSlotMetallicRoughness, m.layers.y, uv, dx, dy).gb;
     return rm;
 }
 
-bool alphaMasked(GpuMaterial m, float alpha) { return m.flags.x == kAlphaMask && alpha < m.params.z; }
+bool alphaMasked(GpuMaterial m, float alpha) { return m.alphaMode == kAlphaMask && alpha < m.alphaCutoff; }

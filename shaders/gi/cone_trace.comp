@@ -5,25 +5,25 @@
 #include "../common/brdf.glsl"
 #include "sample.glsl"
 
-layout(std140, binding = kUboPass + 1u) uniform ConeBlock { ConeParams cone; };
+layout(std140, binding = kUboPassExtra) uniform ConeBlock { ConeParams cone; };
 layout(binding = kTexGbufAlbedo) uniform sampler2D uAlbedo;
 layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
 layout(binding = kTexGbufMaterial) uniform sampler2D uMaterial;
 layout(binding = kTexGbufDepth) uniform sampler2D uDepth;
-layout(rgba16f, binding = 0) writeonly uniform image2D uDiffuseOut;   // rgb indirect diffuse, a AO
-layout(rgba16f, binding = 1) writeonly uniform image2D uSpecularOut;  // rgb indirect specular
+layout(rgba16f, binding = kImageDiffuseOut) writeonly uniform image2D uDiffuseOut;
+layout(rgba16f, binding = kImageSpecularOut) writeonly uniform image2D uSpecularOut;
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
 void main() {
     ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) return;
     // At half resolution a traced pixel takes the G-buffer texel at its top-left (gi/upsample.comp knows).
     ivec2 size = textureSize(uDepth, 0);
-    ivec2 texel = min(pix * int(cone.trace.x), size - 1);
+    ivec2 texel = min(pix * int(cone.pixelScale), size - 1);
     // Traced at half resolution, the light is stored without the surface's albedo and Fresnel, which the
     // upsample applies per full-resolution pixel (so textures stay sharp).
-    bool demodulated = cone.trace.x > 1.0;
+    bool demodulated = cone.pixelScale > 1u;
     float depth = texelFetch(uDepth, texel, 0).r;
     if (depth >= 1.0) {
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
@@ -34,38 +34,35 @@ void main() {
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
     vec3 albedo = texelFetch(uAlbedo, texel, 0).rgb;
     vec2 rm = texelFetch(uMaterial, texel, 0).rg;
-    vec3 v = normalize(frame.cameraPos.xyz - p);
+    vec3 v = normalize(frame.cameraPos - p);
 
-    float leaf = octree.grid.w / float(octree.dims.x);
-    vec3 origin = p + n * (cone.start.x * leaf);  // keeps the surface from occluding itself
+    float leaf = octree.side / float(octree.resolution);
+    vec3 origin = p + n * (cone.startOffset * leaf);  // keeps the surface from occluding itself
     float startDist = leaf;
 
     vec3 t = normalize(cross(n, abs(n.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 b = cross(n, t);
 
-    vec3 diffuse = vec3(0.0);
-    float ao = 1.0;
-    if (cone.start.w > 0.0) {
-        vec3 gathered = vec3(0.0);
-        float occlusion = 0.0;
-        int count = int(cone.diffuse.x);
-        for (int i = 0; i < count; ++i) {
-            vec4 c = cone.cones[i];
-            vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
-            ConeResult r = traceCone(p, origin, dir, n, cone.diffuse.y, cone.diffuse.z, cone.diffuse.w, startDist,
-                                     cone.start.y, cone.stop, cone.trace.yz);
-            gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
-            occlusion += c.w * r.aoOcclusion;
-        }
-        diffuse = (demodulated ? vec3(1.0) : albedo) / PI * gathered;
-        ao = clamp(1.0 - occlusion / PI, 0.0, 1.0);
+    ConeMarch march = ConeMarch(cone.maxDistance, cone.stepFactor, startDist, cone.aoDistance, cone.stopAtWall != 0u,
+                                cone.wallTransmittance, cone.wallMargin, cone.footprint == kFootprintWide,
+                                cone.nearField != 0u);
+    vec3 gathered = vec3(0.0);
+    float occlusion = 0.0;
+    for (uint i = 0u; i < cone.coneCount; ++i) {
+        vec4 c = cone.cones[i];
+        vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
+        ConeResult r = traceCone(p, origin, dir, n, cone.aperture, march);
+        gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
+        occlusion += c.w * r.aoOcclusion;
     }
+    vec3 diffuse = (demodulated ? vec3(1.0) : albedo) / PI * gathered;
+    float ao = clamp(1.0 - occlusion / PI, 0.0, 1.0);
     vec3 specular = vec3(0.0);
-    if (cone.start.z > 0.0) {
+    if (cone.specular != 0u) {
         vec3 rdir = reflect(-v, n);
-        float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.strength.w, PI * 0.5);
-        ConeResult r = traceCone(p, origin, rdir, n, aperture, cone.diffuse.z, cone.diffuse.w, startDist, 0.0,
-                                 cone.stop, cone.trace.yz);
+        float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.minSpecularAperture, PI * 0.5);
+        march.aoDistance = 0.0;
+        ConeResult r = traceCone(p, origin, rdir, n, aperture, march);
         specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
     }
     imageStore(uDiffuseOut, pix, vec4(diffuse, ao));

@@ -10,13 +10,13 @@ layout(std430, binding = kSsboTileData) readonly buffer TileDataBlock { uint til
 #include "sample.glsl"
 #include "../common/lights.glsl"
 
-layout(std140, binding = kUboPass + 1u) uniform InjectBlock { InjectParams inject; };
+layout(std140, binding = kUboPassExtra) uniform InjectBlock { InjectParams inject; };
 layout(local_size_x = kGroupSize) in;
 
 #include "../voxel/dispatch.glsl"
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
@@ -25,32 +25,32 @@ void main() {
         nodeRadiance[n] = 0u;
         return;
     }
-    uint L = octree.dims.y;
-    float leaf = octree.grid.w / float(octree.dims.x);
-    vec3 centre = octree.grid.xyz + (vec3(nodePosition(n, L)) + 0.5) * leaf;
+    uint L = octree.levels;
+    float leaf = octree.side / float(octree.resolution);
+    vec3 centre = octree.origin + (vec3(nodePosition(n, L)) + 0.5) * leaf;
     vec3 albedo = unpackUnorm4x8(nodeAlbedo[n]).rgb;
     vec4 nrm = unpackSnorm4x8(nodeNormal[n]);
     vec3 normal = dot(nrm.xyz, nrm.xyz) > 0.0 ? normalize(nrm.xyz) : vec3(0.0, 1.0, 0.0);
     // The voxel centre can lie up to a voxel behind its surface: look up shadows from in front of it.
-    vec3 p = centre + normal * (inject.options.z * leaf);
+    vec3 p = centre + normal * (inject.normalOffset * leaf);
 
     vec3 irradiance = vec3(0.0);
-    if (frame.sunDirection.w > 0.0) {
-        float nl = max(dot(normal, -frame.sunDirection.xyz), 0.0);
+    if (frame.sunEnabled != 0u) {
+        float nl = max(dot(normal, -frame.sunDirection), 0.0);
         if (nl > 0.0) {
-            float v = inject.options.x > 0.0 ? sunVisibility(p, normal) : 1.0;
-            irradiance += frame.sunIlluminance.rgb * nl * v;
+            float v = inject.sunShadows != 0u ? sunVisibility(p, normal) : 1.0;
+            irradiance += frame.sunIlluminance * nl * v;
         }
     }
-    for (uint k = 0u; k < frame.counts.x; ++k) {
+    for (uint k = 0u; k < frame.punctualLightCount; ++k) {
         vec3 l;
         vec3 e = punctualIrradiance(lights[k], p, l);
         float nl = max(dot(normal, l), 0.0);
         if (nl <= 0.0) continue;
         float v = 1.0;
-        if (inject.options.y > 0.0) v = voxelVisibility(p + l * leaf, lights[k].position.xyz, L);
+        if (inject.punctualShadows != 0u) v = voxelVisibility(p + l * leaf, lights[k].position, L);
         irradiance += e * nl * v;
     }
-    vec3 emission = unpackRgb9e5(nodeEmission[n]) * inject.options.w;
+    vec3 emission = unpackRgb9e5(nodeEmission[n]);
     nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
 }

@@ -12,7 +12,7 @@ layout(local_size_x = kGroupSize) in;
 #include "../voxel/dispatch.glsl"
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
@@ -21,7 +21,7 @@ void main() {
         nodeRadiance[n] = 0u;
         return;
     }
-    bool leaves = octree.batch.y + 1u == octree.dims.y;
+    bool leaves = octree.level + 1u == octree.levels;
     // Each child's words once: its axis opacities and (leaves) radiance; interior children's directional
     // radiance is read per face below.
     uint words[8], childTiles[8];

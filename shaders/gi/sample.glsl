@@ -57,7 +57,7 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     if (node == kInvalidNode) return s;
     uint word = nodeChild[node];
     uint tile = childTile(word);
-    if (level == octree.dims.y) {
+    if (level == octree.levels) {
         float a = float(nodeOpacity(word)) / 255.0;
         if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
         return s;
@@ -88,8 +88,8 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
 // ones: a wall lying on a face of the cube would otherwise fade into the empty outside, and a cone crossing
 // it would let half its light go.
 void trilinearCell(vec3 p, uint level, out ivec3 lowest, out vec3 f) {
-    vec3 u = (p - octree.grid.xyz) / (octree.grid.w / float(1u << level)) - 0.5;
-    vec3 g = (p - octree.grid.xyz) / octree.grid.w;
+    vec3 u = (p - octree.origin) / (octree.side / float(1u << level)) - 0.5;
+    vec3 g = (p - octree.origin) / octree.side;
     if (all(greaterThanEqual(g, vec3(0.0))) && all(lessThan(g, vec3(1.0))))
         u = clamp(u, vec3(0.0), vec3(float(1u << level) - 1.0));
     vec3 base = floor(u);
@@ -102,7 +102,7 @@ float trilinearWeight(vec3 f, ivec3 o) {
 }
 
 Sample sampleLevel(vec3 p, uint level, vec3 apex) {
-    float size = octree.grid.w / float(1u << level);
+    float size = octree.side / float(1u << level);
     ivec3 b;
     vec3 f;
     trilinearCell(p, level, b, f);
@@ -111,7 +111,7 @@ Sample sampleLevel(vec3 p, uint level, vec3 apex) {
         ivec3 o = ivec3(octantOffset(i));
         float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
-        vec3 seen = octree.grid.xyz + (vec3(b + o) + 0.5) * size - apex;
+        vec3 seen = octree.origin + (vec3(b + o) + 0.5) * size - apex;
         float len = length(seen);
         Sample s = nodeSample(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0), level);
         acc.radiance += w * s.radiance;
@@ -122,11 +122,11 @@ Sample sampleLevel(vec3 p, uint level, vec3 apex) {
 
 // Quadrilinear: `level` is continuous (0 root .. L leaves).
 Sample sampleOctree(vec3 p, float level, vec3 apex) {
-    float l = clamp(level, 0.0, float(octree.dims.y));
+    float l = clamp(level, 0.0, float(octree.levels));
     uint l0 = uint(floor(l));
     float t = l - float(l0);
     Sample a = sampleLevel(p, l0, apex);
-    if (t <= 0.001 || l0 >= octree.dims.y) return a;
+    if (t <= 0.001 || l0 >= octree.levels) return a;
     Sample b = sampleLevel(p, l0 + 1u, apex);
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
 }
@@ -140,7 +140,7 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
                        bool wide) {
     float r = 0.35 * diameter;
-    int taps = wide && r >= 2.0 * octree.grid.w / float(octree.dims.x) ? 4 : 1;
+    int taps = wide && r >= 2.0 * octree.side / float(octree.resolution) ? 4 : 1;
     vec3 e1 = vec3(0.0), e2 = vec3(0.0);
     if (taps > 1) {
         vec3 side = cross(dir, surfaceNormal);
@@ -161,8 +161,8 @@ Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter
 // Leaf nodes around q as seen along `dir` from surface point `sp` (normal `sn`), without the surface's own
 // voxels: those behind its plane, and those just in front of it that face the same way.
 Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
-    uint level = octree.dims.y;
-    float size = octree.grid.w / float(1u << level);
+    uint level = octree.levels;
+    float size = octree.side / float(1u << level);
     ivec3 b;
     vec3 f;
     trilinearCell(q, level, b, f);
@@ -171,7 +171,7 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
         ivec3 o = ivec3(octantOffset(i));
         float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
-        float height = dot(octree.grid.xyz + (vec3(b + o) + 0.5) * size - sp, sn);
+        float height = dot(octree.origin + (vec3(b + o) + 0.5) * size - sp, sn);
         if (height < -0.25 * size) continue;
         uint node = lookupNode(b + o, level);
         if (node == kInvalidNode) continue;
@@ -192,7 +192,7 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
 // hemisphere. Each sample, a quarter voxel apart, counts as a whole crossing of its nodes: this only asks
 // whether a surface is there. True when one is; `radiance` is then what the whole cone sees.
 bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance) {
-    float leaf = octree.grid.w / float(octree.dims.x);
+    float leaf = octree.side / float(octree.resolution);
     float transmit = 1.0;
     radiance = vec3(0.0);
     for (float t = 0.25 * leaf; t <= reach; t += 0.25 * leaf) {
@@ -218,14 +218,14 @@ struct ConeResult {
 // an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
 // without skipping, minus the empty ones).
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
-    uint level = octree.dims.y > 0u ? octree.dims.y - 1u : 0u;
-    float size = octree.grid.w / float(1u << level);
+    uint level = octree.levels > 0u ? octree.levels - 1u : 0u;
+    float size = octree.side / float(1u << level);
     float stride = 0.5 * size;
     vec3 invDir = 1.0 / max(abs(dir), vec3(1e-8)) * sign(dir);
     float transmit = 1.0;
     for (float k = 0.0; startDist + k * stride < maxDist; k += 1.0) {
         float t = startDist + k * stride;
-        vec3 u = (origin + dir * t - octree.grid.xyz) / size;
+        vec3 u = (origin + dir * t - octree.origin) / size;
         ivec3 c = ivec3(floor(u));
         int n = 1 << level;
         if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) continue;
@@ -234,8 +234,8 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
         uint empty;
         uint node = descend(q, level, empty);
         if (node == kInvalidNode) {
-            float esize = octree.grid.w / float(1u << empty);
-            vec3 lo = octree.grid.xyz + vec3(q >> (level - empty)) * esize;
+            float esize = octree.side / float(1u << empty);
+            vec3 lo = octree.origin + vec3(q >> (level - empty)) * esize;
             vec3 far = lo + step(vec3(0.0), dir) * esize;
             vec3 tAxis = (far - origin) * invDir;
             float tExit = min(tAxis.x, min(tAxis.y, tAxis.z));
@@ -248,17 +248,29 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
     return maxDist;
 }
 
+// How a cone marches (the same for every cone of a pixel but the AO distance, 0 for the specular cone).
+struct ConeMarch {
+    float maxDistance;        // world
+    float stepFactor;         // step as a fraction of the cone's diameter
+    float startDistance;      // where the march starts along the axis, world
+    float aoDistance;         // opacity gathered before it is the cone's AO, world
+    bool stopAtWall;          // end the cone just past the first wall its axis meets
+    float wallTransmittance;  // transmittance along the axis that counts as a wall
+    float wallMargin;         // how far past the hit the cone still gathers, x the hit's distance
+    bool wideFootprint;       // four samples across wide cones
+    bool nearField;           // probe the first voxel from the surface point itself
+};
+
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
-// diameter; opacity is corrected for the step. `stop`: x enables stopping at the first wall the axis meets,
-// y its transmittance, z the margin factor. `quality`: x wide footprint, y near-field probe (booleans).
-ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, float maxDist,
-                     float stepFactor, float startDist, float aoDist, vec4 stop, vec2 quality) {
-    float leaf = octree.grid.w / float(octree.dims.x);
-    float L = float(octree.dims.y);
+// diameter; opacity is corrected for the step.
+ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, ConeMarch m) {
+    float maxDist = m.maxDistance, stepFactor = m.stepFactor, startDist = m.startDistance, aoDist = m.aoDistance;
+    float leaf = octree.side / float(octree.resolution);
+    float L = float(octree.levels);
     float tanHalf = tan(0.5 * aperture);
     // Until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular cones).
     vec3 near;
-    if (quality.y > 0.0 && nearFieldHit(surface, dir, surfaceNormal, min(0.75 * leaf / tanHalf, 1.5 * leaf), near))
+    if (m.nearField && nearFieldHit(surface, dir, surfaceNormal, min(0.75 * leaf / tanHalf, 1.5 * leaf), near))
         return ConeResult(near, 1.0);
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
@@ -267,10 +279,10 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     // on the wall's other side (the main source of light leaking into closed rooms).
     float hit = maxDist;
     bool walled = false;
-    if (stop.x > 0.0) {
-        hit = axisHitDistance(origin, dir, startDist, maxDist, stop.y);
+    if (m.stopAtWall) {
+        hit = axisHitDistance(origin, dir, startDist, maxDist, m.wallTransmittance);
         walled = hit < maxDist;
-        maxDist = min(maxDist, hit * stop.z + leaf);
+        maxDist = min(maxDist, hit * m.wallMargin + leaf);
     }
     for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
         float diameter = max(leaf, 2.0 * tanHalf * dist);
@@ -280,7 +292,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         float level = L - log2(nodeSize / leaf);
         // Pushed off the surface by the node size too, so coarse samples do not straddle it.
         Sample s = footprintSample(origin + dir * dist + surfaceNormal * (0.5 * nodeSize), dir, surfaceNormal,
-                                   diameter, level, origin, quality.x > 0.0);
+                                   diameter, level, origin, m.wideFootprint);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
@@ -304,14 +316,14 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
 
 // Fraction of light that passes from `from` to `to` through the voxels of `level` (nearest node per step).
 float voxelVisibility(vec3 from, vec3 to, uint level) {
-    float size = octree.grid.w / float(1u << level);
+    float size = octree.side / float(1u << level);
     vec3 d = to - from;
     float len = length(d);
     if (len <= 0.0) return 1.0;
     d /= len;
     float transmit = 1.0;
     for (float t = 0.0; t < len && transmit > 0.01; t += size) {
-        ivec3 c = ivec3(floor((from + d * t - octree.grid.xyz) / size));
+        ivec3 c = ivec3(floor((from + d * t - octree.origin) / size));
         uint node = lookupNode(c, level);
         transmit *= 1.0 - nodeSample(node, d, level).opacity;
     }

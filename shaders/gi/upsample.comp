@@ -9,12 +9,12 @@ layout(binding = kTexGbufAlbedo) uniform sampler2D uAlbedo;
 layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
 layout(binding = kTexGbufMaterial) uniform sampler2D uMaterial;
 layout(binding = kTexGbufDepth) uniform sampler2D uDepth;
-layout(rgba16f, binding = 0) writeonly uniform image2D uDiffuseOut;
-layout(rgba16f, binding = 1) writeonly uniform image2D uSpecularOut;
-layout(rgba16f, binding = 2) readonly uniform image2D uHalfDiffuse;
-layout(rgba16f, binding = 3) readonly uniform image2D uHalfSpecular;
+layout(rgba16f, binding = kImageDiffuseOut) writeonly uniform image2D uDiffuseOut;
+layout(rgba16f, binding = kImageSpecularOut) writeonly uniform image2D uSpecularOut;
+layout(rgba16f, binding = kImageDiffuseIn) readonly uniform image2D uHalfDiffuse;
+layout(rgba16f, binding = kImageSpecularIn) readonly uniform image2D uHalfSpecular;
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
 vec3 texelPosition(ivec2 texel, ivec2 size) {
     return worldPosition((vec2(texel) + 0.5) / vec2(size), texelFetch(uDepth, texel, 0).r);
@@ -32,7 +32,7 @@ void main() {
     ivec2 halfSize = imageSize(uHalfDiffuse);
     vec3 p = texelPosition(pix, size);
     vec3 n = normalize(texelFetch(uNormal, pix, 0).xyz);
-    float footprint = 0.02 * distance(p, frame.cameraPos.xyz);  // plane distance that still counts as the same
+    float footprint = 0.02 * distance(p, frame.cameraPos);  // plane distance that still counts as the same
     // Traced pixel t sits on G-buffer texel 2t: this pixel's centre in traced-pixel units.
     vec2 h = (vec2(pix) + 0.5) * 0.5 - 0.25;
     ivec2 base = ivec2(floor(h));
@@ -70,7 +70,7 @@ void main() {
     }
     vec3 albedo = texelFetch(uAlbedo, pix, 0).rgb;
     vec2 rm = texelFetch(uMaterial, pix, 0).rg;
-    vec3 v = normalize(frame.cameraPos.xyz - p);
+    vec3 v = normalize(frame.cameraPos - p);
     imageStore(uDiffuseOut, pix, vec4(albedo * diffuse.rgb, diffuse.a));
     imageStore(uSpecularOut, pix, vec4(specularReflectance(albedo, rm.y, n, v) * specular.rgb, 1.0));
 }

@@ -18,7 +18,7 @@ void main() {
     vec2 dx = dFdx(vUv), dy = dFdy(vUv);
     vec4 base = materialBaseColor(m, vUv, dx, dy);
     if (alphaMasked(m, base.a)) discard;
-    if (!gl_FrontFacing && m.flags.y == 0u) discard;  // single-sided but drawn without culling (masked)
+    if (!gl_FrontFacing && m.doubleSided == 0u) discard;  // single-sided but drawn without culling (masked)
 
     vec3 n = normalize(vNormal);
     vec3 t = vTangent.xyz - n * dot(n, vTangent.xyz);
@@ -27,7 +27,7 @@ void main() {
     if (!gl_FrontFacing) { n = -n; b = -b; t = -t; }  // double-sided: light the side that is seen
     if (m.layers.z >= 0) {
         vec3 tn = sampleLinear(m, kSlotNormal, m.layers.z, vUv, dx, dy).xyz * 2.0 - 1.0;
-        tn.xy *= m.params.w;
+        tn.xy *= m.normalScale;
         vec3 mapped = mat3(t, b, n) * tn;
         if (dot(mapped, mapped) > 1e-12) n = normalize(mapped);
     }

@@ -22,7 +22,7 @@ void main() {
     float depth = texelFetch(uDepth, pix, 0).r;
     if (depth >= 1.0) {  // nothing hit
 #if SVOGI_VIEW == SVOGI_VIEW_FINAL
-        outColor = vec4(pass.sky.rgb, 1.0);
+        outColor = vec4(pass.skyRadiance, 1.0);
 #else
         outColor = vec4(0.0, 0.0, 0.0, 1.0);
 #endif
@@ -33,43 +33,43 @@ void main() {
     vec2 rm = texelFetch(uMaterial, pix, 0).rg;
     vec3 emission = texelFetch(uEmission, pix, 0).rgb;
     vec3 p = worldPosition(vUv, depth);
-    vec3 v = normalize(frame.cameraPos.xyz - p);
+    vec3 v = normalize(frame.cameraPos - p);
 
 #if SVOGI_VIEW == SVOGI_VIEW_ALBEDO
     outColor = vec4(albedo, 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_NORMAL
     outColor = vec4(n, 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DEPTH
-    outColor = vec4(vec3(length(frame.cameraPos.xyz - p)), 1.0);
+    outColor = vec4(vec3(length(frame.cameraPos - p)), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_INDIRECT_DIFFUSE
-    outColor = vec4(pass.indirect.x > 0.0 ? texelFetch(uIndirect, pix, 0).rgb : vec3(0.0), 1.0);
+    outColor = vec4(pass.indirectEnabled != 0u ? texelFetch(uIndirect, pix, 0).rgb : vec3(0.0), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_INDIRECT_SPECULAR
-    outColor = vec4(pass.indirect.x > 0.0 ? texelFetch(uIndirectSpecular, pix, 0).rgb : vec3(0.0), 1.0);
+    outColor = vec4(pass.indirectEnabled != 0u ? texelFetch(uIndirectSpecular, pix, 0).rgb : vec3(0.0), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_AO
-    outColor = vec4(vec3(pass.indirect.x > 0.0 ? texelFetch(uIndirect, pix, 0).a : 1.0), 1.0);
+    outColor = vec4(vec3(pass.indirectEnabled != 0u ? texelFetch(uIndirect, pix, 0).a : 1.0), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DIRECT_DIFFUSE || SVOGI_VIEW == SVOGI_VIEW_FINAL
     bool diffuseOnly = SVOGI_VIEW == SVOGI_VIEW_DIRECT_DIFFUSE;
     vec3 color = emission;
-    if (frame.sunDirection.w > 0.0) {
-        vec3 l = -frame.sunDirection.xyz;
+    if (frame.sunEnabled != 0u) {
+        vec3 l = -frame.sunDirection;
         float nl = dot(n, l);
         if (nl > 0.0) {
-            vec3 e = frame.sunIlluminance.rgb * nl * sunVisibility(p, n);
+            vec3 e = frame.sunIlluminance * nl * sunVisibility(p, n);
             color += e * (diffuseOnly ? albedo / PI : brdf(n, v, l, albedo, rm.x, rm.y));
         }
     }
-    for (uint i = 0u; i < frame.counts.x; ++i) {
+    for (uint i = 0u; i < frame.punctualLightCount; ++i) {
         vec3 l;
         vec3 e = punctualIrradiance(lights[i], p, l);
         float nl = dot(n, l);
         if (nl > 0.0) color += e * nl * (diffuseOnly ? albedo / PI : brdf(n, v, l, albedo, rm.x, rm.y));
     }
 #if SVOGI_VIEW == SVOGI_VIEW_FINAL
-    if (pass.indirect.x > 0.0) {
+    if (pass.indirectEnabled != 0u) {
         vec4 ind = texelFetch(uIndirect, pix, 0);
-        float ao = mix(1.0, ind.a, pass.indirect.w);
-        color += ao * (pass.indirect.y * (1.0 - rm.y) * ind.rgb +
-                       pass.indirect.z * texelFetch(uIndirectSpecular, pix, 0).rgb);
+        float ao = mix(1.0, ind.a, pass.aoStrength);
+        color += ao * (pass.diffuseStrength * (1.0 - rm.y) * ind.rgb +
+                       pass.specularStrength * texelFetch(uIndirectSpecular, pix, 0).rgb);
     }
 #endif
     outColor = vec4(color, 1.0);

@@ -20,13 +20,13 @@ void main() {
 #elif SVOGI_VIEW == SVOGI_VIEW_NORMAL
     outColor = vec4(c * 0.5 + 0.5, 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_DEPTH
-    outColor = vec4(vec3(c.r > 0.0 ? pass.params.z / (pass.params.z + c.r) : 0.0), 1.0);
+    outColor = vec4(vec3(c.r > 0.0 ? pass.depthScale / (pass.depthScale + c.r) : 0.0), 1.0);
 #elif SVOGI_VIEW == SVOGI_VIEW_AO || SVOGI_VIEW == SVOGI_VIEW_VOXELS || SVOGI_VIEW == SVOGI_VIEW_FRAGMENTS
     outColor = vec4(linearToSrgb(c), 1.0);
 #else
-    c *= pass.params.x;
-    if (int(pass.params.y) == 1) c = c / (1.0 + c);
-    else if (int(pass.params.y) == 2) c = aces(c);
+    c *= pass.exposure;
+    if (pass.toneOperator == kToneReinhard) c = c / (1.0 + c);
+    else if (pass.toneOperator == kToneAces) c = aces(c);
     outColor = vec4(linearToSrgb(c), 1.0);
 #endif
 }

@@ -5,10 +5,12 @@
 #define SVOGI_INTEROP_H
 
 #ifdef __cplusplus
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 namespace svogi::gpu {
 using uint = std::uint32_t;
+using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
 using ivec4 = glm::ivec4;
@@ -24,6 +26,7 @@ using uvec3 = glm::uvec3;
 // ---- binding points ------------------------------------------------------------------------------------
 SVOGI_CONST(uint, kUboFrame, 0u);
 SVOGI_CONST(uint, kUboPass, 1u);
+SVOGI_CONST(uint, kUboPassExtra, 2u);  // a pass's own parameters where kUboPass holds the octree's
 
 SVOGI_CONST(uint, kSsboMaterials, 0u);
 SVOGI_CONST(uint, kSsboLights, 1u);
@@ -65,10 +68,16 @@ SVOGI_CONST(uint, kSlotEmissive, 3u);
 
 struct GpuMaterial {
     vec4 baseColorFactor;  // linear RGBA
-    vec4 emissive;         // rgb: emissiveFactor * emissiveStrength (radiance), a: unused
-    vec4 params;           // x metallic, y roughness, z alpha cutoff, w normal scale
-    ivec4 layers;          // texture array layer per slot, -1 when absent
-    uvec4 flags;           // x alpha mode, y double-sided, z wrap bits (4 bits per slot), w unused
+    vec3 emissive;         // emissiveFactor * emissiveStrength (radiance)
+    float alphaCutoff;     // kAlphaMask: alpha below it is cut out
+    float metallic;
+    float roughness;
+    float normalScale;
+    uint alphaMode;     // kAlpha*
+    ivec4 layers;       // texture array layer per slot (kSlot*), -1 when absent
+    uint doubleSided;   // 0/1
+    uint wrapBits;      // 4 bits per slot (kSlot*): 2 bits S, 2 bits T (kWrap*)
+    uint _pad0, _pad1;  // std430 rounds the struct to 16 bytes
 };
 
 // ---- lights --------------------------------------------------------------------------------------------
@@ -77,13 +86,18 @@ SVOGI_CONST(uint, kLightPoint, 1u);
 SVOGI_CONST(uint, kLightSpot, 2u);
 
 struct GpuLight {
-    vec4 position;   // xyz world position, w range (0 = infinite)
-    vec4 direction;  // xyz direction the light travels, w type
-    vec4 radiant;    // rgb colour * intensity (lux for directional, candela for point and spot)
-    vec4 spot;       // x light-angle scale, y light-angle offset (KHR_lights_punctual), zw unused
+    vec3 position;   // world position
+    float range;     // 0 = infinite
+    vec3 direction;  // the way the light travels
+    uint type;       // kLight*
+    vec3 radiant;    // colour * intensity (lux for directional, candela for point and spot)
+    float spotScale;   // KHR_lights_punctual's light-angle scale
+    float spotOffset;  // and offset
+    uint _pad0, _pad1, _pad2;  // std430 rounds the struct to 16 bytes
 };
 
 // ---- views: compiled into the lighting and tone-map shaders as SVOGI_VIEW --------------------------
+// Ids only (macros, since #if compares them); names, tone mapping and overlays are in engine/frame/View.cpp.
 #define SVOGI_VIEW_FINAL 0
 #define SVOGI_VIEW_ALBEDO 1
 #define SVOGI_VIEW_NORMAL 2
@@ -94,6 +108,7 @@ struct GpuLight {
 #define SVOGI_VIEW_AO 7
 #define SVOGI_VIEW_VOXELS 8
 #define SVOGI_VIEW_FRAGMENTS 9
+#define SVOGI_VIEW_COUNT 10
 
 // ---- per-frame constants -------------------------------------------------------------------------------
 struct FrameUniforms {
@@ -101,23 +116,38 @@ struct FrameUniforms {
     mat4 proj;
     mat4 viewProj;
     mat4 invViewProj;
-    mat4 sunShadow;        // world -> shadow map clip space
-    vec4 cameraPos;        // xyz eye
-    vec4 sunDirection;     // xyz direction sunlight travels, w 1 when there is a sun
-    vec4 sunIlluminance;   // rgb illuminance E * colour (lux)
-    vec4 viewport;         // width, height, 1/width, 1/height
-    vec4 shadowParams;     // x texel size in world units, y PCF radius in texels, z normal offset, w depth bias
-    uvec4 counts;          // x punctual light count (point + spot), y frame index, zw unused
+    mat4 sunShadow;           // world -> shadow map clip space
+    vec3 cameraPos;           // the eye, world
+    uint punctualLightCount;  // point + spot lights in kSsboLights
+    vec3 sunDirection;        // the way sunlight travels (unit)
+    uint sunEnabled;          // 0/1
+    vec3 sunIlluminance;      // illuminance E * colour (lux)
+    float shadowTexelWorld;   // one shadow-map texel in world units
+    float shadowPcfRadius;    // PCF kernel radius, texels
+    float shadowNormalOffset; // receiver offset along the normal, texels
+    float shadowDepthBias;    // shadow-map depth units
+    uint _pad0;               // std140 rounds the struct to 16 bytes
 };
 
-// ---- per-pass parameters (UBO kUboPass) ------------------------------------------------------------
+// ---- per-pass parameters (UBO kUboPass; a pass that also reads the octree has its own at kUboPassExtra) -
 struct LightingParams {
-    vec4 sky;        // rgb background radiance (final view)
-    vec4 indirect;   // x enabled (0/1), y diffuse strength, z specular strength, w AO strength (0..1)
+    vec3 skyRadiance;       // background radiance (final view)
+    uint indirectEnabled;   // 0/1: the indirect textures hold the GI pass's light
+    float diffuseStrength;  // indirect diffuse multiplier
+    float specularStrength; // indirect specular multiplier
+    float aoStrength;       // how much AO darkens the indirect terms, 0..1
+    uint _pad0;             // std140 rounds the struct to 16 bytes
 };
+
+SVOGI_CONST(uint, kToneNone, 0u);
+SVOGI_CONST(uint, kToneReinhard, 1u);
+SVOGI_CONST(uint, kToneAces, 2u);
 
 struct ToneMapParams {
-    vec4 params;  // x exposure multiplier, y operator (0 none, 1 Reinhard, 2 ACES), z depth scale (m)
+    float exposure;     // multiplier (2^EV)
+    uint toneOperator;  // kTone*
+    float depthScale;   // depth view shows s / (s + d), metres
+    uint _pad0;         // std140 rounds the struct to 16 bytes
 };
 
 // ---- sparse voxel octree ------------------------------------------------------------------------------
@@ -218,11 +248,22 @@ struct DrawArgs {  // glDrawArraysIndirect
     uint count, instanceCount, first, baseInstance;
 };
 
+SVOGI_CONST(uint, kVoxelizeThin, 0u);          // the voxels the rasterizer's pixel centres hit
+SVOGI_CONST(uint, kVoxelizeConservative, 1u);  // every voxel a triangle touches
+
 struct OctreeParams {
-    vec4 grid;       // xyz world position of the cube's min corner, w cube side (world units)
-    uvec4 dims;      // x leaf resolution 2^L, y levels L, z voxelization mode (0 thin, 1 conservative), w alpha test
-    vec4 emission;   // x largest emitted radiance in the scene (fragment emission scale)
-    uvec4 batch;     // x batch index, y level, z range index (batch * kMaxLevels + level), w max work groups x
+    vec3 origin;         // world position of the cube's min corner
+    float side;          // the cube's side, world units
+    uint resolution;     // leaves per side, 2^levels
+    uint levels;         // L: leaves at level L, the root at 0
+    uint voxelization;   // kVoxelize*
+    uint alphaTest;      // 0/1: cut out alpha-masked materials while voxelizing
+    float maxEmission;   // largest emitted radiance in the scene (the fragments' emission scale)
+    uint batch;          // the triangle batch of this dispatch
+    uint level;          // the level this dispatch works on
+    uint range;          // rangeIndex(batch, level) of the nodes it walks
+    uint maxGroupsX;     // work groups per dimension (larger dispatches wrap into y)
+    uint _pad0, _pad1, _pad2;  // std140 rounds the struct to 16 bytes
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------
@@ -231,28 +272,57 @@ struct OctreeParams {
 SVOGI_CONST(uint, kMaxCones, 16u);
 
 struct InjectParams {
-    vec4 options;  // x sun shadow (0/1), y punctual shadows (0/1), z normal offset in voxels, w emission scale
+    uint sunShadows;       // 0/1: the sun through its shadow map (0: unshadowed)
+    uint punctualShadows;  // 0/1: point and spot shadows marched through the octree
+    float normalOffset;    // shadow lookup offset off the voxel centre, leaf voxels
+    uint _pad0;            // std140 rounds the struct to 16 bytes
 };
 
+// Cone footprint per march step.
+SVOGI_CONST(uint, kFootprintNarrow, 0u);  // one sample on the axis
+SVOGI_CONST(uint, kFootprintWide, 1u);    // four across the cross-section once the cone is wide
+
+SVOGI_CONST(uint, kTraceGroupSize, 8u);  // the trace and upsample work groups are 8 x 8 pixels
+
+// Image units of the trace and the upsample.
+SVOGI_CONST(uint, kImageDiffuseOut, 0u);   // rgb indirect diffuse, a AO
+SVOGI_CONST(uint, kImageSpecularOut, 1u);  // rgb indirect specular
+SVOGI_CONST(uint, kImageDiffuseIn, 2u);    // the half-resolution trace, read by the upsample
+SVOGI_CONST(uint, kImageSpecularIn, 3u);
+SVOGI_CONST(uint, kImageUnits, 4u);
+
 struct ConeParams {
-    vec4 diffuse;   // x cone count, y aperture (radians), z max distance (world), w step factor
-    vec4 start;     // x start offset (leaf voxels), y AO distance (world), z specular enabled, w diffuse enabled
-    vec4 strength;  // x diffuse, y specular, z AO, w min specular aperture (radians)
-    vec4 stop;      // x 1: stop each cone just past the first wall its axis meets, y transmittance that counts
-                    // as a wall (0..1), z margin past the hit as a factor of its distance
-    vec4 trace;     // x G-buffer pixels per traced pixel along each axis (1 full, 2 half resolution),
-                    // y 1: wide cone footprint (4 samples per step), z 1: near-field probe
-    vec4 cones[kMaxCones];  // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
+    uint coneCount;             // diffuse cones in `cones`
+    float aperture;             // diffuse cone aperture, radians
+    float maxDistance;          // how far cones march, world
+    float stepFactor;           // march step as a fraction of the cone diameter
+    float startOffset;          // cone origin off the surface, leaf voxels
+    float aoDistance;           // distance over which AO gathers opacity, world
+    float minSpecularAperture;  // narrowest specular cone, radians
+    uint specular;              // 0/1: trace the specular cone
+    uint stopAtWall;            // 0/1: end each cone just past the first wall its axis meets
+    float wallTransmittance;    // transmittance along the axis that counts as a wall
+    float wallMargin;           // how far past the hit a cone still gathers, x the hit's distance
+    uint pixelScale;            // G-buffer pixels per traced pixel along each axis (1 full, 2 half)
+    uint footprint;             // kFootprint*
+    uint nearField;             // 0/1: probe the first voxel from the surface point itself
+    uint _pad0, _pad1;          // the cone table starts on 16 bytes
+    vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
 #ifdef __cplusplus
 static_assert(sizeof(VoxelFragment) == 20);
+// Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
-static_assert(sizeof(ConeParams) == 5 * 16 + kMaxCones * 16);
+static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);
 static_assert(sizeof(InjectParams) == 16);
-static_assert(sizeof(GpuMaterial) == 80);
-static_assert(sizeof(GpuLight) == 64);
-static_assert(sizeof(FrameUniforms) == 5 * 64 + 6 * 16);
+static_assert(sizeof(LightingParams) == 32);
+static_assert(sizeof(ToneMapParams) == 16);
+static_assert(sizeof(GpuMaterial) == 80 && offsetof(GpuMaterial, emissive) == 16 &&
+              offsetof(GpuMaterial, layers) == 48);
+static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, direction) == 16 && offsetof(GpuLight, radiant) == 32);
+static_assert(sizeof(FrameUniforms) == 5 * 64 + 4 * 16 && offsetof(FrameUniforms, sunDirection) == 336 &&
+              offsetof(FrameUniforms, sunIlluminance) == 352);
 }  // namespace svogi::gpu
 #endif
 

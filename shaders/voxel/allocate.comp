@@ -7,7 +7,7 @@
 layout(local_size_x = kGroupSize) in;
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint node = ranges[r].firstTile * 8u + i;
@@ -17,7 +17,7 @@ void main() {
     if (tile == 0u) {
         tile = atomicAdd(counters.tileCount, 1u);
         if (tile >= counters.tileCapacity) tile = 0u;  // overflow: counted, the build is redone
-        else tilePos[tile] = packPos(nodePosition(node, octree.batch.y));
+        else tilePos[tile] = packPos(nodePosition(node, octree.level));
     }
     nodeChild[node] = tile;
 }

@@ -17,7 +17,7 @@ layout(std430, binding = kSsboDrawArgs) buffer DrawArgsBlock { DrawArgs drawArgs
 
 DispatchArgs argsFor(uint threads) {
     uint groups = (threads + kGroupSize - 1u) / kGroupSize;
-    uint x = min(groups, octree.batch.w);
+    uint x = min(groups, octree.maxGroupsX);
     uint y = x == 0u ? 0u : (groups + x - 1u) / x;
     return DispatchArgs(x, y == 0u ? 0u : y, 1u, 0u);
 }

@@ -39,12 +39,12 @@ void main() {
     if (mode == 2u) {
         VoxelFragment f = fragments[gl_InstanceID];
         cell = vec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ) + 0.5;
-        size = octree.grid.w / float(octree.dims.x);
+        size = octree.side / float(octree.resolution);
         albedo = unpackUnorm4x8(f.albedo).rgb;
         normal = unpackSnorm4x8(f.normal).xyz;
-        level = octree.dims.y;
+        level = octree.levels;
         gl_PointSize = 2.0;
-        gl_Position = uViewProj * vec4(octree.grid.xyz + cell * size, 1.0);
+        gl_Position = uViewProj * vec4(octree.origin + cell * size, 1.0);
     } else {
         uint node = ranges[uDraw.x].firstTile * 8u + uint(gl_InstanceID);
         if (level == 0u && node != 0u) { hide(); return; }
@@ -53,9 +53,9 @@ void main() {
         int v = gl_VertexID;
         if (mode == 1u && v >= 24) { hide(); return; }
         int corner = mode == 1u ? kEdges[v] : kTriangles[v];
-        size = octree.grid.w / float(1u << level);
+        size = octree.side / float(1u << level);
         vec3 p = vec3(nodePosition(node, level)) + kCorners[corner];
-        gl_Position = uViewProj * vec4(octree.grid.xyz + p * size, 1.0);
+        gl_Position = uViewProj * vec4(octree.origin + p * size, 1.0);
         albedo = unpackUnorm4x8(nodeAlbedo[node]).rgb;
         normal = unpackSnorm4x8(nodeNormal[node]).xyz;
         if (mode == 0u) {

@@ -6,7 +6,7 @@
 layout(local_size_x = kGroupSize) in;
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;

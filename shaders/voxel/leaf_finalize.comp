@@ -9,7 +9,7 @@ layout(local_size_x = kGroupSize) in;
 uint roundedMean(uint sum, uint count) { return (sum + count / 2u) / count; }
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
@@ -26,6 +26,6 @@ void main() {
     float len = length(nrm);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));
     vec3 e = vec3(accEmissionR[n], accEmissionG[n], accEmissionB[n]) / (float(count) * float(kEmissionQuant));
-    nodeEmission[n] = packRgb9e5(e * octree.emission.x);
+    nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
     nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
 }

@@ -9,7 +9,7 @@
 layout(local_size_x = kGroupSize) in;
 
 void main() {
-    uint r = octree.batch.z;
+    uint r = octree.range;
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
@@ -19,7 +19,7 @@ void main() {
         return;
     }
     // Children one level down; leaves carry one (isotropic) opacity, interior nodes three.
-    bool childrenAreLeaves = octree.batch.y + 1u == octree.dims.y;
+    bool childrenAreLeaves = octree.level + 1u == octree.levels;
     uvec3 o[8];
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;

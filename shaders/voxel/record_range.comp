@@ -8,7 +8,7 @@ layout(local_size_x = 1) in;
 layout(location = 0) uniform uint uMode;
 
 void main() {
-    uint r = rangeIndex(octree.batch.x, octree.batch.y + 1u);
+    uint r = rangeIndex(octree.batch, octree.level + 1u);
     if (uMode == 0u) {
         ranges[r].firstTile = tilesInPool();
         ranges[r].tileCount = 0u;

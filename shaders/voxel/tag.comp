@@ -8,7 +8,7 @@ layout(local_size_x = kGroupSize) in;
 void main() {
     uint i = threadIndex();
     if (i >= fragmentsInList()) return;
-    uint level = octree.batch.y;
+    uint level = octree.level;
     uint node = 0u;
     if (level > 0u) {
         uint parent = fragNode[i];
@@ -18,7 +18,7 @@ void main() {
             fragNode[i] = kInvalidNode;
             return;
         }
-        uvec3 p = fragmentPos(i) >> (octree.dims.y - level);
+        uvec3 p = fragmentPos(i) >> (octree.levels - level);
         node = tile * 8u + octantOf(p);
     }
     fragNode[i] = node;

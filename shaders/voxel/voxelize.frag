@@ -56,21 +56,21 @@ void main() {
 
     GpuMaterial m = materials[gMaterial];
     vec4 base = materialBaseColor(m, gUv, dFdx(gUv), dFdy(gUv));
-    if (octree.dims.w != 0u && alphaMasked(m, base.a)) discard;
-    float coverage = m.flags.x == kAlphaBlend ? base.a : 1.0;
+    if (octree.alphaTest != 0u && alphaMasked(m, base.a)) discard;
+    float coverage = m.alphaMode == kAlphaBlend ? base.a : 1.0;
     uint albedo = packUnorm4x8(vec4(clamp(base.rgb, 0.0, 1.0), coverage));
     vec3 n = normalize(gNormal);
     uint normal = packSnorm4x8(vec4(n, 0.0));
-    vec3 e = clamp(materialEmission(m, gUv, dFdx(gUv), dFdy(gUv)) / octree.emission.x, 0.0, 1.0);
+    vec3 e = clamp(materialEmission(m, gUv, dFdx(gUv), dFdy(gUv)) / octree.maxEmission, 0.0, 1.0);
     uvec3 eq = uvec3(e * float(kEmissionQuant) + 0.5);
     uint emission = eq.x | (eq.y << 10) | (eq.z << 20);
 
-    float res = float(octree.dims.x);
+    float res = float(octree.resolution);
     vec3 tn = cross(gTri1 - gTri0, gTri2 - gTri0);
     vec2 slope = -tn.xy / tn.z;  // dz/dx, dz/dy of the triangle's plane (|slope| <= 1: z is dominant)
     vec2 centre = pixel + 0.5;
     float zc = gTri0.z + dot(slope, centre - gTri0.xy);
-    if (octree.dims.z == 0u) {
+    if (octree.voxelization == kVoxelizeThin) {
         float z = floor(zc);
         if (z >= 0.0 && z < res)
             store(atomicAdd(counters.fragmentCount, 1u), unswizzle(uvec3(uvec2(pixel), uint(z)), gAxis), albedo, normal, emission);

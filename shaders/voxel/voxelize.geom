@@ -38,7 +38,7 @@ void emitAt(vec2 q, float area2) {
     float l0 = 1.0 - l1 - l2;
     gNormal = l0 * vNormal[0] + l1 * vNormal[1] + l2 * vNormal[2];
     gUv = l0 * vUv[0] + l1 * vUv[1] + l2 * vUv[2];
-    gl_Position = vec4(q / float(octree.dims.x) * 2.0 - 1.0, 0.0, 1.0);
+    gl_Position = vec4(q / float(octree.resolution) * 2.0 - 1.0, 0.0, 1.0);
     EmitVertex();
 }
 
@@ -62,7 +62,7 @@ void main() {
     vec2 lo = min(p2[0], min(p2[1], p2[2])) - 0.501, hi = max(p2[0], max(p2[1], p2[2])) + 0.501;
     gBox = vec4(lo, hi);
 
-    if (octree.dims.z == 0u) {  // thin: plain rasterization, one voxel per covered pixel centre
+    if (octree.voxelization == kVoxelizeThin) {  // thin: plain rasterization, one voxel per covered pixel centre
         for (int i = 0; i < 3; ++i) emitAt(p2[i], area2);
         EndPrimitive();
         return;

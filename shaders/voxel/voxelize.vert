@@ -13,7 +13,7 @@ layout(location = 2) out vec2 vUv;
 layout(location = 3) flat out uint vMaterial;
 
 void main() {
-    vGrid = (inPosition - octree.grid.xyz) / octree.grid.w * float(octree.dims.x);
+    vGrid = (inPosition - octree.origin) / octree.side * float(octree.resolution);
     vNormal = inNormal;
     vUv = inUv;
     vMaterial = inMaterial;
