@@ -51,15 +51,12 @@ void drawPanel(frame::Renderer& r, PanelState& s) {
             ImGui::Combo("camera", &s.cameraIndex, names.data(), static_cast<int>(names.size())))
             s.cameraChanged = true;
         ImGui::Text("position %.2f %.2f %.2f", s.cameraPosition.x, s.cameraPosition.y, s.cameraPosition.z);
-        const auto views = frame::viewNames();
-        int current = 0;
-        std::vector<const char*> vn;
-        for (size_t i = 0; i < views.size(); ++i) {
-            vn.push_back(views[i].c_str());
-            if (frame::parseView(views[i])->kind == s.view.kind) current = static_cast<int>(i);
-        }
-        if (ImGui::Combo("view", &current, vn.data(), static_cast<int>(vn.size())))
-            s.view = *frame::parseView(views[static_cast<size_t>(current)]);
+        std::vector<const char*> viewNames;
+        for (const auto& v : frame::kViews) viewNames.push_back(v.name);
+        int current = static_cast<int>(s.view.kind);
+        if (ImGui::Combo("view", &current, viewNames.data(), static_cast<int>(viewNames.size())))
+            s.view = frame::View{frame::kViews[static_cast<size_t>(current)].kind, -1};
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", s.view.info().help);
         if (ImGui::Button("reload shaders (F5)")) s.reloadRequested = true;
         if (!s.lastShaderMessage.empty()) ImGui::TextWrapped("%s", s.lastShaderMessage.c_str());
     }

@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
                      "output file: .png (tone mapped, sRGB) or .hdr (linear, exposure 1)")
         ->required();
     std::string viewHelp = "what to show:";
-    for (const auto& n : frame::viewNames()) viewHelp += " " + n;
-    viewHelp += "[:K] (octree level K as boxes)";
+    for (const auto& v : frame::kViews)
+        viewHelp += std::string("\n  ") + v.name + (v.takesLevel ? "[:K]" : "") + ": " + v.help;
     renderCmd->add_option("--view", render.view, viewHelp);
     renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")
         ->check(CLI::Range(1, 100000));

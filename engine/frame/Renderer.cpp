@@ -79,7 +79,8 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
 
 void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     profiler_.beginFrame();
-    const bool debugView = in.view.kind == ViewKind::Voxels || in.view.kind == ViewKind::Fragments;
+    const ViewInfo& view = in.view.info();
+    const bool debugView = view.overlay;  // the octree over the lit scene
     if (gi_.settings.enabled || debugView) octree_.update(sceneGpu_, profiler_);  // GI off: direct light only
     const glm::vec3 sunDir = sun.direction();
     shadow_.render(sceneGpu_, sunDir, profiler_);
@@ -115,12 +116,11 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     lighting_.render(gbuffer, shadowMap, indirect,
                      static_cast<int>(debugView ? ViewKind::Final : in.view.kind), profiler_);
     if (debugView) {
-        if (in.view.kind == ViewKind::Voxels && in.view.voxelLevel >= 0)
-            voxelDebug_.settings.level = in.view.voxelLevel;
+        if (view.takesLevel && in.view.voxelLevel >= 0) voxelDebug_.settings.level = in.view.voxelLevel;
         voxelDebug_.render(octree_.tree(), in.view.kind == ViewKind::Fragments, lighting_.hdr(),
                            *gbuffer.depth, f.viewProj, profiler_);
     }
-    toneMap_.render(lighting_.hdr(), static_cast<int>(in.view.kind), profiler_);
+    toneMap_.render(lighting_.hdr(), static_cast<int>(view.kind), view.toneMapped, profiler_);
     if (overlay) {
         platform::Profiler::Scope scope(profiler_, "ui");
         overlay(toneMap_.framebuffer(), in.width, in.height);

@@ -1,54 +1,49 @@
 #include "frame/View.h"
 
-#include <array>
-#include <utility>
+#include <cassert>
 
 namespace svogi::frame {
 
-namespace {
-constexpr std::array<std::pair<const char*, ViewKind>, 9> kNames = {{
-    {"final", ViewKind::Final},
-    {"albedo", ViewKind::Albedo},
-    {"normal", ViewKind::Normal},
-    {"depth", ViewKind::Depth},
-    {"direct-diffuse", ViewKind::DirectDiffuse},
-    {"indirect-diffuse", ViewKind::IndirectDiffuse},
-    {"indirect-specular", ViewKind::IndirectSpecular},
-    {"ao", ViewKind::Ao},
-    {"fragments", ViewKind::Fragments},
-}};
-}  // namespace
+static_assert(
+    [] {
+        for (int i = 0; i < SVOGI_VIEW_COUNT; ++i)
+            if (static_cast<int>(kViews[static_cast<std::size_t>(i)].kind) != i) return false;
+        return true;
+    }(),
+    "kViews lists the views in the order of their SVOGI_VIEW_* ids");
+
+const ViewInfo& viewInfo(ViewKind kind) {
+    const auto i = static_cast<std::size_t>(kind);
+    assert(i < kViews.size());
+    return kViews[i];
+}
 
 std::optional<View> parseView(const std::string& name) {
-    for (const auto& [n, k] : kNames)
-        if (name == n) return View{k, -1};
-    if (name.rfind("voxels", 0) == 0) {
-        if (name == "voxels") return View{ViewKind::Voxels, -1};
-        if (name.size() > 7 && name[6] == ':') {
-            try {
-                size_t used = 0;
-                const int level = std::stoi(name.substr(7), &used);
-                if (used == name.size() - 7 && level >= 0 && level <= 12)
-                    return View{ViewKind::Voxels, level};
-            } catch (...) {
-            }
-        }
+    for (const auto& v : kViews) {
+        const std::string n = v.name;
+        if (name == n) return View{v.kind, -1};
+        if (!v.takesLevel || name.size() <= n.size() + 1 || name.compare(0, n.size(), n) != 0 ||
+            name[n.size()] != ':')
+            continue;
+        const std::string digits = name.substr(n.size() + 1);
+        if (digits.size() > 2 || digits.find_first_not_of("0123456789") != std::string::npos)
+            return std::nullopt;
+        const int level = std::stoi(digits);
+        if (level >= static_cast<int>(gpu::kMaxLevels)) return std::nullopt;
+        return View{v.kind, level};
     }
     return std::nullopt;
 }
 
 std::string viewName(const View& v) {
-    if (v.kind == ViewKind::Voxels)
-        return v.voxelLevel < 0 ? "voxels" : "voxels:" + std::to_string(v.voxelLevel);
-    for (const auto& [n, k] : kNames)
-        if (k == v.kind) return n;
-    return "unknown";
+    const ViewInfo& info = v.info();
+    return info.takesLevel && v.voxelLevel >= 0 ? std::string(info.name) + ":" + std::to_string(v.voxelLevel)
+                                                : info.name;
 }
 
 std::vector<std::string> viewNames() {
     std::vector<std::string> names;
-    for (const auto& [n, k] : kNames) names.push_back(n);
-    names.push_back("voxels");
+    for (const auto& v : kViews) names.push_back(v.name);
     return names;
 }
 

@@ -26,20 +26,21 @@ ToneMapPass::~ToneMapPass() {
     for (auto& [k, p] : programs_) registry_.remove(p.get());
 }
 
-gl::Program& ToneMapPass::program(int kind) {
+gl::Program& ToneMapPass::program(int kind, bool toneMapped) {
     auto it = programs_.find(kind);
     if (it == programs_.end()) {
         auto p = std::make_unique<gl::Program>(
             std::vector<gl::ShaderStage>{{GL_VERTEX_SHADER, "render/fullscreen.vert"},
                                          {GL_FRAGMENT_SHADER, "render/tonemap.frag"}},
-            std::vector<std::string>{"SVOGI_VIEW=" + std::to_string(kind)});
+            std::vector<std::string>{"SVOGI_VIEW=" + std::to_string(kind),
+                                     std::string("SVOGI_TONE_MAPPED=") + (toneMapped ? "1" : "0")});
         registry_.add(p.get());
         it = programs_.emplace(kind, std::move(p)).first;
     }
     return *it->second;
 }
 
-void ToneMapPass::render(const gl::Texture& hdr, int view, platform::Profiler& profiler) {
+void ToneMapPass::render(const gl::Texture& hdr, int view, bool toneMapped, platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "tonemap");
     const int w = hdr.desc().width, h = hdr.desc().height;
     if (!ldr_ || ldr_.desc().width != w || ldr_.desc().height != h) {
@@ -53,7 +54,7 @@ void ToneMapPass::render(const gl::Texture& hdr, int view, platform::Profiler& p
     gl::apply(state);
     hdr.bind(gpu::kTexHdr);
     glBindSampler(gpu::kTexHdr, 0);
-    gl::Program& p = program(view);
+    gl::Program& p = program(view, toneMapped);
     p.use();
     gpu::ToneMapParams params{};
     params.exposure = std::exp2(settings.exposureEv);

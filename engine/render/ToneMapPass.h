@@ -30,14 +30,15 @@ class ToneMapPass {
     ~ToneMapPass();
     ToneMapSettings settings;
 
-    // `view`: one of the SVOGI_VIEW_* ids (compiled into the shader).
-    void render(const gl::Texture& hdr, int view, platform::Profiler& profiler);
+    // `view`: one of the SVOGI_VIEW_* ids; `toneMapped`: exposure and the tone curve (radiance views), else
+    // the view's own encoding (both compiled into the shader).
+    void render(const gl::Texture& hdr, int view, bool toneMapped, platform::Profiler& profiler);
     const gl::Texture& output() const { return ldr_; }
     GLuint framebuffer() const { return fbo_.id(); }
     void drawUi() { settings.drawUi(); }
 
   private:
-    gl::Program& program(int view);
+    gl::Program& program(int view, bool toneMapped);
     gl::ProgramRegistry& registry_;
     std::map<int, std::unique_ptr<gl::Program>> programs_;
     gl::Texture ldr_;
