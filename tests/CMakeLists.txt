@@ -20,7 +20,7 @@ if(NOT SVOGI_SANITIZE)
   add_executable(svogi_gpu_tests ${SVOGI_GPU_TEST_SOURCES} support/GltfWriter.cpp support/GpuTest.cpp)
   target_include_directories(svogi_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(svogi_gpu_tests PRIVATE SVOGI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
-  target_link_libraries(svogi_gpu_tests PRIVATE svogi_engine GTest::gtest nlohmann_json::nlohmann_json)
+  target_link_libraries(svogi_gpu_tests PRIVATE svogi_engine GTest::gtest nlohmann_json::nlohmann_json CLI11::CLI11)
   svogi_target_defaults(svogi_gpu_tests)
   gtest_discover_tests(svogi_gpu_tests PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}" DISCOVERY_TIMEOUT 120)
 

@@ -33,13 +33,6 @@ void parseSize(const std::string& s, int& width, int& height) {
     height = h;
 }
 
-int levelsForResolution(int resolution) {
-    for (int l = 5; l <= 11; ++l)
-        if ((1 << l) == resolution) return l;
-    throw std::invalid_argument("--resolution " + std::to_string(resolution) +
-                                " is not a power of two from 32 to 2048");
-}
-
 glm::vec3 parseVec3(const std::string& s, const char* what) {
     glm::vec3 v;
     char c1 = 0, c2 = 0, extra = 0;
@@ -94,20 +87,29 @@ scene::Camera pickCamera(const CommonOptions& o, const scene::Scene& s) {
     return cam;
 }
 
-void applySunOverride(const CommonOptions& o, frame::Renderer& r) {
-    r.octree().settings.levels = levelsForResolution(o.resolution);
-    r.octree().settings.mode =
-        o.voxelization == "thin" ? voxel::VoxelizationMode::Thin : voxel::VoxelizationMode::Conservative;
-    r.gi().settings.enabled = o.gi == "on";
-    if (o.cones > 0) r.gi().settings.coneCount = o.cones;
-    if (o.apertureDeg > 0.0f) r.gi().settings.apertureDeg = o.apertureDeg;
-    r.gi().settings.halfResolution = o.trace == "half";  // "auto": see runView
-    r.gi().settings.wideFootprint = o.footprint == "wide";
-    if (o.sunOverride.empty()) return;
-    const glm::vec3 v = parseVec3(o.sunOverride, "--sun");
-    r.sun.azimuthDeg = v.x;
-    r.sun.elevationDeg = v.y;
-    r.sun.illuminance = v.z;
+// A settings struct as JSON, from its table: numbers, on/off as booleans, choices by name, colours as
+// [r,g,b].
+template <class T>
+nlohmann::json settingsJson(const T& s) {
+    nlohmann::json j = nlohmann::json::object();
+    settings::forEachField<T>([&](const auto& f) {
+        switch (f.kind) {
+            case settings::Kind::Bool:
+                j[f.meta.key] = f.get(s) != 0.0;
+                break;
+            case settings::Kind::Choice:
+                j[f.meta.key] = settings::choiceNames(f.meta)[static_cast<std::size_t>(f.get(s))];
+                break;
+            case settings::Kind::Color: {
+                const glm::vec3 c = *f.color(const_cast<T&>(s));
+                j[f.meta.key] = {c.x, c.y, c.z};
+                break;
+            }
+            default:
+                j[f.meta.key] = f.get(s);
+        }
+    });
+    return j;
 }
 
 void writeOutput(const std::string& out, frame::Renderer& r) {
@@ -138,7 +140,7 @@ int runRender(const RenderOptions& o) {
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
-    applySunOverride(o.common, renderer);
+    frame::applyOptions(o.common.frame, renderer, false);
     const scene::Camera cam = pickCamera(o.common, s);
     std::unique_ptr<ui::ImGuiLayer> ui;
     PanelState panel;
@@ -174,12 +176,8 @@ int runView(const ViewOptions& o) {
     platform::Window window(o.common.width, o.common.height,
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
     frame::Renderer renderer(window.info(), s);
-    applySunOverride(o.common, renderer);
-    // Full-resolution cone tracing takes seconds per frame on a software renderer: keep the window usable.
-    if (o.common.trace == "auto" && window.info().softwareRenderer) {
-        renderer.gi().settings.halfResolution = true;
-        spdlog::info("cone tracing at half resolution on a software renderer (--trace full to change)");
-    }
+    const std::string chosen = frame::applyOptions(o.common.frame, renderer, true);
+    if (!chosen.empty()) spdlog::info("{}", chosen);
     ui::ImGuiLayer ui(window.handle());
 
     PanelState panel;
@@ -245,7 +243,7 @@ int runBench(const BenchOptions& o) {
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
-    applySunOverride(o.common, renderer);
+    frame::applyOptions(o.common.frame, renderer, false);
     const scene::Camera cam = pickCamera(o.common, s);
     frame::FrameInput in;
     in.camera = frame::makeCameraView(cam, o.common.width, o.common.height);
@@ -259,7 +257,8 @@ int runBench(const BenchOptions& o) {
         double total = 0.0, rebuild = 0.0;
         for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
             total += ms;
-            if (n == "voxelize" || n == "build" || n == "leaves" || n == "mipmap")
+            if (std::find(voxel::kRebuildStages.begin(), voxel::kRebuildStages.end(), n) !=
+                voxel::kRebuildStages.end())
                 rebuild += ms;  // the octree
         }
         frameMs.push_back(total);
@@ -274,7 +273,7 @@ int runBench(const BenchOptions& o) {
     j["device"] = ctx.info().renderer;
     j["gl_version"] = ctx.info().version;
     j["size"] = std::to_string(o.common.width) + "x" + std::to_string(o.common.height);
-    j["resolution"] = o.common.resolution;
+    j["resolution"] = 1 << st.levels;
     j["levels"] = st.levels;
     j["frames"] = o.frames;
     j["warmup"] = o.warmup;
@@ -288,9 +287,14 @@ int runBench(const BenchOptions& o) {
                       {"fragment_list", mem.fragmentList},
                       {"svo", mem.svo},
                       {"working", mem.working}};
+    j["settings"] = {{"octree", settingsJson(renderer.octree().settings)},
+                     {"gi", settingsJson(renderer.gi().settings)},
+                     {"shadow", settingsJson(renderer.shadow().settings)},
+                     {"tone_map", settingsJson(renderer.toneMap().settings)},
+                     {"sun", settingsJson(renderer.sun)}};
     j["timer"] = renderer.profiler().usesTimerQueries() ? "GL_TIME_ELAPSED" : "glFinish + wall clock";
     std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n",
-                o.common.scene.c_str(), o.common.resolution, ctx.info().renderer.c_str(), s.triangleCount(),
+                o.common.scene.c_str(), 1 << st.levels, ctx.info().renderer.c_str(), s.triangleCount(),
                 static_cast<unsigned long long>(st.fragments), st.batches,
                 static_cast<unsigned long long>(st.nodes));
     std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n",

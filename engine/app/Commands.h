@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "frame/Options.h"
 #include "frame/View.h"
 
 namespace svogi::app {
@@ -17,14 +18,7 @@ struct CommonOptions {
     std::optional<glm::vec3> eye, target;
     float fovDeg = 0.0f;  // 0: the camera's own
     std::string egl = "auto";
-    std::string sunOverride;  // "azimuth,elevation,lux"
-    int resolution = 256;     // octree leaf voxels per side of its cube (power of two, 32..2048)
-    std::string voxelization = "conservative";  // or "thin"
-    std::string gi = "on";                      // global illumination: on or off
-    int cones = 0;                              // diffuse cones, 1..16 (0: the default)
-    float apertureDeg = 0.0f;                   // diffuse cone aperture, degrees 10..120 (0: the default)
-    std::string footprint = "wide";             // cone footprint per step: wide (4 samples) or narrow (1)
-    std::string trace = "auto";  // cone-tracing resolution: full, half, or auto (half in view on software GL)
+    frame::FrameOptions frame;  // every pass's settings, --trace and --sun
 };
 
 struct RenderOptions {
@@ -51,9 +45,6 @@ struct BenchOptions {
 int runRender(const RenderOptions& o);
 int runView(const ViewOptions& o);
 int runBench(const BenchOptions& o);
-
-// Octree levels for a --resolution (a power of two from 32 to 2048); throws std::invalid_argument.
-int levelsForResolution(int resolution);
 
 // "1280x720" -> width, height; throws std::invalid_argument with the reason.
 void parseSize(const std::string& s, int& width, int& height);

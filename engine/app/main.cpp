@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "app/Commands.h"
+#include "app/SettingsCli.h"
 
 using namespace svogi;
 
@@ -16,7 +17,7 @@ std::string defaultScene() {
 }
 
 struct CommonStrings {
-    std::string size, eye, target;
+    std::string size, eye, target, sun;
 };
 
 void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
@@ -28,26 +29,12 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--target", s.target, "point the camera looks at X,Y,Z (with --eye)");
     cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)")
         ->check(CLI::Range(1.0f, 179.0f));
-    cmd->add_option("--sun", o.sunOverride, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
-    cmd->add_option("--resolution", o.resolution,
-                    "octree leaf voxels per side of the scene's cube (32 .. 2048)")
-        ->default_val(256);
-    cmd->add_option("--voxelization", o.voxelization, "conservative (every voxel a triangle touches) or thin")
-        ->check(CLI::IsMember({"conservative", "thin"}));
-    cmd->add_option("--gi", o.gi, "global illumination (voxel cone tracing): on or off")
-        ->check(CLI::IsMember({"on", "off"}));
-    cmd->add_option("--cones", o.cones, "diffuse cones over the hemisphere (default 6)")
-        ->check(CLI::Range(1, 16));
-    cmd->add_option("--aperture", o.apertureDeg, "diffuse cone aperture in degrees (default 60)")
-        ->check(CLI::Range(10.0f, 120.0f));
-    cmd->add_option("--trace", o.trace,
-                    "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in "
-                    "view on a software renderer, else full)")
-        ->check(CLI::IsMember({"auto", "full", "half"}));
-    cmd->add_option("--footprint", o.footprint,
-                    "cone footprint per step: wide (4 samples, default) or narrow (1 sample, about half the "
-                    "trace time)")
-        ->check(CLI::IsMember({"wide", "narrow"}));
+    cmd->add_option("--sun", s.sun, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
+    app::addSettingsOptions(cmd, o.frame.octree, "Octree");
+    app::addSettingsOptions(cmd, o.frame.gi, "Global illumination");
+    app::addSettingsOptions(cmd, o.frame, "Global illumination");
+    app::addSettingsOptions(cmd, o.frame.shadow, "Shadow map");
+    app::addSettingsOptions(cmd, o.frame.toneMap, "Tone mapping");
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }
@@ -61,7 +48,7 @@ void finishCommon(app::CommonOptions& o, const CommonStrings& s) {
         throw std::invalid_argument("--eye and --target go together");
     if (o.eye && !o.camera.empty())
         throw std::invalid_argument("--camera cannot be combined with --eye/--target");
-    app::levelsForResolution(o.resolution);
+    if (!s.sun.empty()) o.frame.sun = frame::parseSun(s.sun);
 }
 
 }  // namespace

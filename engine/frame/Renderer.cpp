@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "ui/SettingsUi.h"
+
 namespace svogi::frame {
 
 namespace {
@@ -51,16 +53,9 @@ SunSettings SunSettings::fromLight(const scene::Light& l) {
     return s;
 }
 
-void SunSettings::drawUi() {
-    ImGui::Checkbox("sun", &enabled);
-    ImGui::SliderFloat("azimuth", &azimuthDeg, 0.0f, 360.0f, "%.1f deg");
-    ImGui::SliderFloat("elevation", &elevationDeg, 0.0f, 90.0f, "%.1f deg");
-    ImGui::ColorEdit3("sun colour", glm::value_ptr(color), ImGuiColorEditFlags_Float);
-    ImGui::SliderFloat("illuminance", &illuminance, 0.0f, 100.0f, "%.2f lux", ImGuiSliderFlags_Logarithmic);
-}
-
 Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& scene)
     : scene_(scene),
+      software_(context.softwareRenderer),
       profiler_(context.timerQueriesTrusted),
       sceneGpu_(scene, res::SceneGpuSettings{1024, context.softwareRenderer ? 1.0f : 8.0f}),
       shadow_(programs_),
@@ -129,7 +124,7 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
 }
 
 void Renderer::drawUi() {
-    if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) sun.drawUi();
+    if (ImGui::CollapsingHeader("Sun", ImGuiTreeNodeFlags_DefaultOpen)) ui::drawSettings(sun);
     if (ImGui::CollapsingHeader("Sparse voxel octree", ImGuiTreeNodeFlags_DefaultOpen)) octree_.drawUi();
     if (ImGui::CollapsingHeader("Global illumination", ImGuiTreeNodeFlags_DefaultOpen)) gi_.drawUi();
     if (ImGui::CollapsingHeader("Octree debug view")) voxelDebug_.drawUi(octree_.settings.levels);

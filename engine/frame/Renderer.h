@@ -19,6 +19,7 @@
 #include "render/ToneMapPass.h"
 #include "frame/View.h"
 #include "scene/Scene.h"
+#include "settings/Field.h"
 #include "shared/interop.h"
 #include "voxel/OctreeBuilder.h"
 #include "voxel/VoxelDebugPass.h"
@@ -36,15 +37,44 @@ CameraView makeCameraView(const scene::Camera& camera, int width, int height);
 CameraView lookAtView(const glm::vec3& eye, const glm::vec3& target, float yfov, int width, int height,
                       float znear = 0.05f);
 
+// The scene's sun (or the default one); the panel and --sun change it.
 struct SunSettings {
     bool enabled = true;
-    float azimuthDeg = 0.0f;      //!< direction the sunlight travels, around +Y, degrees 0..360
-    float elevationDeg = 60.0f;   //!< height of the sun above the horizon, degrees 0..90
-    glm::vec3 color{1.0f};        //!< linear colour, 0..1
-    float illuminance = 3.0f;     //!< E in lux on a surface facing the sun, 0..100
+    float azimuthDeg = 0.0f;
+    float elevationDeg = 60.0f;
+    glm::vec3 color{1.0f};
+    float illuminance = 3.0f;
     glm::vec3 direction() const;  // the way sunlight travels (unit)
     static SunSettings fromLight(const scene::Light& l);
-    void drawUi();
+
+    static constexpr auto fields() {
+        using S = SunSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::enabled>({.key = "enabled", .label = "sun", .help = "the sun lights the scene"}),
+            field<&S::azimuthDeg>({.key = "azimuth_deg",
+                                   .label = "azimuth",
+                                   .help = "direction the sunlight travels, around +Y",
+                                   .unit = "deg",
+                                   .min = 0,
+                                   .max = 360}),
+            field<&S::elevationDeg>({.key = "elevation_deg",
+                                     .label = "elevation",
+                                     .help = "height of the sun above the horizon",
+                                     .unit = "deg",
+                                     .min = 0,
+                                     .max = 90}),
+            field<&S::color>(
+                {.key = "color", .label = "sun colour", .help = "linear colour", .min = 0, .max = 1}),
+            field<&S::illuminance>({.key = "illuminance",
+                                    .label = "illuminance",
+                                    .help = "E on a surface facing the sun",
+                                    .unit = "lux",
+                                    .min = 0,
+                                    .max = 100,
+                                    .scale = settings::Scale::Log}),
+        };
+    }
 };
 
 struct FrameInput {
@@ -70,6 +100,7 @@ class Renderer {
     void drawUi();  // the renderer's own sections (each pass draws its settings)
 
     platform::Profiler& profiler() { return profiler_; }
+    bool softwareRenderer() const { return software_; }
     gl::ProgramRegistry& programs() { return programs_; }
     const res::SceneGpu& sceneGpu() const { return sceneGpu_; }
     const scene::Scene& scene() const { return scene_; }
@@ -83,6 +114,7 @@ class Renderer {
 
   private:
     const scene::Scene& scene_;
+    bool software_ = false;  // llvmpipe and friends
     platform::Profiler profiler_;
     gl::ProgramRegistry programs_;
     res::SceneGpu sceneGpu_;

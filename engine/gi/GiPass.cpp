@@ -7,6 +7,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 
 namespace svogi::gi {
 
@@ -16,30 +17,8 @@ constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE
 constexpr float kPi = 3.14159265358979f;
 }  // namespace
 
-void GiSettings::drawUi() {
-    ImGui::Checkbox("GI", &enabled);
-    ImGui::SameLine();
-    ImGui::Checkbox("specular cone", &specular);
-    ImGui::SameLine();
-    ImGui::Checkbox("half resolution", &halfResolution);
-    ImGui::Checkbox("wide cone footprint (4 samples)", &wideFootprint);
-    ImGui::Checkbox("near-field probe", &nearField);
-    ImGui::Checkbox("stop cones at walls", &stopAtWall);
-    ImGui::SliderFloat("wall transmittance", &wallTransmittance, 0.01f, 0.99f);
-    ImGui::SliderFloat("wall margin", &wallMargin, 1.0f, 4.0f, "x%.2f");
-    ImGui::SliderInt("diffuse cones", &coneCount, 1, static_cast<int>(gpu::kMaxCones));
-    ImGui::SliderFloat("aperture", &apertureDeg, 10.0f, 120.0f, "%.0f deg");
-    ImGui::SliderFloat("max distance", &maxDistance, 0.0f, 100.0f, maxDistance > 0.0f ? "%.2f" : "cube side");
-    ImGui::SliderFloat("step factor", &stepFactor, 0.1f, 2.0f);
-    ImGui::SliderFloat("start offset", &startOffset, 0.0f, 4.0f, "%.2f voxels");
-    ImGui::SliderFloat("AO distance", &aoDistance, 0.0f, 20.0f, aoDistance > 0.0f ? "%.2f" : "cube / 8");
-    ImGui::SliderFloat("min specular aperture", &minSpecularApertureDeg, 1.0f, 60.0f, "%.0f deg");
-    ImGui::SliderFloat("diffuse strength", &diffuseStrength, 0.0f, 4.0f);
-    ImGui::SliderFloat("specular strength", &specularStrength, 0.0f, 4.0f);
-    ImGui::SliderFloat("AO strength", &aoStrength, 0.0f, 1.0f);
-    ImGui::Checkbox("sun shadows in injection", &sunShadowInjection);
-    ImGui::Checkbox("point/spot shadows in injection", &punctualShadowInjection);
-    ImGui::SliderFloat("injection normal offset", &injectionNormalOffset, 0.0f, 3.0f, "%.2f voxels");
+void GiPass::drawUi() {
+    ui::drawSettings(settings);
 }
 
 GiPass::GiPass(gl::ProgramRegistry& programs)
@@ -143,7 +122,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         c.wallTransmittance = settings.wallTransmittance;
         c.wallMargin = settings.wallMargin;
         c.pixelScale = static_cast<std::uint32_t>(scale);
-        c.footprint = settings.wideFootprint ? gpu::kFootprintWide : gpu::kFootprintNarrow;
+        c.footprint = static_cast<std::uint32_t>(settings.footprint);
         c.nearField = settings.nearField ? 1u : 0u;
         coneSet(count, aperture, c.cones);
         coneParams_.update(c);

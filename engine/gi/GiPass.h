@@ -9,34 +9,159 @@
 #include "platform/Profiler.h"
 #include "resources/OctreeGpu.h"
 #include "resources/Surfaces.h"
+#include "settings/Field.h"
 #include "shared/interop.h"
 
 namespace svogi::gi {
 
+enum class Footprint : std::uint32_t { Narrow = gpu::kFootprintNarrow, Wide = gpu::kFootprintWide };
+
+// Defaults here; range, unit and help in fields().
 struct GiSettings {
-    bool enabled = true;        //!< GI on/off (off: direct light only)
-    int coneCount = 6;          //!< diffuse cones over the hemisphere, 1..16
-    float apertureDeg = 60.0f;  //!< diffuse cone aperture (full angle), degrees 10..120
-    float maxDistance = 0.0f;   //!< how far cones march, world units (0: the octree cube's side)
-    float stepFactor = 0.5f;    //!< march step as a fraction of the cone diameter, 0.1..2
-    float startOffset = 1.5f;   //!< cone origin off the surface along its normal, in leaf voxels, 0..4
-    float aoDistance = 0.0f;    //!< distance over which AO gathers opacity, world (0: 1/8 of the cube side)
-    bool specular = true;       //!< trace the specular cone
-    bool halfResolution =
-        false;  //!< trace at half width and height, upsampled by depth and normal (~4x faster)
-    bool wideFootprint = true;  //!< 4 samples across wide cones per step instead of 1 (~2x the trace time)
-    bool nearField = true;   //!< probe the first voxel from the surface point itself (light right beside it)
-    bool stopAtWall = true;  //!< end each cone just past the first wall its axis meets (less leaking)
-    float wallTransmittance = 0.5f;  //!< transmittance along the axis that counts as a wall, 0.01..0.99
-    float wallMargin = 1.25f;  //!< how far past the axis' hit the cone may still gather, x distance, 1..4
-    float minSpecularApertureDeg = 6.0f;  //!< narrowest specular cone, degrees 1..60
-    float diffuseStrength = 1.0f;         //!< indirect diffuse multiplier in the final view, 0..4
-    float specularStrength = 1.0f;        //!< indirect specular multiplier in the final view, 0..4
-    float aoStrength = 0.5f;              //!< how much AO darkens the indirect terms in the final view, 0..1
-    bool sunShadowInjection = true;       //!< inject the sun through its shadow map (off: unshadowed)
-    bool punctualShadowInjection = true;  //!< march point/spot light shadows through the octree
-    float injectionNormalOffset = 1.0f;   //!< shadow lookup offset off the voxel centre, leaf voxels, 0..3
-    void drawUi();
+    bool enabled = true;
+    int coneCount = 6;
+    float apertureDeg = 60.0f;
+    float maxDistance = 0.0f;
+    float stepFactor = 0.5f;
+    float startOffset = 1.5f;
+    float aoDistance = 0.0f;
+    bool specular = true;
+    bool halfResolution = false;
+    Footprint footprint = Footprint::Wide;
+    bool nearField = true;
+    bool stopAtWall = true;
+    float wallTransmittance = 0.5f;
+    float wallMargin = 1.25f;
+    float minSpecularApertureDeg = 6.0f;
+    float diffuseStrength = 1.0f;
+    float specularStrength = 1.0f;
+    float aoStrength = 0.5f;
+    bool sunShadowInjection = true;
+    bool punctualShadowInjection = true;
+    float injectionNormalOffset = 1.0f;
+
+    static constexpr auto fields() {
+        using S = GiSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::enabled>({.key = "enabled",
+                                .label = "GI",
+                                .help = "global illumination (off: direct light only)",
+                                .cli = "gi"}),
+            field<&S::coneCount>({.key = "cones",
+                                  .label = "diffuse cones",
+                                  .help = "diffuse cones over the hemisphere",
+                                  .min = 1,
+                                  .max = gpu::kMaxCones,
+                                  .cli = "cones"}),
+            field<&S::apertureDeg>({.key = "aperture_deg",
+                                    .label = "aperture",
+                                    .help = "diffuse cone aperture (full angle)",
+                                    .unit = "deg",
+                                    .min = 10,
+                                    .max = 120,
+                                    .cli = "aperture"}),
+            field<&S::maxDistance>({.key = "max_distance",
+                                    .label = "max distance",
+                                    .help = "how far cones march",
+                                    .unit = "world units",
+                                    .min = 0.01,
+                                    .max = 100,
+                                    .cli = "max-distance",
+                                    .zeroMeans = "the cube's side"}),
+            field<&S::stepFactor>({.key = "step_factor",
+                                   .label = "step factor",
+                                   .help = "march step as a fraction of the cone's diameter",
+                                   .min = 0.1,
+                                   .max = 2,
+                                   .cli = "step-factor"}),
+            field<&S::startOffset>({.key = "start_offset",
+                                    .label = "start offset",
+                                    .help = "cone origin off the surface along its normal",
+                                    .unit = "voxels",
+                                    .min = 0,
+                                    .max = 4,
+                                    .cli = "start-offset"}),
+            field<&S::aoDistance>({.key = "ao_distance",
+                                   .label = "AO distance",
+                                   .help = "distance over which AO gathers opacity",
+                                   .unit = "world units",
+                                   .min = 0.01,
+                                   .max = 20,
+                                   .cli = "ao-distance",
+                                   .zeroMeans = "1/8 of the cube's side"}),
+            field<&S::specular>({.key = "specular",
+                                 .label = "specular cone",
+                                 .help = "trace the specular cone",
+                                 .cli = "specular"}),
+            field<&S::halfResolution>({.key = "half_resolution",
+                                       .label = "half resolution",
+                                       .help = "trace at half width and height, upsampled by depth and "
+                                               "normal (the command line's --trace)"}),
+            field<&S::footprint>({.key = "footprint",
+                                  .label = "cone footprint",
+                                  .help = "samples per step: narrow 1, wide 4 across the cone once it is "
+                                          "wide (about twice the trace time)",
+                                  .cli = "footprint",
+                                  .choices = "narrow|wide"}),
+            field<&S::nearField>(
+                {.key = "near_field",
+                 .label = "near-field probe",
+                 .help = "probe the first voxel from the surface point itself (light right beside it)",
+                 .cli = "near-field"}),
+            field<&S::stopAtWall>(
+                {.key = "stop_at_wall",
+                 .label = "stop cones at walls",
+                 .help = "end each cone just past the first wall its axis meets (less leaking)",
+                 .cli = "stop-at-wall"}),
+            field<&S::wallTransmittance>({.key = "wall_transmittance",
+                                          .label = "wall transmittance",
+                                          .help = "transmittance along the axis that counts as a wall",
+                                          .min = 0.01,
+                                          .max = 0.99}),
+            field<&S::wallMargin>(
+                {.key = "wall_margin",
+                 .label = "wall margin",
+                 .help = "how far past the axis' hit a cone still gathers, as a factor of the hit's distance",
+                 .min = 1,
+                 .max = 4}),
+            field<&S::minSpecularApertureDeg>({.key = "min_specular_aperture_deg",
+                                               .label = "min specular aperture",
+                                               .help = "narrowest specular cone",
+                                               .unit = "deg",
+                                               .min = 1,
+                                               .max = 60}),
+            field<&S::diffuseStrength>({.key = "diffuse_strength",
+                                        .label = "diffuse strength",
+                                        .help = "indirect diffuse multiplier in the final view",
+                                        .min = 0,
+                                        .max = 4}),
+            field<&S::specularStrength>({.key = "specular_strength",
+                                         .label = "specular strength",
+                                         .help = "indirect specular multiplier in the final view",
+                                         .min = 0,
+                                         .max = 4}),
+            field<&S::aoStrength>({.key = "ao_strength",
+                                   .label = "AO strength",
+                                   .help = "how much AO darkens the indirect terms in the final view",
+                                   .min = 0,
+                                   .max = 1}),
+            field<&S::sunShadowInjection>(
+                {.key = "sun_shadow_injection",
+                 .label = "sun shadows in injection",
+                 .help = "inject the sun through its shadow map (off: unshadowed)"}),
+            field<&S::punctualShadowInjection>(
+                {.key = "punctual_shadow_injection",
+                 .label = "point/spot shadows in injection",
+                 .help = "march point and spot light shadows through the octree"}),
+            field<&S::injectionNormalOffset>({.key = "injection_normal_offset",
+                                              .label = "injection normal offset",
+                                              .help = "shadow lookup offset off the voxel centre",
+                                              .unit = "voxels",
+                                              .min = 0,
+                                              .max = 3}),
+        };
+    }
 };
 
 class GiPass {
@@ -52,7 +177,7 @@ class GiPass {
 
     const gl::Texture& diffuse() const { return diffuse_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return specular_; }  // rgb indirect specular
-    void drawUi() { settings.drawUi(); }
+    void drawUi();
 
     // The cosine-weighted cone set: directions in the normal's frame (z = normal), weights summing to pi.
     static void coneSet(int count, float apertureRad, glm::vec4* out);

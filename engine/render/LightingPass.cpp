@@ -4,13 +4,13 @@
 #include <imgui.h>
 
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 #include "shared/interop.h"
 
 namespace svogi::render {
 
-void LightingSettings::drawUi() {
-    ImGui::ColorEdit3("sky radiance", glm::value_ptr(skyRadiance),
-                      ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+void LightingPass::drawUi() {
+    ui::drawSettings(settings);
 }
 
 LightingPass::LightingPass(gl::ProgramRegistry& programs) : registry_(programs) {

@@ -10,15 +10,23 @@
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
 #include "platform/Profiler.h"
+#include "settings/Field.h"
 #include "resources/Surfaces.h"
 #include "shared/interop.h"
 
 namespace svogi::render {
 
 struct LightingSettings {
-    glm::vec3 skyRadiance{0.35f, 0.5f,
-                          0.8f};  //!< background radiance behind the scene (final view only), 0..10
-    void drawUi();
+    glm::vec3 skyRadiance{0.35f, 0.5f, 0.8f};
+
+    static constexpr auto fields() {
+        return std::tuple{settings::field<&LightingSettings::skyRadiance>(
+            {.key = "sky_radiance",
+             .label = "sky radiance",
+             .help = "background radiance behind the scene (final view only)",
+             .min = 0,
+             .max = 10})};
+    }
 };
 
 struct IndirectInput {
@@ -37,7 +45,7 @@ class LightingPass {
     void render(const res::GBufferTextures& gbuffer, const res::ShadowMap& shadow,
                 const IndirectInput& indirect, int view, platform::Profiler& profiler);
     const gl::Texture& hdr() const { return hdr_; }
-    void drawUi() { settings.drawUi(); }
+    void drawUi();
 
   private:
     gl::Program& program(int view);

@@ -5,27 +5,13 @@
 #include <imgui.h>
 
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 #include "shared/interop.h"
 
 namespace svogi::render {
 
-void ShadowSettings::drawUi() {
-    static const int sizes[] = {256, 512, 1024, 2048, 4096, 8192};
-    int current = 0;
-    for (int i = 0; i < 6; ++i)
-        if (sizes[i] == resolution) current = i;
-    if (ImGui::Combo("shadow map", &current,
-                     "256\0"
-                     "512\0"
-                     "1024\0"
-                     "2048\0"
-                     "4096\0"
-                     "8192\0"))
-        resolution = sizes[current];
-    ImGui::SliderFloat("PCF radius", &pcfRadius, 0.0f, 3.0f, "%.0f texels");
-    ImGui::SliderFloat("normal offset", &normalOffset, 0.0f, 5.0f, "%.2f texels");
-    ImGui::SliderFloat("depth bias", &depthBias, 0.0f, 0.01f, "%.5f", ImGuiSliderFlags_Logarithmic);
-    ImGui::SliderFloat("slope bias", &slopeBias, 0.0f, 8.0f);
+void ShadowPass::drawUi() {
+    ui::drawSettings(settings);
 }
 
 ShadowPass::ShadowPass(gl::ProgramRegistry& programs)

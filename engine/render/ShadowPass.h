@@ -6,18 +6,57 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "platform/Profiler.h"
+#include "settings/Field.h"
 #include "resources/SceneGpu.h"
 #include "resources/Surfaces.h"
 
 namespace svogi::render {
 
+// Defaults here; range, unit and help in fields().
 struct ShadowSettings {
-    int resolution = 2048;      //!< shadow map size in texels, 256..8192
-    float pcfRadius = 1.0f;     //!< PCF kernel radius in texels (taps: (2r+1)^2 bilinear), 0..3
-    float normalOffset = 1.5f;  //!< receiver offset along the normal, in shadow texels, 0..5
-    float depthBias = 0.0002f;  //!< constant depth bias in shadow-map depth units, 0..0.01
-    float slopeBias = 2.0f;     //!< glPolygonOffset factor while drawing the map, 0..8
-    void drawUi();
+    int resolution = 2048;
+    float pcfRadius = 1.0f;
+    float normalOffset = 1.5f;
+    float depthBias = 0.0002f;
+    float slopeBias = 2.0f;
+
+    static constexpr auto fields() {
+        using S = ShadowSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::resolution>({.key = "resolution",
+                                   .label = "shadow map",
+                                   .help = "shadow map size",
+                                   .unit = "texels",
+                                   .min = 256,
+                                   .max = 8192,
+                                   .cli = "shadow-resolution",
+                                   .scale = settings::Scale::Pow2}),
+            field<&S::pcfRadius>({.key = "pcf_radius",
+                                  .label = "PCF radius",
+                                  .help = "PCF kernel radius (taps: (2r+1)^2 bilinear)",
+                                  .unit = "texels",
+                                  .min = 0,
+                                  .max = 3}),
+            field<&S::normalOffset>({.key = "normal_offset",
+                                     .label = "normal offset",
+                                     .help = "receiver offset along the normal",
+                                     .unit = "texels",
+                                     .min = 0,
+                                     .max = 5}),
+            field<&S::depthBias>({.key = "depth_bias",
+                                  .label = "depth bias",
+                                  .help = "constant depth bias in shadow-map depth units",
+                                  .min = 0,
+                                  .max = 0.01,
+                                  .scale = settings::Scale::Log}),
+            field<&S::slopeBias>({.key = "slope_bias",
+                                  .label = "slope bias",
+                                  .help = "glPolygonOffset factor while drawing the map",
+                                  .min = 0,
+                                  .max = 8}),
+        };
+    }
 };
 
 class ShadowPass {
@@ -30,7 +69,7 @@ class ShadowPass {
     void render(const res::SceneGpu& scene, const glm::vec3& sunDirection, platform::Profiler& profiler);
     // The map as the passes that read it see it.
     res::ShadowMap output() const { return {&map_, &sampler_, worldToClip_, texelWorld_}; }
-    void drawUi() { settings.drawUi(); }
+    void drawUi();
 
   private:
     gl::ProgramRegistry& registry_;

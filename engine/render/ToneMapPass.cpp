@@ -5,15 +5,13 @@
 #include <cmath>
 
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 #include "shared/interop.h"
 
 namespace svogi::render {
 
-void ToneMapSettings::drawUi() {
-    ImGui::SliderFloat("exposure (EV)", &exposureEv, -10.0f, 10.0f, "%.2f");
-    int o = static_cast<int>(op);
-    if (ImGui::Combo("tone curve", &o, "none\0Reinhard\0ACES\0")) op = static_cast<ToneOperator>(o);
-    ImGui::SliderFloat("depth scale", &depthScale, 0.1f, 100.0f, "%.1f m", ImGuiSliderFlags_Logarithmic);
+void ToneMapPass::drawUi() {
+    ui::drawSettings(settings);
 }
 
 ToneMapPass::ToneMapPass(gl::ProgramRegistry& programs) : registry_(programs) {

@@ -8,6 +8,7 @@
 #include "gl/UniformBlock.h"
 #include "shared/interop.h"
 #include "platform/Profiler.h"
+#include "settings/Field.h"
 
 namespace svogi::render {
 
@@ -18,10 +19,35 @@ enum class ToneOperator : std::uint32_t {
 };
 
 struct ToneMapSettings {
-    float exposureEv = 0.0f;               //!< exposure in stops (x 2^EV) for radiance views, -10..10
-    ToneOperator op = ToneOperator::Aces;  //!< tone curve for radiance views
-    float depthScale = 5.0f;               //!< depth view shows s / (s + d), metres, 0.1..100
-    void drawUi();
+    float exposureEv = 0.0f;
+    ToneOperator op = ToneOperator::Aces;
+    float depthScale = 5.0f;
+
+    static constexpr auto fields() {
+        using S = ToneMapSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::exposureEv>({.key = "exposure_ev",
+                                   .label = "exposure (EV)",
+                                   .help = "exposure in stops (x 2^EV) for radiance views",
+                                   .unit = "EV",
+                                   .min = -10,
+                                   .max = 10,
+                                   .cli = "exposure"}),
+            field<&S::op>({.key = "tone_curve",
+                           .label = "tone curve",
+                           .help = "tone curve for radiance views",
+                           .cli = "tone-curve",
+                           .choices = "none|reinhard|aces"}),
+            field<&S::depthScale>({.key = "depth_scale",
+                                   .label = "depth scale",
+                                   .help = "the depth view shows s / (s + d)",
+                                   .unit = "m",
+                                   .min = 0.1,
+                                   .max = 100,
+                                   .scale = settings::Scale::Log}),
+        };
+    }
 };
 
 class ToneMapPass {
@@ -35,7 +61,7 @@ class ToneMapPass {
     void render(const gl::Texture& hdr, int view, bool toneMapped, platform::Profiler& profiler);
     const gl::Texture& output() const { return ldr_; }
     GLuint framebuffer() const { return fbo_.id(); }
-    void drawUi() { settings.drawUi(); }
+    void drawUi();
 
   private:
     gl::Program& program(int view, bool toneMapped);

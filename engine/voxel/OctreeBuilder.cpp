@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 
 namespace svogi::voxel {
 
@@ -24,17 +25,6 @@ gl::Program compute(const char* file) {
 }
 
 }  // namespace
-
-void OctreeSettings::drawUi() {
-    ImGui::SliderInt("levels", &levels, 5, 11, "%d");
-    ImGui::SameLine();
-    ImGui::Text("(%d^3)", 1 << levels);
-    int m = static_cast<int>(mode);
-    if (ImGui::Combo("voxelization", &m, "thin\0conservative\0")) mode = static_cast<VoxelizationMode>(m);
-    ImGui::Checkbox("alpha test", &alphaTest);
-    ImGui::SameLine();
-    ImGui::Checkbox("rebuild every frame", &rebuildEveryFrame);
-}
 
 OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene)
     : registry_(programs),
@@ -209,6 +199,7 @@ void OctreeBuilder::update(const res::SceneGpu& scene, platform::Profiler& profi
 
 void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profiler) {
     if (settings.levels < 1 || settings.levels > static_cast<int>(gpu::kMaxLevels) - 1)
+        // The table allows 5.. for users; the tests build tiny trees.
         throw std::invalid_argument("octree levels must be 1.." + std::to_string(gpu::kMaxLevels - 1));
     const int L = settings.levels;
     grid_ = octree::Grid::around(scene.bounds(), L);
@@ -493,7 +484,7 @@ std::vector<gpu::VoxelFragment> OctreeBuilder::readFragments() const {
 }
 
 void OctreeBuilder::drawUi() {
-    settings.drawUi();
+    ui::drawSettings(settings);
     const auto& s = stats_;
     ImGui::Text("%d^3 leaves, cube side %.2f, voxel %.4f", grid_.resolution(), grid_.side, grid_.voxelSize());
     ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments),

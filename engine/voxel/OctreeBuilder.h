@@ -18,6 +18,7 @@
 #include "platform/Profiler.h"
 #include "resources/OctreeGpu.h"
 #include "resources/SceneGpu.h"
+#include "settings/Field.h"
 #include "shared/interop.h"
 
 namespace svogi::voxel {
@@ -27,15 +28,44 @@ enum class VoxelizationMode : std::uint32_t {
     Conservative = gpu::kVoxelizeConservative
 };
 
+// Defaults here; range, unit and help in fields().
 struct OctreeSettings {
-    int levels = 8;                                          //!< leaf resolution 2^levels per side, 5..11
-    VoxelizationMode mode = VoxelizationMode::Conservative;  //!< conservative: every voxel a triangle touches
-    bool alphaTest = true;                           //!< cut out alpha-masked materials while voxelizing
-    bool rebuildEveryFrame = true;                   //!< false freezes the octree at the last build
-    std::size_t initialFragmentCapacity = 1u << 20;  //!< fragments; the list grows when a count overflows
-    std::size_t initialNodeCapacity = 1u << 20;      //!< nodes; the pool grows when the counter overflows
-    std::size_t maxFragmentCapacity = 0;  //!< 0: the GL storage-block limit; past it, batches split
-    void drawUi();
+    int levels = 8;
+    VoxelizationMode mode = VoxelizationMode::Conservative;
+    bool alphaTest = true;
+    bool rebuildEveryFrame = true;
+    // Pool sizes, for tests of the overflow paths (not user settings): the list and the pool start at these
+    // and grow when a counter overflows; a fragment cap of 0 is the GL storage-block limit (past it,
+    // batches split).
+    std::size_t initialFragmentCapacity = 1u << 20;
+    std::size_t initialNodeCapacity = 1u << 20;
+    std::size_t maxFragmentCapacity = 0;
+
+    static constexpr auto fields() {
+        using S = OctreeSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::levels>({.key = "levels",
+                               .label = "resolution",
+                               .help = "leaf voxels per side of the scene's cube",
+                               .min = 5,
+                               .max = gpu::kMaxLevels - 1,
+                               .cli = "resolution",
+                               .scale = settings::Scale::Exponent}),
+            field<&S::mode>(
+                {.key = "voxelization",
+                 .label = "voxelization",
+                 .help = "conservative: every voxel a triangle touches; thin: those its pixel centres hit",
+                 .cli = "voxelization",
+                 .choices = "thin|conservative"}),
+            field<&S::alphaTest>({.key = "alpha_test",
+                                  .label = "alpha test",
+                                  .help = "cut out alpha-masked materials while voxelizing"}),
+            field<&S::rebuildEveryFrame>({.key = "rebuild_every_frame",
+                                          .label = "rebuild every frame",
+                                          .help = "off freezes the octree at the last build"}),
+        };
+    }
 };
 
 // The profiler stages of a rebuild, in order (the bench's `rebuild` is their sum).

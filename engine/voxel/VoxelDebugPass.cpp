@@ -6,17 +6,21 @@
 #include <algorithm>
 
 #include "gl/State.h"
+#include "ui/SettingsUi.h"
 
 namespace svogi::voxel {
 
-void VoxelDebugSettings::drawUi(int maxLevel) {
-    int shown = level < 0 ? maxLevel : level;
-    if (ImGui::SliderInt("level shown", &shown, 0, maxLevel)) level = shown;
-    int c = static_cast<int>(color);
-    if (ImGui::Combo("colour by", &c, "albedo\0normal\0level\0")) color = static_cast<DebugColor>(c);
-    ImGui::Checkbox("wireframe", &wireframe);
-    ImGui::SameLine();
-    ImGui::Checkbox("over the scene", &overScene);
+// The level slider stops at the tree's leaves; -1 (the default) follows the leaves as the resolution changes.
+void VoxelDebugPass::drawUi(int maxLevel) {
+    if (settings.level < 0 || settings.level > maxLevel) settings.level = -1;
+    const int shown = settings.level < 0 ? maxLevel : settings.level;
+    VoxelDebugSettings s = settings;
+    s.level = shown;
+    if (ui::drawSettings(s)) {
+        if (s.level != shown) settings.level = std::min(s.level, maxLevel);
+        s.level = settings.level;
+        settings = s;
+    }
 }
 
 VoxelDebugPass::VoxelDebugPass(gl::ProgramRegistry& programs)

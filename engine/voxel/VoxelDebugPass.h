@@ -7,6 +7,8 @@
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "platform/Profiler.h"
+#include "settings/Field.h"
+#include "shared/interop.h"
 #include "resources/OctreeGpu.h"
 
 namespace svogi::voxel {
@@ -14,11 +16,30 @@ namespace svogi::voxel {
 enum class DebugColor : int { Albedo = 0, Normal = 1, Level = 2 };
 
 struct VoxelDebugSettings {
-    int level = -1;  //!< octree level shown, 0..L (-1: the leaves)
+    int level = -1;
     DebugColor color = DebugColor::Albedo;
     bool wireframe = false;
-    bool overScene = false;  //!< draw over the lit scene instead of on black
-    void drawUi(int maxLevel);
+    bool overScene = false;
+
+    static constexpr auto fields() {
+        using S = VoxelDebugSettings;
+        using settings::field;
+        return std::tuple{
+            field<&S::level>({.key = "level",
+                              .label = "level shown",
+                              .help = "octree level drawn (-1 or past the tree's leaves: the leaves)",
+                              .min = -1,
+                              .max = gpu::kMaxLevels - 1}),
+            field<&S::color>({.key = "color",
+                              .label = "colour by",
+                              .help = "what colours the boxes",
+                              .choices = "albedo|normal|level"}),
+            field<&S::wireframe>({.key = "wireframe", .label = "wireframe", .help = "boxes as edges"}),
+            field<&S::overScene>({.key = "over_scene",
+                                  .label = "over the scene",
+                                  .help = "draw over the lit scene instead of on black"}),
+        };
+    }
 };
 
 class VoxelDebugPass {
@@ -30,7 +51,7 @@ class VoxelDebugPass {
     // `fragments`: draw the fragment list instead of a level. `sceneDepth`: the G-buffer depth for overScene.
     void render(const res::OctreeGpu& octree, bool fragments, const gl::Texture& target,
                 const gl::Texture& sceneDepth, const glm::mat4& viewProj, platform::Profiler& profiler);
-    void drawUi(int maxLevel) { settings.drawUi(maxLevel); }
+    void drawUi(int maxLevel);
 
   private:
     gl::ProgramRegistry& registry_;

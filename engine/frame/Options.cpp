@@ -1,0 +1,46 @@
+#include "frame/Options.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace svogi::frame {
+
+glm::vec3 parseSun(const std::string& text) {
+    glm::vec3 v;
+    char c1 = 0, c2 = 0, extra = 0;
+    std::istringstream in(text);
+    if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> extra))
+        throw std::invalid_argument("--sun '" + text + "' is not AZIMUTH,ELEVATION,LUX");
+    const float values[3] = {v.x, v.y, v.z};
+    int i = 0;
+    std::string problem;
+    settings::forEachField<SunSettings>([&](const auto& f) {
+        const std::string key = f.meta.key;
+        if (key != "azimuth_deg" && key != "elevation_deg" && key != "illuminance") return;
+        if (problem.empty() && !settings::inRange(f, values[i]))
+            problem = std::string(f.meta.label) + " " + std::to_string(values[i]) + " is outside " +
+                      settings::rangeText(f);
+        ++i;
+    });
+    if (!problem.empty()) throw std::invalid_argument("--sun '" + text + "': " + problem);
+    return v;
+}
+
+std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
+    r.octree().settings = o.octree;
+    r.gi().settings = o.gi;
+    r.shadow().settings = o.shadow;
+    r.toneMap().settings = o.toneMap;
+    if (o.sun) {
+        r.sun.azimuthDeg = o.sun->x;
+        r.sun.elevationDeg = o.sun->y;
+        r.sun.illuminance = o.sun->z;
+    }
+    // Full-resolution cone tracing takes seconds per frame on a software renderer: keep a window usable.
+    const bool autoHalf = o.trace == TraceResolution::Auto && interactive && r.softwareRenderer();
+    r.gi().settings.halfResolution = o.trace == TraceResolution::Half || autoHalf;
+    return autoHalf ? "cone tracing at half resolution on a software renderer (--trace full to change)" : "";
+}
+
+}  // namespace svogi::frame

@@ -1,0 +1,48 @@
+#pragma once
+// What the command line sets, before a renderer exists, and how it reaches the passes: each pass's own
+// settings struct (its table declares the option), plus the frame's own choices (the trace resolution, the
+// sun).
+#include <glm/glm.hpp>
+
+#include <optional>
+#include <string>
+
+#include "frame/Renderer.h"
+#include "gi/GiPass.h"
+#include "render/ShadowPass.h"
+#include "render/ToneMapPass.h"
+#include "settings/Field.h"
+#include "voxel/OctreeBuilder.h"
+
+namespace svogi::frame {
+
+enum class TraceResolution : std::uint32_t { Auto = 0, Full = 1, Half = 2 };
+
+struct FrameOptions {
+    voxel::OctreeSettings octree;
+    gi::GiSettings gi;
+    render::ShadowSettings shadow;
+    render::ToneMapSettings toneMap;
+    TraceResolution trace = TraceResolution::Auto;
+    std::optional<glm::vec3> sun;  // azimuth (deg), elevation (deg), illuminance (lux); else the scene's
+
+    static constexpr auto fields() {
+        return std::tuple{settings::field<&FrameOptions::trace>(
+            {.key = "trace",
+             .label = "trace resolution",
+             .help =
+                 "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in an "
+                 "interactive window on a software renderer, else full)",
+             .cli = "trace",
+             .choices = "auto|full|half"})};
+    }
+};
+
+// "AZIMUTH,ELEVATION,LUX", each in SunSettings' range; throws std::invalid_argument naming --sun.
+glm::vec3 parseSun(const std::string& text);
+
+// Gives each pass its settings and the sun its override; `interactive` decides what --trace auto means.
+// Returns a line that says what auto chose, or an empty string.
+std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive);
+
+}  // namespace svogi::frame
