@@ -11,7 +11,7 @@ struct ContextInfo {
     std::string renderer;
     std::string version;
     bool softwareRenderer = false;     // llvmpipe / softpipe / swrast
-    bool timerQueriesTrusted = false;  // GL_TIME_ELAPSED is wrong on llvmpipe (GUIDE.md §4)
+    bool timerQueriesTrusted = false;  // GL_TIME_ELAPSED is wrong on llvmpipe (docs/platform.md)
 };
 
 // Receives KHR_debug messages for one context and counts the errors, so tests can fail on any GL error.

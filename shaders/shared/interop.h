@@ -189,7 +189,7 @@ SVOGI_FN uvec3 unpackPos(uint p) {
 }
 
 // Accumulator planes (one uint per node each): sums over a leaf's fragments. Integer sums make the leaf
-// average independent of the order in which threads add (GUIDE.md §6, determinism).
+// average independent of the order in which threads add (docs/design-notes.md, determinism).
 SVOGI_CONST(uint, kAccumAlbedoR, 0u);
 SVOGI_CONST(uint, kAccumAlbedoG, 1u);
 SVOGI_CONST(uint, kAccumAlbedoB, 2u);

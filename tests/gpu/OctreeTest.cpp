@@ -303,7 +303,7 @@ TEST_F(Octree, SponzaMemoryAt256) {
         static_cast<unsigned long long>(rig.builder.stats().fragments),
         static_cast<unsigned long long>(rig.builder.stats().nodes), m.denseTexture, m.fullOctree,
         m.fragmentList, m.svo, m.working);
-    EXPECT_LE(m.svo, 15.0);                    // the seed's figure (GUIDE.md §5)
+    EXPECT_LE(m.svo, 15.0);                    // the seed's figure (docs/design-notes.md)
     EXPECT_NEAR(m.denseTexture, 128.0, 1e-9);  // 256^3 leaves x 8 B
     EXPECT_EQ(rig.builder.stats().nodesPerLevel.size(), 9u);
 }
