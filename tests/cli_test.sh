@@ -36,10 +36,19 @@ expect_error "bad footprint" "--footprint" render "$scene" --out "$out/x.png" --
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
+expect_error "eye equals target" "same point" render "$scene" --out "$out/x.png" --eye 1,2,3 --target 1,2,3 --log-level off
+expect_error "sun below zero lux" "--sun" render "$scene" --out "$out/x.png" --sun 10,40,-3 --log-level off
+expect_error "unwritable output found first" "cannot write" render "$scene" --out /proc/svogi-nope/x.png --log-level off
+expect_error "garbage byte escaped" 'bad\\x01name' render "$out/bad$(printf '\001')name.gltf" --out "$out/x.png" --log-level off
+msg=$("$svogi" render "$out/bad$(printf '\001')name.gltf" --out "$out/x.png" 2>&1 >/dev/null)
+if printf '%s' "$msg" | LC_ALL=C grep -q "$(printf '\001')"; then echo "FAIL a raw control byte reached the terminal"; fail=1; fi
 
 # Headless renders: PNG and HDR, the path printed on stdout.
-p=$("$svogi" render "$scene" --size 64x64 --camera front --out "$out/front.png" --log-level warn) || { echo "FAIL render png"; fail=1; }
-[ -s "$out/front.png" ] && [ "$p" = "$out/front.png" ] || { echo "FAIL png not written or path not printed ($p)"; fail=1; }
+p=$("$svogi" render "$scene" --size 64x64 --camera front --out "$out/front.png" --log-level info) || { echo "FAIL render png"; fail=1; }
+[ -s "$out/front.png" ] && [ "$p" = "$out/front.png" ] || { echo "FAIL png not written, or stdout is not just its path ($p)"; fail=1; }
+q=$("$svogi" render "$scene" --size 16x16 --resolution 32 --quiet --out "$out/quiet.png" --log-level info 2>/dev/null) || { echo "FAIL render --quiet"; fail=1; }
+[ -z "$q" ] && [ -s "$out/quiet.png" ] || { echo "FAIL --quiet printed '$q' or wrote nothing"; fail=1; }
+ls -a "$out" | grep -q '\.tmp-' && { echo "FAIL a temporary output file was left behind"; fail=1; }
 "$svogi" render "$scene" --size 64x64 --view direct-diffuse --out "$out/front.hdr" --log-level warn >/dev/null || { echo "FAIL render hdr"; fail=1; }
 head -c 10 "$out/front.hdr" | grep -q '#?RADIANCE' || { echo "FAIL hdr header"; fail=1; }
 "$svogi" render "$scene" --size 96x64 --ui --out "$out/ui.png" --log-level warn >/dev/null || { echo "FAIL render --ui"; fail=1; }

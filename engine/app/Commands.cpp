@@ -136,6 +136,7 @@ int runRender(const RenderOptions& o) {
     const std::string ext = std::filesystem::path(o.out).extension().string();
     if (ext != ".png" && ext != ".hdr")
         throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
+    cpu::checkWritable(o.out);  // before the render, not after it
     const frame::View view = *frame::parseView(o.view);
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
@@ -167,11 +168,12 @@ int runRender(const RenderOptions& o) {
     }
     checkGlErrors(ctx.debug());
     writeOutput(o.out, renderer);
-    std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
+    if (!o.common.quiet) std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
     return 0;
 }
 
 int runView(const ViewOptions& o) {
+    if (!o.screenshot.empty()) cpu::checkWritable(o.screenshot);
     scene::Scene s = loadReported(o.common.scene);
     platform::Window window(o.common.width, o.common.height,
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
@@ -240,6 +242,7 @@ int runView(const ViewOptions& o) {
 }
 
 int runBench(const BenchOptions& o) {
+    if (!o.json.empty()) cpu::checkWritable(o.json);
     scene::Scene s = loadReported(o.common.scene);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
@@ -293,15 +296,18 @@ int runBench(const BenchOptions& o) {
                      {"tone_map", settingsJson(renderer.toneMap().settings)},
                      {"sun", settingsJson(renderer.sun)}};
     j["timer"] = renderer.profiler().usesTimerQueries() ? "GL_TIME_ELAPSED" : "glFinish + wall clock";
-    std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n",
-                o.common.scene.c_str(), 1 << st.levels, ctx.info().renderer.c_str(), s.triangleCount(),
-                static_cast<unsigned long long>(st.fragments), st.batches,
-                static_cast<unsigned long long>(st.nodes));
-    std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n",
-                mem.denseTexture, mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
-    std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
+    if (!o.common.quiet) {
+        std::printf("%s at %d^3 on %s: %zu triangles, %llu fragments (%d batch), %llu nodes\n",
+                    o.common.scene.c_str(), 1 << st.levels, ctx.info().renderer.c_str(), s.triangleCount(),
+                    static_cast<unsigned long long>(st.fragments), st.batches,
+                    static_cast<unsigned long long>(st.nodes));
+        std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n",
+                    mem.denseTexture, mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
+        std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
+    }
     auto row = [&](const std::string& name, const platform::TimingStats& stats) {
-        std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), stats.median, stats.min, stats.max);
+        if (!o.common.quiet)
+            std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), stats.median, stats.min, stats.max);
         j["stage_ms"][name] = {{"median", stats.median}, {"min", stats.min}, {"max", stats.max}};
     };
     for (const auto& name : renderer.profiler().names()) row(name, renderer.profiler().stats(name));
@@ -318,10 +324,9 @@ int runBench(const BenchOptions& o) {
     if (!o.json.empty()) {
         const std::filesystem::path p(o.json);
         if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-        std::ofstream out(p);
-        if (!out) throw std::runtime_error(o.json + ": cannot write");
-        out << j.dump(2) << "\n";
-        std::printf("%s\n", std::filesystem::absolute(p).string().c_str());
+        const std::string text = j.dump(2) + "\n";
+        cpu::writeFileAtomically(p, std::vector<unsigned char>(text.begin(), text.end()));
+        if (!o.common.quiet) std::printf("%s\n", std::filesystem::absolute(p).string().c_str());
     }
     return 0;
 }

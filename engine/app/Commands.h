@@ -19,6 +19,7 @@ struct CommonOptions {
     float fovDeg = 0.0f;  // 0: the camera's own
     std::string egl = "auto";
     frame::FrameOptions frame;  // every pass's settings, --trace and --sun
+    bool quiet = false;         // print nothing on stdout
 };
 
 struct RenderOptions {

@@ -1,5 +1,6 @@
 // svogi: real-time global illumination with a sparse voxel octree and voxel cone tracing.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -11,6 +12,33 @@
 using namespace svogi;
 
 namespace {
+
+// A message for a terminal: control characters and bytes that are not UTF-8 (a garbage file name, a JSON
+// string from a hostile file) as \xNN, so that nothing raw reaches the terminal.
+std::string printable(const std::string& s) {
+    std::string out;
+    const auto hex = [&](unsigned char c) {
+        static const char* digits = "0123456789abcdef";
+        out += "\\x";
+        out += digits[c >> 4];
+        out += digits[c & 15];
+    };
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+        bool ok = len > 0 && i + len <= s.size();
+        for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 2;
+        if (ok && len == 1 && (c < 0x20 || c == 0x7f)) ok = false;
+        if (!ok) {
+            hex(c);
+            ++i;
+            continue;
+        }
+        out.append(s, i, len);
+        i += len;
+    }
+    return out;
+}
 
 std::string defaultScene() {
     return std::string(SVOGI_SOURCE_DIR) + "/assets/sponza/Sponza.gltf";
@@ -48,6 +76,8 @@ void finishCommon(app::CommonOptions& o, const CommonStrings& s) {
         throw std::invalid_argument("--eye and --target go together");
     if (o.eye && !o.camera.empty())
         throw std::invalid_argument("--camera cannot be combined with --eye/--target");
+    if (o.eye && glm::length(*o.target - *o.eye) < 1e-6f)
+        throw std::invalid_argument("--eye and --target are the same point: the camera has no direction");
     if (!s.sun.empty()) o.frame.sun = frame::parseSun(s.sun);
 }
 
@@ -58,6 +88,8 @@ int main(int argc, char** argv) {
     cli.require_subcommand(1);
     cli.fallthrough();  // --log-level may follow the subcommand
     std::string logLevel = "info";
+    bool quiet = false;
+    cli.add_flag("--quiet", quiet, "print nothing on stdout (render and bench print the files they wrote)");
     cli.add_option("--log-level", logLevel, "trace, debug, info, warn, error or off")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
 
@@ -103,10 +135,13 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
         return cli.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "svogi: %s (see --help)\n", e.what());
+        std::fprintf(stderr, "svogi: %s (see --help)\n", printable(e.what()).c_str());
         return 2;
     }
+    // Logs and GL messages go to stderr: stdout carries only what a command prints as its result.
+    spdlog::set_default_logger(spdlog::stderr_color_mt("svogi"));
     spdlog::set_level(spdlog::level::from_str(logLevel));
+    render.common.quiet = view.common.quiet = bench.common.quiet = quiet;
     spdlog::set_pattern("[%^%l%$] %v");
     try {
         if (*renderCmd) {
@@ -124,7 +159,7 @@ int main(int argc, char** argv) {
             return app::runBench(bench);
         }
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "svogi: error: %s\n", e.what());
+        std::fprintf(stderr, "svogi: error: %s\n", printable(e.what()).c_str());
         return 1;
     }
     return 0;

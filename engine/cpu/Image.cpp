@@ -3,27 +3,97 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 
 namespace svogi::cpu {
 
+namespace {
+
+std::filesystem::path temporaryBeside(const std::filesystem::path& file) {
+    const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+    return dir / ("." + file.filename().string() + ".tmp-" + std::to_string(::getpid()));
+}
+
+[[noreturn]] void failWrite(const std::filesystem::path& file, const std::string& what, int err) {
+    throw std::runtime_error(file.string() + ": cannot write (" + what + ": " + std::strerror(err) + ")");
+}
+
+void appendBytes(void* context, void* data, int size) {
+    auto* out = static_cast<std::vector<unsigned char>*>(context);
+    out->insert(out->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+}
+
+}  // namespace
+
+void checkWritable(const std::filesystem::path& file) {
+    std::error_code ec;
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+    if (std::filesystem::is_directory(file, ec)) throw std::runtime_error(file.string() + ": is a directory");
+    const auto tmp = temporaryBeside(file);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) failWrite(file, "creating a file in its folder", errno);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+}
+
+void writeFileAtomically(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+    std::error_code ec;
+    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+    const auto tmp = temporaryBeside(file);
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) failWrite(file, "create", errno);
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int err = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            ::unlink(tmp.c_str());
+            failWrite(file, "write", err);
+        }
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        failWrite(file, "flush", err);
+    }
+    if (::rename(tmp.c_str(), file.c_str()) != 0) {
+        const int err = errno;
+        ::unlink(tmp.c_str());
+        failWrite(file, "rename", err);
+    }
+}
+
+std::vector<unsigned char> encodePng(const Image8& image) {
+    std::vector<unsigned char> out;
+    if (!stbi_write_png_to_func(appendBytes, &out, image.width, image.height, 4, image.rgba.data(),
+                                image.width * 4))
+        throw std::runtime_error("cannot encode PNG");
+    return out;
+}
+
 void writePng(const std::filesystem::path& file, const Image8& image) {
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-    if (!stbi_write_png(file.string().c_str(), image.width, image.height, 4, image.rgba.data(),
-                        image.width * 4))
-        throw std::runtime_error(file.string() + ": cannot write PNG");
+    writeFileAtomically(file, encodePng(image));
 }
 
 void writeHdr(const std::filesystem::path& file, const ImageF& image) {
-    if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
     std::vector<float> rgb(static_cast<size_t>(image.width) * image.height * 3);
     for (size_t i = 0; i < rgb.size() / 3; ++i)
         for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = std::max(0.0f, image.rgba[i * 4 + c]);
-    if (!stbi_write_hdr(file.string().c_str(), image.width, image.height, 3, rgb.data()))
-        throw std::runtime_error(file.string() + ": cannot write Radiance HDR");
+    std::vector<unsigned char> out;
+    if (!stbi_write_hdr_to_func(appendBytes, &out, image.width, image.height, 3, rgb.data()))
+        throw std::runtime_error(file.string() + ": cannot encode Radiance HDR");
+    writeFileAtomically(file, out);
 }
 
 Image8 readPng(const std::filesystem::path& file) {

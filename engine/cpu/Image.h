@@ -21,8 +21,14 @@ struct Image8 {
 };
 
 // Throw std::runtime_error("<file>: <reason>") on failure.
+// Image files are written through a temporary file in the same folder, checked, then renamed into place:
+// a failed write (disk full) throws "file: cannot write (...)" and leaves any earlier file as it was.
 void writePng(const std::filesystem::path& file, const Image8& image);
 void writeHdr(const std::filesystem::path& file, const ImageF& image);
+std::vector<unsigned char> encodePng(const Image8& image);
+void writeFileAtomically(const std::filesystem::path& file, const std::vector<unsigned char>& bytes);
+// Throws unless a file can be created in `file`'s folder (made if missing): checked before long work.
+void checkWritable(const std::filesystem::path& file);
 Image8 readPng(const std::filesystem::path& file);
 ImageF readHdr(const std::filesystem::path& file);
 

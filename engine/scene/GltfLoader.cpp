@@ -1,5 +1,7 @@
-// glTF 2.0 import through tinygltf. Every accessor is validated against its buffer before it is read, so a
-// malformed file becomes a SceneError naming the file and the problem instead of a crash.
+// glTF 2.0 import through tinygltf. Every accessor is validated against its buffer before it is read (with
+// arithmetic that cannot wrap), the node graph is checked to be a set of disjoint trees and walked without
+// recursion, and every value is held to its specification's range, so a malformed file becomes a SceneError
+// naming the file, the JSON path and the problem instead of a crash, a hang or a wrong image.
 #include <tiny_gltf.h>
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -22,6 +25,38 @@ namespace svogi::scene {
 namespace {
 
 constexpr std::array kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
+
+// a + b and a * b, or nothing when the result does not fit in size_t (offsets from the file are untrusted).
+std::optional<size_t> add(size_t a, size_t b) {
+    size_t r = 0;
+    if (__builtin_add_overflow(a, b, &r)) return std::nullopt;
+    return r;
+}
+std::optional<size_t> mul(size_t a, size_t b) {
+    size_t r = 0;
+    if (__builtin_mul_overflow(a, b, &r)) return std::nullopt;
+    return r;
+}
+
+// A JSON number from the file as an index: nothing unless it is a whole number of an existing element.
+std::optional<size_t> indexOf(double v, size_t count) {
+    if (!std::isfinite(v) || v < 0.0 || v != std::floor(v) || v >= static_cast<double>(count))
+        return std::nullopt;
+    return static_cast<size_t>(v);
+}
+
+std::string number(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+bool finite(const glm::mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
 
 struct Context {
     const tinygltf::Model& model;
@@ -162,15 +197,28 @@ AccessorView viewAccessor(const Context& ctx, int index, const std::string& what
     if (bv.buffer < 0 || static_cast<size_t>(bv.buffer) >= m.buffers.size())
         ctx.fail("bufferView " + std::to_string(a.bufferView) + " refers to a buffer that does not exist");
     const auto& buffer = m.buffers[static_cast<size_t>(bv.buffer)];
-    if (bv.byteOffset + bv.byteLength > buffer.data.size())
-        ctx.fail("bufferView " + std::to_string(a.bufferView) + " is out of range of buffer " +
-                 std::to_string(bv.buffer) + " (" + std::to_string(bv.byteOffset + bv.byteLength) + " > " +
+    const std::string bvName = "bufferViews[" + std::to_string(a.bufferView) + "]";
+    const auto bvEnd = add(bv.byteOffset, bv.byteLength);
+    if (!bvEnd || *bvEnd > buffer.data.size())
+        ctx.fail(bvName + " is out of range of buffers[" + std::to_string(bv.buffer) + "] (offset " +
+                 std::to_string(bv.byteOffset) + " + length " + std::to_string(bv.byteLength) + " > " +
                  std::to_string(buffer.data.size()) + " bytes)");
     const size_t elementSize = static_cast<size_t>(v.components) * csize;
     v.stride = bv.byteStride ? bv.byteStride : elementSize;
     if (v.stride < elementSize) ctx.fail(name + ": byteStride is smaller than an element");
-    if (a.count > 0 && a.byteOffset + v.stride * (a.count - 1) + elementSize > bv.byteLength)
-        ctx.fail(name + " is out of range of its bufferView (" + std::to_string(a.count) + " elements)");
+    if (a.count > 0) {
+        // byteOffset + stride * (count - 1) + elementSize <= byteLength, without wrapping.
+        const auto last = mul(v.stride, a.count - 1);
+        const auto end = last ? add(*last, elementSize) : std::nullopt;
+        const auto total = end ? add(*end, a.byteOffset) : std::nullopt;
+        if (!total || *total > bv.byteLength)
+            ctx.fail(name + " is out of range of " + bvName + " (" + std::to_string(a.count) +
+                     " elements of " + std::to_string(elementSize) + " bytes, stride " +
+                     std::to_string(v.stride) + ", offset " + std::to_string(a.byteOffset) + ", view of " +
+                     std::to_string(bv.byteLength) + " bytes)");
+    } else if (a.byteOffset > bv.byteLength) {
+        ctx.fail(name + " starts past the end of " + bvName);
+    }
     v.data = buffer.data.data() + bv.byteOffset + a.byteOffset;
     return v;
 }
@@ -250,6 +298,24 @@ void loadMaterials(const Context& ctx) {
             const auto& v = it->second.Get("emissiveStrength");
             if (v.IsNumber()) mat.emissiveStrength = static_cast<float>(v.GetNumberAsDouble());
         }
+        // The specification's ranges (glTF 2.0 material schema, KHR_materials_emissive_strength).
+        const std::string path = "materials[" + std::to_string(i) + "]";
+        auto unit = [&](const std::vector<double>& v, const char* field) {
+            for (double c : v)
+                if (!(c >= 0.0 && c <= 1.0))
+                    ctx.fail(path + "." + field + " has " + number(c) + ", outside 0..1");
+        };
+        unit(pbr.baseColorFactor, "pbrMetallicRoughness.baseColorFactor");
+        unit({pbr.metallicFactor}, "pbrMetallicRoughness.metallicFactor");
+        unit({pbr.roughnessFactor}, "pbrMetallicRoughness.roughnessFactor");
+        unit(src.emissiveFactor, "emissiveFactor");
+        if (!(mat.emissiveStrength >= 0.0f) || !std::isfinite(mat.emissiveStrength))
+            ctx.fail(path + ".extensions.KHR_materials_emissive_strength.emissiveStrength is " +
+                     number(mat.emissiveStrength) + ", not a finite number >= 0");
+        if (!(src.alphaCutoff >= 0.0) || !std::isfinite(src.alphaCutoff))
+            ctx.fail(path + ".alphaCutoff is " + number(src.alphaCutoff) + ", not a finite number >= 0");
+        if (!std::isfinite(src.normalTexture.scale))
+            ctx.fail(path + ".normalTexture.scale is not a finite number");
         mat.alphaCutoff = static_cast<float>(src.alphaCutoff);
         if (src.alphaMode == "MASK")
             mat.alphaMode = AlphaMode::Mask;
@@ -437,11 +503,9 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     ++scene.primitiveCount;
 }
 
-void loadLight(const Context& ctx, int index, const glm::mat4& world) {
-    const auto& lights = ctx.model.lights;
-    if (index < 0 || static_cast<size_t>(index) >= lights.size())
-        ctx.fail("a node refers to light " + std::to_string(index) + ", which does not exist");
-    const auto& src = lights[static_cast<size_t>(index)];
+void loadLight(const Context& ctx, size_t index, const glm::mat4& world, const std::string& node) {
+    const auto& src = ctx.model.lights[index];
+    const std::string path = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
     Light l;
     l.name = src.name;
     if (src.type == "directional")
@@ -451,23 +515,38 @@ void loadLight(const Context& ctx, int index, const glm::mat4& world) {
     else if (src.type == "spot")
         l.type = LightType::Spot;
     else
-        ctx.fail("light " + std::to_string(index) + " has unknown type '" + src.type + "'");
+        ctx.fail(path + " has unknown type '" + src.type + "'");
+    // KHR_lights_punctual's ranges.
+    for (double c : src.color)
+        if (!(c >= 0.0 && c <= 1.0)) ctx.fail(path + ".color has " + number(c) + ", outside 0..1");
+    if (!(src.intensity >= 0.0) || !std::isfinite(src.intensity))
+        ctx.fail(path + ".intensity is " + number(src.intensity) + ", not a finite number >= 0");
+    if (src.range != 0.0 && (!(src.range > 0.0) || !std::isfinite(src.range)))
+        ctx.fail(path + ".range is " + number(src.range) + ", not a finite number > 0");
+    if (l.type == LightType::Spot) {
+        const double inner = src.spot.innerConeAngle, outer = src.spot.outerConeAngle;
+        if (!(inner >= 0.0 && inner < outer && outer <= 0.5 * 3.14159265358979323846 + 1e-9))
+            ctx.fail(path + ".spot needs 0 <= innerConeAngle < outerConeAngle <= pi/2 (inner " +
+                     number(inner) + ", outer " + number(outer) + ")");
+    }
     if (src.color.size() == 3) l.color = glm::vec3(src.color[0], src.color[1], src.color[2]);
     l.intensity = static_cast<float>(src.intensity);
     l.range = static_cast<float>(src.range);
     l.innerConeAngle = static_cast<float>(src.spot.innerConeAngle);
     l.outerConeAngle = static_cast<float>(src.spot.outerConeAngle);
     l.position = glm::vec3(world[3]);
-    l.direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
+    const glm::vec3 d = glm::vec3(world * glm::vec4(0, 0, -1, 0));
+    if (!(glm::length(d) > 1e-12f) || !std::isfinite(glm::length(d)))
+        ctx.fail(node + ": its transform leaves light '" + src.name +
+                 "' without a direction (a zero scale?)");
+    l.direction = glm::normalize(d);
     ctx.scene.lights.push_back(l);
 }
 
-void loadCamera(const Context& ctx, int index, const glm::mat4& world, const std::string& nodeName) {
-    const auto& cams = ctx.model.cameras;
-    if (index < 0 || static_cast<size_t>(index) >= cams.size())
-        ctx.fail("node '" + nodeName + "' refers to camera " + std::to_string(index) +
-                 ", which does not exist");
-    const auto& src = cams[static_cast<size_t>(index)];
+void loadCamera(const Context& ctx, size_t index, const glm::mat4& world, const std::string& nodeName,
+                const std::string& node) {
+    const auto& src = ctx.model.cameras[index];
+    const std::string path = "cameras[" + std::to_string(index) + "]";
     if (src.type != "perspective") {
         ctx.warn("camera '" + src.name + "' is orthographic, which is not supported; skipped");
         return;
@@ -476,40 +555,117 @@ void loadCamera(const Context& ctx, int index, const glm::mat4& world, const std
     c.name = !src.name.empty() ? src.name : !nodeName.empty() ? nodeName : "camera " + std::to_string(index);
     c.position = glm::vec3(world[3]);
     glm::mat3 rot(world);
-    for (int i = 0; i < 3; ++i) rot[i] = glm::normalize(rot[i]);
+    for (int i = 0; i < 3; ++i) {
+        if (!(glm::length(rot[i]) > 1e-12f))
+            ctx.fail(node + ": its transform leaves camera '" + c.name +
+                     "' without an orientation (a zero scale?)");
+        rot[i] = glm::normalize(rot[i]);
+    }
     c.orientation = glm::quat_cast(rot);
     c.yfov = static_cast<float>(src.perspective.yfov);
     c.aspectRatio = static_cast<float>(src.perspective.aspectRatio);
     c.znear = static_cast<float>(src.perspective.znear);
     c.zfar = static_cast<float>(src.perspective.zfar);
-    if (c.yfov <= 0.0f || c.znear <= 0.0f)
-        ctx.fail("camera '" + c.name + "' has a non-positive yfov or znear");
+    // The glTF camera schema's ranges (yfov below pi too, or nothing is in view).
+    const auto& pp = src.perspective;
+    if (!(pp.yfov > 0.0 && pp.yfov < 3.14159265358979323846))
+        ctx.fail(path + ".perspective.yfov is " + number(pp.yfov) + ", not in (0, pi)");
+    if (!(pp.znear > 0.0) || !std::isfinite(pp.znear))
+        ctx.fail(path + ".perspective.znear is " + number(pp.znear) + ", not a finite number > 0");
+    if (pp.zfar != 0.0 && (!(pp.zfar > pp.znear) || !std::isfinite(pp.zfar)))
+        ctx.fail(path + ".perspective.zfar is " + number(pp.zfar) + ", not a finite number > znear");
+    if (pp.aspectRatio != 0.0 && (!(pp.aspectRatio > 0.0) || !std::isfinite(pp.aspectRatio)))
+        ctx.fail(path + ".perspective.aspectRatio is " + number(pp.aspectRatio) +
+                 ", not a finite number > 0");
     ctx.scene.cameras.push_back(c);
 }
 
-void visitNode(const Context& ctx, int index, const glm::mat4& parent, std::set<int>& visiting) {
+std::string nodeName(const tinygltf::Model& m, size_t i) {
+    const std::string& n = m.nodes[i].name;
+    return "nodes[" + std::to_string(i) + "]" + (n.empty() ? "" : " ('" + n + "')");
+}
+
+// The glTF node graph must be disjoint strict trees: each node has at most one parent, and no cycles.
+// Returns each node's parent (SIZE_MAX for roots); fails naming the nodes otherwise.
+std::vector<size_t> checkNodeTrees(const Context& ctx) {
     const auto& nodes = ctx.model.nodes;
-    if (index < 0 || static_cast<size_t>(index) >= nodes.size())
-        ctx.fail("node " + std::to_string(index) + " does not exist");
-    if (!visiting.insert(index).second) ctx.fail("node " + std::to_string(index) + " is part of a cycle");
-    const auto& node = nodes[static_cast<size_t>(index)];
-    const glm::mat4 world = parent * localTransform(node);
-    if (node.mesh >= 0) {
-        if (static_cast<size_t>(node.mesh) >= ctx.model.meshes.size())
-            ctx.fail("node " + std::to_string(index) + " refers to mesh " + std::to_string(node.mesh) +
-                     ", which does not exist");
-        const auto& mesh = ctx.model.meshes[static_cast<size_t>(node.mesh)];
-        for (size_t p = 0; p < mesh.primitives.size(); ++p)
-            loadPrimitive(ctx, mesh.primitives[p], world,
-                          "mesh " + std::to_string(node.mesh) + " primitive " + std::to_string(p));
+    constexpr size_t kNone = std::numeric_limits<size_t>::max();
+    std::vector<size_t> parent(nodes.size(), kNone);
+    for (size_t i = 0; i < nodes.size(); ++i)
+        for (int c : nodes[i].children) {
+            if (c < 0 || static_cast<size_t>(c) >= nodes.size())
+                ctx.fail(nodeName(ctx.model, i) + ".children lists node " + std::to_string(c) +
+                         ", which does not exist");
+            const size_t child = static_cast<size_t>(c);
+            if (parent[child] != kNone)
+                ctx.fail(nodeName(ctx.model, child) + " has two parents, " +
+                         nodeName(ctx.model, parent[child]) + " and " + nodeName(ctx.model, i) +
+                         " (glTF nodes form disjoint trees)");
+            parent[child] = i;
+        }
+    // With one parent each, a node not below a root is on a cycle (or below one).
+    std::vector<std::vector<size_t>> children(nodes.size());
+    std::vector<size_t> stack;
+    for (size_t i = 0; i < nodes.size(); ++i)
+        if (parent[i] == kNone) stack.push_back(i);
+    size_t reached = 0;
+    std::vector<bool> seen(nodes.size(), false);
+    while (!stack.empty()) {
+        const size_t n = stack.back();
+        stack.pop_back();
+        seen[n] = true;
+        ++reached;
+        for (int c : nodes[n].children) stack.push_back(static_cast<size_t>(c));
     }
-    if (node.camera >= 0) loadCamera(ctx, node.camera, world, node.name);
-    if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
-        const auto& v = it->second.Get("light");
-        if (v.IsInt() || v.IsNumber()) loadLight(ctx, static_cast<int>(v.GetNumberAsDouble()), world);
+    if (reached != nodes.size())
+        for (size_t i = 0; i < nodes.size(); ++i)
+            if (!seen[i]) ctx.fail(nodeName(ctx.model, i) + " is part of a cycle (glTF nodes form trees)");
+    return parent;
+}
+
+// Loads what the trees below `roots` hold, depth-first without recursion (any depth that fits in memory).
+void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
+    const auto& m = ctx.model;
+    struct Pending {
+        size_t node;
+        glm::mat4 parentWorld;
+    };
+    std::vector<Pending> stack;
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::mat4(1.0f)});
+    while (!stack.empty()) {
+        const Pending p = stack.back();
+        stack.pop_back();
+        const auto& node = m.nodes[p.node];
+        const std::string name = nodeName(m, p.node);
+        const glm::mat4 world = p.parentWorld * localTransform(node);
+        if (!finite(world)) ctx.fail(name + ": its transform (composed with its parents') is not finite");
+        if (node.mesh >= 0) {
+            if (static_cast<size_t>(node.mesh) >= m.meshes.size())
+                ctx.fail(name + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+            const auto& mesh = m.meshes[static_cast<size_t>(node.mesh)];
+            for (size_t i = 0; i < mesh.primitives.size(); ++i)
+                loadPrimitive(
+                    ctx, mesh.primitives[i], world,
+                    "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(i) + "]");
+        }
+        if (node.camera >= 0) {
+            if (static_cast<size_t>(node.camera) >= m.cameras.size())
+                ctx.fail(name + " refers to camera " + std::to_string(node.camera) +
+                         ", which does not exist");
+            loadCamera(ctx, static_cast<size_t>(node.camera), world, node.name, name);
+        }
+        if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
+            const auto& v = it->second.Get("light");
+            const auto light =
+                v.IsNumber() || v.IsInt() ? indexOf(v.GetNumberAsDouble(), m.lights.size()) : std::nullopt;
+            if (!light)
+                ctx.fail(name + ".extensions.KHR_lights_punctual.light is not the index of a light (" +
+                         std::to_string(m.lights.size()) + " lights)");
+            loadLight(ctx, *light, world, name);
+        }
+        for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
+            stack.push_back({static_cast<size_t>(*c), world});
     }
-    for (int child : node.children) visitNode(ctx, child, world, visiting);
-    visiting.erase(index);
 }
 
 }  // namespace
@@ -551,22 +707,30 @@ Scene loadScene(const std::filesystem::path& file) {
             ctx.fail("requires extension " + req + ", which is not supported");
 
     loadMaterials(ctx);
-    std::vector<int> roots;
+    const std::vector<size_t> parent = checkNodeTrees(ctx);
+    constexpr size_t kNone = std::numeric_limits<size_t>::max();
+    std::vector<size_t> roots;
     if (!model.scenes.empty()) {
         const int s = model.defaultScene >= 0 ? model.defaultScene : 0;
         if (static_cast<size_t>(s) >= model.scenes.size())
             ctx.fail("default scene " + std::to_string(s) + " does not exist");
-        roots = model.scenes[static_cast<size_t>(s)].nodes;
+        std::set<size_t> listed;
+        for (int r : model.scenes[static_cast<size_t>(s)].nodes) {
+            const std::string path = "scenes[" + std::to_string(s) + "].nodes";
+            if (r < 0 || static_cast<size_t>(r) >= model.nodes.size())
+                ctx.fail(path + " lists node " + std::to_string(r) + ", which does not exist");
+            const size_t root = static_cast<size_t>(r);
+            if (parent[root] != kNone)
+                ctx.fail(path + " lists " + nodeName(model, root) + ", which is a child of " +
+                         nodeName(model, parent[root]) + " (a scene lists root nodes)");
+            if (!listed.insert(root).second) ctx.fail(path + " lists " + nodeName(model, root) + " twice");
+            roots.push_back(root);
+        }
     } else {  // no scene: every node that is nobody's child
-        std::vector<bool> isChild(model.nodes.size(), false);
-        for (const auto& n : model.nodes)
-            for (int c : n.children)
-                if (c >= 0 && static_cast<size_t>(c) < isChild.size()) isChild[static_cast<size_t>(c)] = true;
         for (size_t i = 0; i < model.nodes.size(); ++i)
-            if (!isChild[i]) roots.push_back(static_cast<int>(i));
+            if (parent[i] == kNone) roots.push_back(i);
     }
-    std::set<int> visiting;
-    for (int r : roots) visitNode(ctx, r, glm::mat4(1.0f), visiting);
+    loadNodes(ctx, roots);
     if (scene.indices.empty()) ctx.fail("contains no triangles");
 
     // Primitives without a material get the glTF default material (appended last).

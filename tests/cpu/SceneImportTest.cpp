@@ -211,69 +211,186 @@ TEST_P(BrokenFile, GivesAClearErrorNamingTheFile) {
     EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Errors, BrokenFile,
-    ::testing::Values(BrokenCase{"malformed-json",
-                                 [](test::GltfWriter&, const std::filesystem::path& d) {
-                                     std::ofstream(d / "malformed-json.gltf")
-                                         << "{ \"asset\": { \"version\": \"2.0\" ";
-                                 },
-                                 "parse"},
-                      BrokenCase{"accessor-out-of-range",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["accessors"][0]["count"] = 1000;
-                                 },
-                                 "out of range"},
-                      BrokenCase{"index-out-of-range",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     const int ia = w.json()["meshes"][0]["primitives"][0]["indices"];
-                                     const int view = w.json()["accessors"][ia]["bufferView"];
-                                     const size_t off = w.json()["bufferViews"][view]["byteOffset"];
-                                     w.bin()[off] = 200;  // index 200 of 3 vertices
-                                 },
-                                 "index 200"},
-                      BrokenCase{"unsupported-required-extension",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-                                     w.json()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-                                 },
-                                 "KHR_draco_mesh_compression"},
-                      BrokenCase{"missing-accessor",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = 42;
-                                 },
-                                 "accessor 42"},
-                      BrokenCase{"truncated-buffer",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) { w.bin().resize(8); },
-                                 "buffer"},
-                      BrokenCase{"bad-material",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["meshes"][0]["primitives"][0]["material"] = 7;
-                                 },
-                                 "material 7"},
-                      BrokenCase{"node-cycle",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["nodes"][0]["children"] = {0};
-                                 },
-                                 "cycle"},
-                      BrokenCase{"nan-position",
-                   [](test::GltfWriter& w, const std::filesystem::path&) {
-                       const int view = w.json()["accessors"][0]["bufferView"];
-                       const size_t off = w.json()["bufferViews"][view]["byteOffset"];
-                       const float nan = std::numeric_limits<float>::quiet_NaN();
-                       std::memcpy(w.bin().data() + off + 4, &nan, 4);
-                   },
-                   "not a finite number"},
-        BrokenCase{"no-triangles",
-                                 [](test::GltfWriter& w, const std::filesystem::path&) {
-                                     w.json()["scenes"][0]["nodes"] = nlohmann::json::array();
-                                 },
-                                 "no triangles"}),
-    [](const auto& info) {
-        std::string n = info.param.name;
-        std::replace(n.begin(), n.end(), '-', '_');
-        return n;
-    });
+INSTANTIATE_TEST_SUITE_P(Errors, BrokenFile,
+                         ::testing::
+                             Values(
+                                 BrokenCase{"malformed-json",
+                                            [](test::GltfWriter&, const std::filesystem::path& d) {
+                                                std::ofstream(d / "malformed-json.gltf")
+                                                    << "{ \"asset\": { \"version\": \"2.0\" ";
+                                            },
+                                            "parse"},
+                                 BrokenCase{"accessor-out-of-range",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["accessors"][0]["count"] = 1000;
+                                            },
+                                            "out of range"},
+                                 BrokenCase{"index-out-of-range",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                const int ia =
+                                                    w.json()["meshes"][0]["primitives"][0]["indices"];
+                                                const int view = w.json()["accessors"][ia]["bufferView"];
+                                                const size_t off =
+                                                    w.json()["bufferViews"][view]["byteOffset"];
+                                                w.bin()[off] = 200;  // index 200 of 3 vertices
+                                            },
+                                            "index 200"},
+                                 BrokenCase{"unsupported-required-extension",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+                                                w.json()["extensionsRequired"] = {
+                                                    "KHR_draco_mesh_compression"};
+                                            },
+                                            "KHR_draco_mesh_compression"},
+                                 BrokenCase{
+                                     "missing-accessor",
+                                     [](test::GltfWriter& w, const std::filesystem::path&) {
+                                         w.json()["meshes"][0]["primitives"][0]["attributes"]["POSITION"] =
+                                             42;
+                                     },
+                                     "accessor 42"},
+                                 BrokenCase{"truncated-buffer",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.bin().resize(8);
+                                            },
+                                            "buffer"},
+                                 BrokenCase{"bad-material",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["meshes"][0]["primitives"][0]["material"] = 7;
+                                            },
+                                            "material 7"},
+                                 BrokenCase{"node-cycle",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["nodes"][0]["children"] = {0};
+                                            },
+                                            "cycle"},
+                                 BrokenCase{"nan-position",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                const int view = w.json()["accessors"][0]["bufferView"];
+                                                const size_t off =
+                                                    w.json()["bufferViews"][view]["byteOffset"];
+                                                const float nan = std::numeric_limits<float>::quiet_NaN();
+                                                std::memcpy(w.bin().data() + off + 4, &nan, 4);
+                                            },
+                                            "not a finite number"},
+                                 BrokenCase{"no-triangles",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["scenes"][0]["nodes"] = nlohmann::json::array();
+                                            },
+                                            "no triangles"},
+                                 // Hostile input (issue: hostile input): arithmetic that would wrap, graphs
+                                 // that are no trees, values outside the specification's ranges. Each was a
+                                 // signal, a hang or a wrong image once.
+                                 BrokenCase{
+                                     "buffer-view-offset-wraps",
+                                     [](test::GltfWriter& w, const std::filesystem::path&) {
+                                         w.json()["bufferViews"][0]["byteOffset"] =
+                                             18446744073709551600ull;  // 2^64 - 16
+                                     },
+                                     "out of range of buffers[0]"},
+                                 BrokenCase{"accessor-offset-wraps",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["accessors"][0]["byteOffset"] =
+                                                    18446744073709551604ull;  // 2^64 - 12
+                                            },
+                                            "out of range of bufferViews"},
+                                 BrokenCase{"accessor-count-wraps",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["accessors"][0]["count"] =
+                                                    1537228672809129302ull;  // x 12 wraps
+                                            },
+                                            "out of range"},
+                                 BrokenCase{
+                                     "node-with-two-parents",
+                                     [](test::GltfWriter& w, const std::filesystem::path&) {
+                                         auto& nodes = w.json()["nodes"];
+                                         nodes.push_back({{"name", "a"}, {"children", {nodes.size() + 2}}});
+                                         nodes.push_back({{"name", "b"}, {"children", {nodes.size() + 1}}});
+                                         nodes.push_back({{"name", "shared"}});
+                                     },
+                                     "has two parents"},
+                                 BrokenCase{
+                                     "shared-children-ladder",  // exponential to walk if sharing were allowed
+                                     [](test::GltfWriter& w, const std::filesystem::path&) {
+                                         auto& nodes = w.json()["nodes"];
+                                         const size_t first = nodes.size();
+                                         for (size_t i = 0; i < 40; ++i)
+                                             nodes.push_back({{"children", {first + i + 1, first + i + 1}}});
+                                         nodes.push_back(nlohmann::json::object());
+                                         w.json()["scenes"][0]["nodes"].push_back(first);
+                                     },
+                                     "two parents"},
+                                 BrokenCase{"scene-lists-a-child",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                auto& nodes = w.json()["nodes"];
+                                                nodes.push_back({{"children", {0}}});
+                                            },
+                                            "which is a child of"},
+                                 BrokenCase{"light-index-huge",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addSun({0, -1, 0}, 3.0f);
+                                                auto& nodes = w.json()["nodes"];
+                                                nodes.back()["extensions"]["KHR_lights_punctual"]["light"] =
+                                                    1e20;
+                                            },
+                                            "not the index of a light"},
+                                 BrokenCase{"negative-light-intensity",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addPointLight({0, 1, 0}, 10.0f);
+                                                w.json()["extensions"]["KHR_lights_punctual"]["lights"][0]
+                                                        ["intensity"] = -5.0;
+                                            },
+                                            ".intensity is -5"},
+                                 BrokenCase{"light-colour-above-one",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addPointLight({0, 1, 0}, 10.0f);
+                                                w.json()["extensions"]["KHR_lights_punctual"]["lights"][0]
+                                                        ["color"] = {1.0, 2.0, 1.0};
+                                            },
+                                            "outside 0..1"},
+                                 BrokenCase{"spot-outer-below-inner",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addSpotLight({0, 1, 0}, {0, -1, 0}, 10.0f, 0.6f, 0.3f);
+                                            },
+                                            "innerConeAngle < outerConeAngle"},
+                                 BrokenCase{"negative-emissive-strength",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                test::TestMaterial m;
+                                                m.emissive = glm::vec3(1.0f);
+                                                m.emissiveStrength = -2.0f;
+                                                w.addMaterial(m);
+                                            },
+                                            "emissiveStrength is -2"},
+                                 BrokenCase{"base-colour-above-one",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                test::TestMaterial m;
+                                                m.baseColor = glm::vec4(1.5f, 0.5f, 0.5f, 1.0f);
+                                                w.addMaterial(m);
+                                            },
+                                            "baseColorFactor has 1.5"},
+                                 BrokenCase{"scale-overflows-float",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.json()["nodes"][0]["scale"] = {1e39, 1e39, 1e39};
+                                            },
+                                            "not finite"},
+                                 BrokenCase{"sun-with-zero-scale",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addSun({0, -1, 0}, 3.0f);
+                                                w.json()["nodes"].back()["scale"] = {0.0, 0.0, 0.0};
+                                            },
+                                            "without a direction"},
+                                 BrokenCase{"camera-far-before-near",
+                                            [](test::GltfWriter& w, const std::filesystem::path&) {
+                                                w.addCamera("c", {0, 2, 2}, {0, 0, 0}, 1.0f);
+                                                w.json()["cameras"][0]["perspective"]["znear"] = 1.0;
+                                                w.json()["cameras"][0]["perspective"]["zfar"] = 0.5;
+                                            },
+                                            "zfar is 0.5"}),
+                         [](const auto& info) {
+                             std::string n = info.param.name;
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
 
 TEST(SceneImport, MissingFileAndWrongExtension) {
     EXPECT_NE(loadError("/nonexistent/scene.gltf").find("no such file"), std::string::npos);
@@ -282,4 +399,19 @@ TEST(SceneImport, MissingFileAndWrongExtension) {
     EXPECT_NE(loadError(dir / "scene.obj").find("not a glTF file"), std::string::npos);
     std::ofstream(dir / "bad.glb") << "glTF but not really";
     EXPECT_FALSE(loadError(dir / "bad.glb").empty());
+}
+
+// A 7,000-deep hierarchy (it overflowed the stack when the loader recursed) loads, and its transforms
+// compose.
+TEST(SceneImport, DeepHierarchyLoads) {
+    test::GltfWriter w = triangleScene();
+    auto& nodes = w.json()["nodes"];
+    const size_t first = nodes.size(), depth = 7000;
+    for (size_t i = 0; i < depth; ++i)
+        nodes.push_back({{"translation", {0.001, 0.0, 0.0}},
+                         {"children", {i + 1 < depth ? first + i + 1 : 0}}});  // the last holds the mesh node
+    w.json()["scenes"][0]["nodes"] = {first};
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "deep"));
+    ASSERT_FALSE(s.vertices.empty());
+    EXPECT_NEAR(s.bounds.min.x, 7.0f, 0.01f);  // 7000 x 1 mm
 }
