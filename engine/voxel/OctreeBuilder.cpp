@@ -244,7 +244,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
 bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& profiler) {
     const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
     {
-        platform::Profiler::Scope scope(profiler, "build");
+        platform::Profiler::Scope scope(profiler, kStageBuild);
         resetTree();
     }
     stats_.fragments = 0;
@@ -255,7 +255,7 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
         const std::uint32_t batch = static_cast<std::uint32_t>(b);
         std::uint32_t count = 0;
         {
-            platform::Profiler::Scope scope(profiler, "voxelize");
+            platform::Profiler::Scope scope(profiler, kStageVoxelize);
             count = voxelizeBatch(scene, batch);
         }
         if (count > fragmentCapacity_) {
@@ -266,14 +266,14 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
         stats_.fragments += count;
         lastBatchFragments_ = count;
         {
-            platform::Profiler::Scope scope(profiler, "build");
+            platform::Profiler::Scope scope(profiler, kStageBuild);
             bindBuild();
             setParams(batch, 0, 0);
             dispatchOne(prepare_);
             for (std::uint32_t level = 0; level < L; ++level) subdivideLevel(batch, level);
         }
         {
-            platform::Profiler::Scope scope(profiler, "leaves");
+            platform::Profiler::Scope scope(profiler, kStageLeaves);
             accumulateLeaves(batch);
         }
     }
@@ -281,11 +281,11 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
     stats_.fragmentCapacity = fragmentCapacity_;
     if (growNodePoolIfFull()) return false;
     {
-        platform::Profiler::Scope scope(profiler, "leaves");
+        platform::Profiler::Scope scope(profiler, kStageLeaves);
         finalizeLeaves();
     }
     {
-        platform::Profiler::Scope scope(profiler, "mipmap");
+        platform::Profiler::Scope scope(profiler, kStageMipmap);
         mipmap();
     }
     collectStatistics();

@@ -69,7 +69,12 @@ struct OctreeSettings {
 };
 
 // The profiler stages of a rebuild, in order (the bench's `rebuild` is their sum).
-inline constexpr std::array<const char*, 4> kRebuildStages = {"voxelize", "build", "leaves", "mipmap"};
+inline constexpr const char* kStageVoxelize = "voxelize";
+inline constexpr const char* kStageBuild = "build";  // tag / allocate / init of every level
+inline constexpr const char* kStageLeaves = "leaves";
+inline constexpr const char* kStageMipmap = "mipmap";
+inline constexpr std::array<const char*, 4> kRebuildStages = {kStageVoxelize, kStageBuild, kStageLeaves,
+                                                               kStageMipmap};
 
 class OctreeBuilder {
   public:
