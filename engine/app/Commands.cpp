@@ -26,9 +26,10 @@ void parseSize(const std::string& s, int& width, int& height) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
     std::istringstream in(s);
-    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 || w > 16384 ||
-        h > 16384)
-        throw std::invalid_argument("--size '" + s + "' is not WxH with 1..16384 pixels per side");
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w < 1 || h < 1 ||
+        w > kMaxOutputSide || h > kMaxOutputSide)
+        throw std::invalid_argument("--size '" + s + "' is not WxH with 1.." +
+                                    std::to_string(kMaxOutputSide) + " pixels per side");
     width = w;
     height = h;
 }

@@ -47,6 +47,9 @@ int runRender(const RenderOptions& o);
 int runView(const ViewOptions& o);
 int runBench(const BenchOptions& o);
 
+// The largest image side a command renders (a 8192^2 trace takes most of an hour on llvmpipe).
+inline constexpr int kMaxOutputSide = 8192;
+
 // "1280x720" -> width, height; throws std::invalid_argument with the reason.
 void parseSize(const std::string& s, int& width, int& height);
 glm::vec3 parseVec3(const std::string& s, const char* what);

@@ -51,7 +51,8 @@ struct CommonStrings {
 void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")
         ->default_str("assets/sponza/Sponza.gltf");
-    cmd->add_option("--size", s.size, "output size WxH");
+    cmd->add_option("--size", s.size,
+                    "output size WxH, 1.." + std::to_string(app::kMaxOutputSide) + " pixels per side");
     cmd->add_option("--camera", o.camera, "name of a glTF camera in the scene");
     cmd->add_option("--eye", s.eye, "camera position X,Y,Z (with --target)");
     cmd->add_option("--target", s.target, "point the camera looks at X,Y,Z (with --eye)");

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <stdexcept>
 
 #include "shared/interop.h"
 
@@ -59,8 +61,29 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
                 const auto& img = s.images[static_cast<size_t>(t->image)];
                 largest = std::max({largest, img.width, img.height});
             }
-    const int layerSize =
-        std::min(1 << static_cast<int>(std::ceil(std::log2(largest))), settings.maxTextureSize);
+    int layerSize = std::min(1 << static_cast<int>(std::ceil(std::log2(largest))), settings.maxTextureSize);
+    // The texture budget, checked before anything is resized or uploaded: every layer of both arrays is
+    // layerSize^2 RGBA8 texels plus a third for the mipmaps. Layers shrink to fit, down to 64 px.
+    std::set<int> srgbImages, linearImages;
+    for (const auto& m : s.materials) {
+        for (const auto* t : {&m.baseColor, &m.emissive})
+            if (t->image >= 0) srgbImages.insert(t->image);
+        for (const auto* t : {&m.metallicRoughness, &m.normal})
+            if (t->image >= 0) linearImages.insert(t->image);
+    }
+    const std::size_t layers = srgbImages.size() + linearImages.size();
+    auto bytesAt = [&](int size) { return layers * static_cast<std::size_t>(size) * size * 4 * 4 / 3; };
+    const int wanted = layerSize;
+    while (bytesAt(layerSize) > settings.textureBudgetBytes && layerSize > 64) layerSize /= 2;
+    if (bytesAt(layerSize) > settings.textureBudgetBytes)
+        throw std::runtime_error(s.path.string() + ": " + std::to_string(layers) + " texture layers need " +
+                                 std::to_string(bytesAt(layerSize) >> 20) + " MiB even at 64 px, over the " +
+                                 std::to_string(settings.textureBudgetBytes >> 20) + " MiB texture budget");
+    if (layerSize < wanted)
+        spdlog::warn(
+            "{}: {} texture layers at {} px would need {} MiB; reduced to {} px to fit the {} MiB budget",
+            s.path.string(), layers, wanted, bytesAt(wanted) >> 20, layerSize,
+            settings.textureBudgetBytes >> 20);
     LayerBuilder srgb{layerSize, {}, {}, true}, linear{layerSize, {}, {}, false};
 
     std::vector<gpu::GpuMaterial> mats;

@@ -3,7 +3,9 @@
 // be drawn), materials and punctual lights as SSBOs, and every texture as a layer of one of two texture
 // arrays (sRGB: base colour and emissive; linear: normal and metallic-roughness). One binding set serves
 // every pass, so voxelization can draw the whole scene at once.
+#include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "gl/Objects.h"
 #include "scene/Scene.h"
@@ -19,6 +21,8 @@ struct SceneGpuSettings {
     int maxTextureSize = 1024;  //!< texture array layer size in texels, 64..4096 (larger images are reduced)
     float anisotropy =
         8.0f;  //!< max anisotropic filtering, 1..16 (llvmpipe: 1, its anisotropic path costs ~200x)
+    //! GPU memory for both texture arrays with their mipmaps; layers shrink (to 64 px at least) to fit it
+    std::size_t textureBudgetBytes = std::size_t(512) << 20;
 };
 
 class SceneGpu {

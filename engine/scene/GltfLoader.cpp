@@ -24,6 +24,11 @@ namespace svogi::scene {
 
 namespace {
 
+// Limits, stated in docs/platform.md and enforced before the work: an image's side and pixel count (decoding
+// a larger one is refused, the material falls back to its factors), and the triangles of a scene.
+constexpr int kMaxImageSide = 16384;
+constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;  // 67 M: indices fit 32 bits with room
+
 constexpr std::array kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
 
 // a + b and a * b, or nothing when the result does not fit in size_t (offsets from the file are untrusted).
@@ -75,6 +80,18 @@ struct Context {
 bool decodeImage(tinygltf::Image* image, const int index, std::string* /*err*/, std::string* warn, int, int,
                  const unsigned char* bytes, int size, void*) {
     int w = 0, h = 0, comp = 0;
+    // Sized before it is decoded: a small file can claim a huge image.
+    if (stbi_info_from_memory(bytes, size, &w, &h, &comp) &&
+        (w > kMaxImageSide || h > kMaxImageSide ||
+         static_cast<long long>(w) * h > static_cast<long long>(kMaxImageSide) * kMaxImageSide / 4)) {
+        if (warn)
+            *warn += "image[" + std::to_string(index) + "] '" + image->uri + "' is " + std::to_string(w) +
+                     "x" + std::to_string(h) + ", over the limit of " + std::to_string(kMaxImageSide) +
+                     " per side and " + std::to_string(kMaxImageSide / 2) + "^2 pixels; not used\n";
+        image->width = image->height = 0;
+        image->image.clear();
+        return true;
+    }
     unsigned char* pixels = stbi_load_from_memory(bytes, size, &w, &h, &comp, 4);
     if (!pixels) {
         if (warn)
@@ -492,6 +509,10 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     if (!normals) generateFlatNormals(verts, idx);
     if (!tangents) generateTangents(verts, idx);
 
+    if ((scene.indices.size() + idx.size()) / 3 > kMaxTriangles ||
+        scene.vertices.size() + verts.size() > UINT32_MAX / 2)
+        ctx.fail(what + ": the scene has more than " + std::to_string(kMaxTriangles) +
+                 " triangles, the limit");
     const uint32_t base = static_cast<uint32_t>(scene.vertices.size());
     const uint32_t mat = material < 0 ? UINT32_MAX : static_cast<uint32_t>(material);
     for (Vertex& v : verts) {
