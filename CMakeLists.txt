@@ -11,6 +11,13 @@ endif()
 
 option(SVOGI_SANITIZE "Build the CPU-side tests with ASan and UBSan" OFF)
 option(SVOGI_BUILD_TESTS "Build the tests" ON)
+option(SVOGI_FUZZ "Build the scene loader's libFuzzer target (clang) instead of everything else" OFF)
+if(SVOGI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SVOGI_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  set(SVOGI_SANITIZE ON)  # the fuzzer runs under ASan + UBSan, over the GL-free core only
+endif()
 
 # ---- third-party (Debian packages only; their headers are SYSTEM so our -Werror does not apply) ----
 find_package(PkgConfig REQUIRED)
@@ -42,6 +49,12 @@ set_target_properties(svogi_thirdparty PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ---- our code ----
 set(SVOGI_WARNINGS -Wall -Wextra -Werror)
 set(SVOGI_SAN_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+if(SVOGI_FUZZ)
+  # Coverage for the fuzzer in our code and in tinygltf, whose parsing it exercises most.
+  set(SVOGI_SAN_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=all)
+  target_compile_options(svogi_thirdparty PRIVATE ${SVOGI_SAN_FLAGS})
+endif()
 
 function(svogi_target_defaults target)
   target_compile_options(${target} PRIVATE ${SVOGI_WARNINGS})

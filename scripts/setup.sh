@@ -10,6 +10,7 @@ packages=(
   libepoxy-dev libegl-dev libgl1 libgl1-mesa-dri libegl-mesa0
   libcli11-dev libspdlog-dev googletest libgtest-dev
   xvfb xauth
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

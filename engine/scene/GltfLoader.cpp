@@ -691,6 +691,18 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
 
 }  // namespace
 
+namespace {
+Scene buildScene(tinygltf::Model& model, const std::string& name, const std::string& warn,
+                 const std::filesystem::path& file);
+
+[[noreturn]] void parseFailed(const std::string& name, const std::string& err) {
+    std::string reason = err.empty() ? "cannot be parsed" : err;
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    while (!reason.empty() && reason.back() == ' ') reason.pop_back();
+    throw SceneError(name + ": " + reason);
+}
+}  // namespace
+
 Scene loadScene(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code ec;
@@ -707,13 +719,30 @@ Scene loadScene(const std::filesystem::path& file) {
         ok = loader.LoadASCIIFromFile(&model, &err, &warn, name);
     else
         throw SceneError(name + ": not a glTF file (expected .gltf or .glb)");
-    if (!ok) {
-        std::string reason = err.empty() ? "cannot be parsed" : err;
-        std::replace(reason.begin(), reason.end(), '\n', ' ');
-        while (!reason.empty() && reason.back() == ' ') reason.pop_back();
-        throw SceneError(name + ": " + reason);
-    }
+    if (!ok) parseFailed(name, err);
+    return buildScene(model, name, warn, file);
+}
 
+Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
+                          const std::filesystem::path& baseDir) {
+    if (size > std::numeric_limits<unsigned int>::max()) throw SceneError(name + ": larger than 4 GiB");
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(decodeImage, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool binary = size >= 4 && std::memcmp(bytes, "glTF", 4) == 0;
+    const bool ok =
+        binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes, static_cast<unsigned int>(size),
+                                             baseDir.string())
+               : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
+                                            static_cast<unsigned int>(size), baseDir.string());
+    if (!ok) parseFailed(name, err);
+    return buildScene(model, name, warn, baseDir / name);
+}
+
+namespace {
+Scene buildScene(tinygltf::Model& model, const std::string& name, const std::string& warn,
+                 const std::filesystem::path& file) {
     Scene scene;
     scene.path = file;
     Context ctx{model, name, scene};
@@ -778,5 +807,6 @@ Scene loadScene(const std::filesystem::path& file) {
     }
     return scene;
 }
+}  // namespace
 
 }  // namespace svogi::scene

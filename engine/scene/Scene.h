@@ -116,6 +116,10 @@ struct Scene {
 // Loads .gltf or .glb. Throws SceneError("<file>: <problem>") when the file cannot be used; recoverable
 // problems (a missing texture, an unsupported primitive mode) become warnings in Scene::warnings.
 Scene loadScene(const std::filesystem::path& file);
+// The same from bytes in memory (GLB when they start with its magic, else glTF JSON); `name` is what errors
+// call the file, `baseDir` where its external URIs are looked for. The fuzzer's entry point.
+Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
+                          const std::filesystem::path& baseDir);
 
 // A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
 Light defaultSun(const Bounds& bounds);
