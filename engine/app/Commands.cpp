@@ -48,7 +48,14 @@ namespace {
 
 scene::Scene loadReported(const std::string& file) {
     const auto t0 = std::chrono::steady_clock::now();
-    scene::Scene s = scene::loadScene(file);
+    scene::Scene s;
+    try {
+        s = scene::loadScene(file);
+    } catch (const std::bad_alloc&) {  // a size the file asks for that memory cannot hold: name the file
+        throw std::runtime_error(file + ": out of memory while loading");
+    } catch (const std::length_error&) {
+        throw std::runtime_error(file + ": a size in the file is too large to load");
+    }
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     spdlog::info("{}: {} triangles, {} materials, {} images, {} lights, {} cameras ({:.0f} ms)", file,

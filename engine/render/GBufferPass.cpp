@@ -45,7 +45,7 @@ void GBufferPass::render(const res::SceneGpu& scene, const glm::mat4& viewProj, 
 
     scene.bind();
     program_.use();
-    glProgramUniformMatrix4fv(program_.id(), 0, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glProgramUniformMatrix4fv(program_.id(), gpu::kLocViewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
     state.cullBackFaces = true;
     gl::apply(state);
     scene.draw(scene.opaqueSingleSided);

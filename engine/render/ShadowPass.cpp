@@ -63,11 +63,11 @@ void ShadowPass::render(const res::SceneGpu& scene, const glm::vec3& sunDirectio
     scene.bind();
     // No culling: thin closed walls must cast shadows from either side.
     opaque_.use();
-    glProgramUniformMatrix4fv(opaque_.id(), 0, 1, GL_FALSE, glm::value_ptr(worldToClip_));
+    glProgramUniformMatrix4fv(opaque_.id(), gpu::kLocViewProj, 1, GL_FALSE, glm::value_ptr(worldToClip_));
     scene.draw(scene.opaqueSingleSided);
     scene.draw(scene.opaqueDoubleSided);
     masked_.use();
-    glProgramUniformMatrix4fv(masked_.id(), 0, 1, GL_FALSE, glm::value_ptr(worldToClip_));
+    glProgramUniformMatrix4fv(masked_.id(), gpu::kLocViewProj, 1, GL_FALSE, glm::value_ptr(worldToClip_));
     scene.draw(scene.masked);
 }
 

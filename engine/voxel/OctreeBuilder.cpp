@@ -361,7 +361,7 @@ void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level) {
     setParams(batch, level, 0);
     dispatch(tag_, gpu::kSlotFragments);
     record_.use();
-    glProgramUniform1ui(record_.id(), 0, 0u);
+    glProgramUniform1ui(record_.id(), gpu::kLocRecordStep, gpu::kRecordBefore);
     dispatchOne(record_);
     for (std::uint32_t b = 0; b <= batch; ++b) {
         const std::uint32_t r = gpu::rangeIndex(b, level);
@@ -369,7 +369,7 @@ void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level) {
         dispatch(allocate_, gpu::slotNodes(r));
     }
     setParams(batch, level, 0);
-    glProgramUniform1ui(record_.id(), 0, 1u);
+    glProgramUniform1ui(record_.id(), gpu::kLocRecordStep, gpu::kRecordAfter);
     dispatchOne(record_);
     const std::uint32_t next = gpu::rangeIndex(batch, level + 1);
     setParams(batch, level + 1, next);

@@ -73,12 +73,15 @@ void VoxelDebugPass::render(const res::OctreeGpu& octree, bool fragments, const 
     octree.bindForReading();
     glBindVertexArray(vao_.id());
     program_.use();
-    glProgramUniformMatrix4fv(program_.id(), 1, 1, GL_FALSE, glm::value_ptr(viewProj));
+    glProgramUniformMatrix4fv(program_.id(), gpu::kLocDebugViewProj, 1, GL_FALSE, glm::value_ptr(viewProj));
     const int L = octree.levels();
     const std::uint32_t color = static_cast<std::uint32_t>(settings.color);
     if (fragments) {
         octree.bindFragments();
-        glProgramUniform4ui(program_.id(), 0, 0, static_cast<std::uint32_t>(L), color, 2);
+        glProgramUniform1ui(program_.id(), gpu::kLocDebugRange, 0);
+        glProgramUniform1ui(program_.id(), gpu::kLocDebugLevel, static_cast<std::uint32_t>(L));
+        glProgramUniform1ui(program_.id(), gpu::kLocDebugColor, color);
+        glProgramUniform1ui(program_.id(), gpu::kLocDebugMode, gpu::kDebugModePoints);
         glDrawArraysInstanced(GL_POINTS, 0, 1, static_cast<GLsizei>(octree.fragmentCount));
     } else {
         const std::uint32_t level =
@@ -86,7 +89,11 @@ void VoxelDebugPass::render(const res::OctreeGpu& octree, bool fragments, const 
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, octree.drawArgs);
         for (std::uint32_t b = 0; b < octree.batches; ++b) {
             const std::uint32_t range = gpu::rangeIndex(b, level);
-            glProgramUniform4ui(program_.id(), 0, range, level, color, settings.wireframe ? 1u : 0u);
+            glProgramUniform1ui(program_.id(), gpu::kLocDebugRange, range);
+            glProgramUniform1ui(program_.id(), gpu::kLocDebugLevel, level);
+            glProgramUniform1ui(program_.id(), gpu::kLocDebugColor, color);
+            glProgramUniform1ui(program_.id(), gpu::kLocDebugMode,
+                                settings.wireframe ? gpu::kDebugModeWireframe : gpu::kDebugModeSolid);
             glDrawArraysIndirect(
                 settings.wireframe ? GL_LINES : GL_TRIANGLES,
                 reinterpret_cast<const void*>(static_cast<uintptr_t>(range * sizeof(gpu::DrawArgs))));

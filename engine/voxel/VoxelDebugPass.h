@@ -13,7 +13,11 @@
 
 namespace svogi::voxel {
 
-enum class DebugColor : int { Albedo = 0, Normal = 1, Level = 2 };
+enum class DebugColor : std::uint32_t {
+    Albedo = gpu::kDebugColorAlbedo,
+    Normal = gpu::kDebugColorNormal,
+    Level = gpu::kDebugColorLevel
+};
 
 struct VoxelDebugSettings {
     int level = -1;

@@ -7,7 +7,7 @@ layout(location = 2) in vec4 inTangent;
 layout(location = 3) in vec2 inUv;
 layout(location = 4) in uint inMaterial;
 
-layout(location = 0) uniform mat4 uViewProj;
+layout(location = kLocViewProj) uniform mat4 uViewProj;
 
 layout(location = 0) out vec3 vPosition;
 layout(location = 1) out vec3 vNormal;

@@ -51,6 +51,25 @@ SVOGI_CONST(uint, kTexHdr, 8u);
 SVOGI_CONST(uint, kTexIndirect, 9u);
 SVOGI_CONST(uint, kTexIndirectSpecular, 11u);
 
+// ---- uniform locations (plain uniforms, set once per draw with glProgramUniform*) ----------------------
+SVOGI_CONST(int, kLocViewProj, 0);  // render/scene.vert: world -> clip
+// voxel/debug_boxes.vert
+SVOGI_CONST(int, kLocDebugRange, 0);     // the level range drawn (boxes)
+SVOGI_CONST(int, kLocDebugLevel, 1);     // its level
+SVOGI_CONST(int, kLocDebugColor, 2);     // kDebugColor*
+SVOGI_CONST(int, kLocDebugMode, 3);      // kDebugMode*
+SVOGI_CONST(int, kLocDebugViewProj, 4);  // world -> clip
+SVOGI_CONST(uint, kDebugColorAlbedo, 0u);
+SVOGI_CONST(uint, kDebugColorNormal, 1u);
+SVOGI_CONST(uint, kDebugColorLevel, 2u);
+SVOGI_CONST(uint, kDebugModeSolid, 0u);
+SVOGI_CONST(uint, kDebugModeWireframe, 1u);
+SVOGI_CONST(uint, kDebugModePoints, 2u);  // the fragment list
+// voxel/record_range.comp
+SVOGI_CONST(int, kLocRecordStep, 0);
+SVOGI_CONST(uint, kRecordBefore, 0u);  // note the first tile an allocation will hand out
+SVOGI_CONST(uint, kRecordAfter, 1u);   // note how many it handed out; write their dispatch and draw sizes
+
 // ---- materials -----------------------------------------------------------------------------------------
 SVOGI_CONST(uint, kAlphaOpaque, 0u);
 SVOGI_CONST(uint, kAlphaMask, 1u);

@@ -6,8 +6,11 @@
 
 layout(std430, binding = kSsboFragments) readonly buffer FragmentBlock { VoxelFragment fragments[]; };
 
-layout(location = 0) uniform uvec4 uDraw;  // x range, y level, z colour (0 albedo, 1 normal, 2 level), w mode
-layout(location = 1) uniform mat4 uViewProj;
+layout(location = kLocDebugRange) uniform uint uRange;
+layout(location = kLocDebugLevel) uniform uint uLevel;
+layout(location = kLocDebugColor) uniform uint uColor;
+layout(location = kLocDebugMode) uniform uint uMode;
+layout(location = kLocDebugViewProj) uniform mat4 uViewProj;
 
 layout(location = 0) out vec3 vColor;
 
@@ -31,12 +34,12 @@ void hide() {
 }
 
 void main() {
-    uint mode = uDraw.w;  // 0 solid boxes, 1 wireframe boxes, 2 fragment points
+    uint mode = uMode;
     vec3 albedo, normal;
     vec3 cell;
     float size;
-    uint level = uDraw.y;
-    if (mode == 2u) {
+    uint level = uLevel;
+    if (mode == kDebugModePoints) {
         VoxelFragment f = fragments[gl_InstanceID];
         cell = vec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ) + 0.5;
         size = octree.side / float(octree.resolution);
@@ -46,23 +49,23 @@ void main() {
         gl_PointSize = 2.0;
         gl_Position = uViewProj * vec4(octree.origin + cell * size, 1.0);
     } else {
-        uint node = ranges[uDraw.x].firstTile * 8u + uint(gl_InstanceID);
+        uint node = ranges[uRange].firstTile * 8u + uint(gl_InstanceID);
         if (level == 0u && node != 0u) { hide(); return; }
         uint word = nodeChild[node];
         if (nodeOpacity(word) == 0u && childTile(word) == 0u) { hide(); return; }
         int v = gl_VertexID;
-        if (mode == 1u && v >= 24) { hide(); return; }
-        int corner = mode == 1u ? kEdges[v] : kTriangles[v];
+        if (mode == kDebugModeWireframe && v >= 24) { hide(); return; }
+        int corner = mode == kDebugModeWireframe ? kEdges[v] : kTriangles[v];
         size = octree.side / float(1u << level);
         vec3 p = vec3(nodePosition(node, level)) + kCorners[corner];
         gl_Position = uViewProj * vec4(octree.origin + p * size, 1.0);
         albedo = unpackUnorm4x8(nodeAlbedo[node]).rgb;
         normal = unpackSnorm4x8(nodeNormal[node]).xyz;
-        if (mode == 0u) {
+        if (mode == kDebugModeSolid) {
             float shade = kFaceShade[v / 6];
             albedo *= shade;
             normal = (normal * 0.5 + 0.5) * shade * 2.0 - 1.0;
         }
     }
-    vColor = uDraw.z == 0u ? albedo : (uDraw.z == 1u ? normal * 0.5 + 0.5 : levelColor(level));
+    vColor = uColor == kDebugColorAlbedo ? albedo : (uColor == kDebugColorNormal ? normal * 0.5 + 0.5 : levelColor(level));
 }

@@ -1,15 +1,15 @@
-// Book-keeping around an allocation: mode 0 notes the first tile that the allocation will hand out for
-// (batch, level + 1); mode 1 notes how many it handed out and writes the dispatch and draw sizes for them.
+// Book-keeping around an allocation: kRecordBefore notes the first tile that the allocation will hand out
+// for (batch, level + 1); kRecordAfter notes how many it handed out and writes their dispatch and draw sizes.
 #define SVOGI_NEED_COUNTERS
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_ARGS
 #include "build_common.glsl"
 layout(local_size_x = 1) in;
-layout(location = 0) uniform uint uMode;
+layout(location = kLocRecordStep) uniform uint uStep;
 
 void main() {
     uint r = rangeIndex(octree.batch, octree.level + 1u);
-    if (uMode == 0u) {
+    if (uStep == kRecordBefore) {
         ranges[r].firstTile = tilesInPool();
         ranges[r].tileCount = 0u;
     } else {
