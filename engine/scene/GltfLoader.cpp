@@ -28,6 +28,7 @@ namespace {
 // a larger one is refused, the material falls back to its factors), and the triangles of a scene.
 constexpr int kMaxImageSide = 16384;
 constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;  // 67 M: indices fit 32 bits with room
+constexpr std::size_t kMaxNodes = std::size_t(1) << 22;      // 4 M glTF nodes
 
 constexpr std::array kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
 
@@ -611,6 +612,9 @@ std::string nodeName(const tinygltf::Model& m, size_t i) {
 std::vector<size_t> checkNodeTrees(const Context& ctx) {
     const auto& nodes = ctx.model.nodes;
     constexpr size_t kNone = std::numeric_limits<size_t>::max();
+    if (nodes.size() > kMaxNodes)
+        ctx.fail("has " + std::to_string(nodes.size()) + " nodes, over the limit of " +
+                 std::to_string(kMaxNodes));
     std::vector<size_t> parent(nodes.size(), kNone);
     for (size_t i = 0; i < nodes.size(); ++i)
         for (int c : nodes[i].children) {

@@ -385,7 +385,15 @@ void OctreeBuilder::accumulateLeaves(std::uint32_t batch) {
 // Reads the tile counter; when the tree did not fit, grows the pool and returns true (build again).
 bool OctreeBuilder::growNodePoolIfFull() {
     const std::uint32_t tiles = readCounter(offsetof(gpu::BuildCounters, tileCount));
-    if (static_cast<std::size_t>(tiles) * 8 <= nodeCapacity_) return false;
+    const std::size_t needed = static_cast<std::size_t>(tiles) * 8;
+    if (needed <= nodeCapacity_) return false;
+    // The count is a lower bound (nodes past the pool's end were not subdivided): past what one storage
+    // block holds, no larger pool can help, so say so now rather than after another whole build.
+    if (needed > maxNodeCapacity())
+        throw std::runtime_error("octree: the scene needs more than " + std::to_string(needed) +
+                                 " nodes at " + std::to_string(grid_.resolution()) + "^3, over the " +
+                                 std::to_string(maxNodeCapacity()) +
+                                 " that one storage block of this device holds; use a lower --resolution");
     const std::size_t grown =
         std::min(maxNodeCapacity(), nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
     stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " +
