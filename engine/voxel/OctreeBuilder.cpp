@@ -341,6 +341,15 @@ void OctreeBuilder::growOrSplitFragments(std::size_t b, std::uint32_t needed) {
         spdlog::info("octree: {}", stats_.lastEvent);
         return;
     }
+    // The count is exact (the counter counts past the list's end), and no batch holds more than the list:
+    // when the batches this range needs cannot all be had, say so now rather than after voxelizing them.
+    const std::size_t atLeast = (needed + maxFragments - 1) / maxFragments + (batches_.size() - 1);
+    if (atLeast > gpu::kMaxBatches)
+        throw std::runtime_error("octree: the scene makes at least " + std::to_string(needed) +
+                                 " voxel fragments at " + std::to_string(grid_.resolution()) +
+                                 "^3, more than " + std::to_string(gpu::kMaxBatches) + " batches of " +
+                                 std::to_string(maxFragments) +
+                                 " (one storage block each) hold; use a lower --resolution");
     const res::DrawRange r = batches_[b];
     const std::uint32_t tris = r.indexCount / 3;
     if (tris < 2)
