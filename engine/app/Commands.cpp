@@ -275,6 +275,13 @@ int runBench(const BenchOptions& o) {
         frameMs.push_back(total);
         rebuildMs.push_back(rebuild);
     }
+    gi::TraceCosts costs;
+    if (o.count && renderer.gi().settings.enabled) {  // after the timed frames: counting costs time
+        renderer.gi().setCounting(true);
+        renderer.render(in);
+        renderer.gi().setCounting(false);
+        costs = renderer.gi().lastCosts();
+    }
     checkGlErrors(ctx.debug());
 
     const auto& st = renderer.octree().stats();
@@ -329,6 +336,26 @@ int runBench(const BenchOptions& o) {
     };
     row("rebuild", statsOf(rebuildMs));
     row("frame", statsOf(frameMs));
+    if (o.count && costs.pixels > 0) {
+        auto kind = [](const gi::TraceCosts::Kind& k) {
+            return nlohmann::json{{"steps", k.steps},
+                                  {"descents", k.descents},
+                                  {"levels_descended", k.levels},
+                                  {"octree_words", k.words},
+                                  {"texture_fetches", k.fetches}};
+        };
+        j["counts_per_traced_pixel"] = {
+            {"pixels", costs.pixels}, {"diffuse", kind(costs.diffuse)}, {"specular", kind(costs.specular)}};
+        if (!o.common.quiet) {
+            std::printf("per traced pixel (%llu pixels)  %10s %10s %10s %12s %10s\n",
+                        static_cast<unsigned long long>(costs.pixels), "steps", "descents", "levels", "words",
+                        "fetches");
+            for (const auto& [name, k] :
+                 {std::pair{"diffuse", costs.diffuse}, std::pair{"specular", costs.specular}})
+                std::printf("  %-28s %10.1f %10.1f %10.1f %12.1f %10.1f\n", name, k.steps, k.descents,
+                            k.levels, k.words, k.fetches);
+        }
+    }
     if (!o.json.empty()) {
         const std::filesystem::path p(o.json);
         if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());

@@ -41,6 +41,7 @@ struct BenchOptions {
     int frames = 20;
     int warmup = 3;
     std::string json;
+    bool count = false;  // one more frame with the trace's cost counters (not timed)
 };
 
 int runRender(const RenderOptions& o);

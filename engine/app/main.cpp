@@ -128,6 +128,10 @@ int main(int argc, char** argv) {
     benchCmd->add_option("--frames", bench.frames, "timed frames")->check(CLI::Range(1, 100000));
     benchCmd->add_option("--warmup", bench.warmup, "untimed frames first")->check(CLI::Range(0, 1000));
     benchCmd->add_option("--json", bench.json, "JSON output file");
+    benchCmd->add_flag(
+        "--count", bench.count,
+        "after the timed frames, one frame with the trace's hardware-independent cost counters "
+        "(per traced pixel: steps, descents, levels descended, octree words, texture fetches)");
 
     try {
         cli.parse(argc, argv);

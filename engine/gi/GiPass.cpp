@@ -32,6 +32,7 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
 
 GiPass::~GiPass() {
     for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_}) registry_.remove(p);
+    if (traceCounting_) registry_.remove(traceCounting_.get());
 }
 
 void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
@@ -89,6 +90,29 @@ void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, pl
     }
 }
 
+void GiPass::readCosts() {
+    std::uint32_t raw[2 * gpu::kCountSlots] = {};
+    counts_.download(0, sizeof(raw), raw);
+    auto sum = [&](std::uint32_t slot) {
+        return static_cast<std::uint64_t>(raw[2 * slot]) |
+               (static_cast<std::uint64_t>(raw[2 * slot + 1]) << 32);
+    };
+    costs_ = TraceCosts{};
+    costs_.pixels = sum(gpu::kCountSlotPixels);
+    const double n = costs_.pixels > 0 ? static_cast<double>(costs_.pixels) : 1.0;
+    auto kind = [&](std::uint32_t first) {
+        TraceCosts::Kind k;
+        k.steps = static_cast<double>(sum(first + gpu::kCountSteps)) / n;
+        k.descents = static_cast<double>(sum(first + gpu::kCountDescents)) / n;
+        k.levels = static_cast<double>(sum(first + gpu::kCountLevels)) / n;
+        k.words = static_cast<double>(sum(first + gpu::kCountWords)) / n;
+        k.fetches = static_cast<double>(sum(first + gpu::kCountFetches)) / n;
+        return k;
+    };
+    costs_.diffuse = kind(gpu::kCountSlotDiffuse);
+    costs_.specular = kind(gpu::kCountSlotSpecular);
+}
+
 void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer,
                    platform::Profiler& profiler) {
     const int w = gbuffer.width, h = gbuffer.height;
@@ -129,14 +153,29 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         coneParams_.bind(gpu::kUboPassExtra);
         tree.bindForReading();
         gbuffer.bindForReading();
+        gl::Program* program = &trace_;
+        if (counting_) {
+            if (!traceCounting_) {
+                traceCounting_ = std::make_unique<gl::Program>(
+                    std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}},
+                    std::vector<std::string>{"SVOGI_COUNT=1"});
+                registry_.add(traceCounting_.get());
+                counts_ = gl::Buffer(2 * gpu::kCountSlots * sizeof(std::uint32_t), nullptr,
+                                     GL_DYNAMIC_STORAGE_BIT, "gi.traceCounts");
+            }
+            counts_.clearToZero();
+            counts_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceCounts);
+            program = traceCounting_.get();
+        }
         glBindImageTexture(gpu::kImageDiffuseOut, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
         glBindImageTexture(gpu::kImageSpecularOut, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
-        trace_.use();
+        program->use();
         glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize), gl::groupCount(th, gpu::kTraceGroupSize),
                           1);
         glMemoryBarrier(kBarriers);
+        if (counting_) readCosts();
     }
     // No image bindings outlive the pass.
     const auto unbindImages = [] {

@@ -3,6 +3,8 @@
 // every level, then voxel cone tracing from the G-buffer (indirect diffuse, indirect specular, AO).
 #include <glm/glm.hpp>
 
+#include <memory>
+
 #include "gl/Objects.h"
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
@@ -164,6 +166,16 @@ struct GiSettings {
     }
 };
 
+// What the last counted trace did, per traced pixel (svogi bench --count): hardware-independent costs that
+// predict a GPU's better than llvmpipe's wall clock.
+struct TraceCosts {
+    struct Kind {
+        double steps = 0, descents = 0, levels = 0, words = 0, fetches = 0;
+    };
+    std::uint64_t pixels = 0;  // traced pixels that hit a surface
+    Kind diffuse, specular;
+};
+
 class GiPass {
   public:
     explicit GiPass(gl::ProgramRegistry& programs);
@@ -175,6 +187,11 @@ class GiPass {
     // Cone tracing for every G-buffer pixel.
     void trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer, platform::Profiler& profiler);
 
+    // With counting on, traces run a variant compiled with SVOGI_COUNT (same images, slower) and record their
+    // costs in lastCosts().
+    void setCounting(bool on) { counting_ = on; }
+    const TraceCosts& lastCosts() const { return costs_; }
+
     const gl::Texture& diffuse() const { return diffuse_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return specular_; }  // rgb indirect specular
     void drawUi();
@@ -183,6 +200,8 @@ class GiPass {
     static void coneSet(int count, float apertureRad, glm::vec4* out);
 
   private:
+    void readCosts();
+
     gl::ProgramRegistry& registry_;
     gl::Program inject_, radianceMipmap_, trace_, upsample_;
     gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
@@ -190,6 +209,10 @@ class GiPass {
     gl::UniformBlock<gpu::ConeParams> coneParams_;
     gl::Texture diffuse_, specular_;
     gl::Texture halfDiffuse_, halfSpecular_;  // the trace's own targets at half resolution
+    bool counting_ = false;
+    std::unique_ptr<gl::Program> traceCounting_;  // made on first use
+    gl::Buffer counts_;
+    TraceCosts costs_;
 };
 
 }  // namespace svogi::gi

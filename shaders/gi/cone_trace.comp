@@ -15,6 +15,22 @@ layout(rgba16f, binding = kImageSpecularOut) writeonly uniform image2D uSpecular
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
+#ifdef SVOGI_COUNT
+layout(std430, binding = kSsboTraceCounts) buffer CountBlock { uint traceCounts[2u * kCountSlots]; };
+// Adds v to the 64-bit sum in slot (lo, hi): the carry is the wrap of the low word.
+void addCount(uint slot, uint v) {
+    if (v == 0u) return;
+    uint old = atomicAdd(traceCounts[2u * slot], v);
+    if (old > 0xFFFFFFFFu - v) atomicAdd(traceCounts[2u * slot + 1u], 1u);
+}
+void flushCounts(uint firstSlot) {
+    for (uint k = 0u; k < kCountKinds; ++k) {
+        addCount(firstSlot + k, gCount[k]);
+        gCount[k] = 0u;
+    }
+}
+#endif
+
 void main() {
     ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) return;
@@ -24,6 +40,10 @@ void main() {
     // Traced at half resolution, the light is stored without the surface's albedo and Fresnel, which the
     // upsample applies per full-resolution pixel (so textures stay sharp).
     bool demodulated = cone.pixelScale > 1u;
+#ifdef SVOGI_COUNT
+    for (uint k = 0u; k < kCountKinds; ++k) gCount[k] = 0u;
+    SVOGI_TALLY(kCountFetches, 1);  // the depth
+#endif
     float depth = texelFetch(uDepth, texel, 0).r;
     if (depth >= 1.0) {
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
@@ -35,6 +55,7 @@ void main() {
     vec3 albedo = texelFetch(uAlbedo, texel, 0).rgb;
     vec2 rm = texelFetch(uMaterial, texel, 0).rg;
     vec3 v = normalize(frame.cameraPos - p);
+    SVOGI_TALLY(kCountFetches, 3);  // normal, albedo, material
 
     float leaf = octree.side / float(octree.resolution);
     vec3 origin = p + n * (cone.startOffset * leaf);  // keeps the surface from occluding itself
@@ -55,6 +76,10 @@ void main() {
         gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
         occlusion += c.w * r.aoOcclusion;
     }
+#ifdef SVOGI_COUNT
+    addCount(kCountSlotPixels, 1u);
+    flushCounts(kCountSlotDiffuse);  // the G-buffer fetches count with the diffuse cones
+#endif
     vec3 diffuse = (demodulated ? vec3(1.0) : albedo) / PI * gathered;
     float ao = clamp(1.0 - occlusion / PI, 0.0, 1.0);
     vec3 specular = vec3(0.0);
@@ -65,6 +90,9 @@ void main() {
         ConeResult r = traceCone(p, origin, rdir, n, aperture, march);
         specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
     }
+#ifdef SVOGI_COUNT
+    flushCounts(kCountSlotSpecular);
+#endif
     imageStore(uDiffuseOut, pix, vec4(diffuse, ao));
     imageStore(uSpecularOut, pix, vec4(specular, 1.0));
 }

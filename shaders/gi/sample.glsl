@@ -6,6 +6,15 @@
 #endif
 #include "../voxel/octree.glsl"
 
+// Cost counters (SVOGI_COUNT, svogi bench --count): per-invocation tallies of what the trace does, by kind
+// (kCountSteps ...). Without SVOGI_COUNT they compile to nothing.
+#ifdef SVOGI_COUNT
+uint gCount[kCountKinds];
+#define SVOGI_TALLY(kind, n) gCount[kind] += uint(n)
+#else
+#define SVOGI_TALLY(kind, n)
+#endif
+
 #ifndef SVOGI_OCTREE_WRITER
 layout(std430, binding = kSsboNodeChild) readonly buffer ChildBlockR { uint nodeChild[]; };
 layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlockR { uint nodeRadiance[]; };
@@ -19,12 +28,15 @@ layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint ti
 // later cones short (darker pixels with many or narrow cones). Levels 1 .. 11: kMaxLevels - 1.
 #define SVOGI_DESCEND(l)                                                  \
     if (level >= l) {                                                     \
+        SVOGI_TALLY(kCountLevels, 1);                                     \
+        SVOGI_TALLY(kCountWords, 1);                                      \
         uint tile = childTile(nodeChild[node]);                           \
         if (tile == 0u) return kInvalidNode;                              \
         node = tile * 8u + octantOf(q >> (level - l));                    \
         reached = l;                                                      \
     }
 uint descend(uvec3 q, uint level, out uint reached) {
+    SVOGI_TALLY(kCountDescents, 1);
     uint node = 0u;
     reached = 0u;
     SVOGI_DESCEND(1u) SVOGI_DESCEND(2u) SVOGI_DESCEND(3u) SVOGI_DESCEND(4u) SVOGI_DESCEND(5u) SVOGI_DESCEND(6u)
@@ -55,15 +67,18 @@ struct Sample {
 Sample nodeSample(uint node, vec3 dir, uint level) {
     Sample s = Sample(vec3(0.0), 0.0);
     if (node == kInvalidNode) return s;
+    SVOGI_TALLY(kCountWords, 1);
     uint word = nodeChild[node];
     uint tile = childTile(word);
     if (level == octree.levels) {
         float a = float(nodeOpacity(word)) / 255.0;
+        SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
         if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
         return s;
     }
     if (tile == 0u) return s;  // an empty interior slot
     uint base = tile * kTileDataWords;
+    SVOGI_TALLY(kCountWords, 1);
     vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
     // Per axis without a loop: loops count against llvmpipe's iteration budget (see descend).
     vec3 wa = dir * dir * o;
@@ -71,6 +86,7 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     if (wa.x > 0.0) s.radiance += wa.x * unpackRgb9e5(tileData[base + face.x]);
     if (wa.y > 0.0) s.radiance += wa.y * unpackRgb9e5(tileData[base + face.y]);
     if (wa.z > 0.0) s.radiance += wa.z * unpackRgb9e5(tileData[base + face.z]);
+    SVOGI_TALLY(kCountWords, (wa.x > 0.0 ? 1 : 0) + (wa.y > 0.0 ? 1 : 0) + (wa.z > 0.0 ? 1 : 0));
     float weight = wa.x + wa.y + wa.z;
     if (weight <= 0.0) return Sample(vec3(0.0), 0.0);
     vec3 ad = abs(dir);
@@ -175,6 +191,7 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
         if (height < -0.25 * size) continue;
         uint node = lookupNode(b + o, level);
         if (node == kInvalidNode) continue;
+        SVOGI_TALLY(kCountWords, 1);
         uint word = nodeChild[node];
         if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) continue;
         // Seen along the ray, not from sp: at this range the node's centre says little about where its
@@ -196,6 +213,7 @@ bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance) {
     float transmit = 1.0;
     radiance = vec3(0.0);
     for (float t = 0.25 * leaf; t <= reach; t += 0.25 * leaf) {
+        SVOGI_TALLY(kCountSteps, 1);
         Sample s = nearFieldSample(sp + dir * t, dir, sp, sn);
         if (s.opacity <= 0.0) continue;
         radiance += transmit * s.radiance;  // premultiplied: opacity x radiance
@@ -225,6 +243,7 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
     float transmit = 1.0;
     for (float k = 0.0; startDist + k * stride < maxDist; k += 1.0) {
         float t = startDist + k * stride;
+        SVOGI_TALLY(kCountSteps, 1);
         vec3 u = (origin + dir * t - octree.origin) / size;
         ivec3 c = ivec3(floor(u));
         int n = 1 << level;
@@ -294,6 +313,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         Sample s = footprintSample(origin + dir * dist + surfaceNormal * (0.5 * nodeSize), dir, surfaceNormal,
                                    diameter, level, origin, m.wideFootprint);
         float step = max(diameter * stepFactor, 0.5 * leaf);
+        SVOGI_TALLY(kCountSteps, 1);
         // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
         vec3 c = s.opacity > 0.0 ? s.radiance / s.opacity : vec3(0.0);

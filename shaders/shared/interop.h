@@ -227,6 +227,7 @@ SVOGI_CONST(uint, kSsboFragNode, 24u);
 SVOGI_CONST(uint, kSsboNodeEmission, 25u);
 SVOGI_CONST(uint, kSsboDrawArgs, 26u);
 SVOGI_CONST(uint, kSsboTileData, 27u);
+SVOGI_CONST(uint, kSsboTraceCounts, 28u);  // svogi bench --count: the trace's cost counters
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
@@ -309,6 +310,19 @@ SVOGI_CONST(uint, kImageSpecularOut, 1u);  // rgb indirect specular
 SVOGI_CONST(uint, kImageDiffuseIn, 2u);    // the half-resolution trace, read by the upsample
 SVOGI_CONST(uint, kImageSpecularIn, 3u);
 SVOGI_CONST(uint, kImageUnits, 4u);
+
+// Hardware-independent cost of the trace (svogi bench --count; the trace compiled with SVOGI_COUNT): 64-bit
+// sums (lo, hi words) over the traced pixels, per slot.
+SVOGI_CONST(uint, kCountSlotPixels, 0u);     // pixels traced (surfaces; the sky traces nothing)
+SVOGI_CONST(uint, kCountSteps, 0u);      // march steps of the cones (and near-field probe samples)
+SVOGI_CONST(uint, kCountDescents, 1u);   // node look-ups, each a descent from the root
+SVOGI_CONST(uint, kCountLevels, 2u);     // levels those descents went down (dependent reads)
+SVOGI_CONST(uint, kCountWords, 3u);      // 32-bit words read from the octree's buffers
+SVOGI_CONST(uint, kCountFetches, 4u);    // texture fetches (the G-buffer; the octree is in buffers)
+SVOGI_CONST(uint, kCountKinds, 5u);
+SVOGI_CONST(uint, kCountSlotDiffuse, 1u);    // slots 1 .. kCountKinds: the diffuse cones
+SVOGI_CONST(uint, kCountSlotSpecular, 1u + kCountKinds);  // then the specular cone
+SVOGI_CONST(uint, kCountSlots, 1u + 2u * kCountKinds);
 
 struct ConeParams {
     uint coneCount;             // diffuse cones in `cones`

@@ -1,0 +1,55 @@
+// The trace's cost counters (svogi bench --count): counting changes no pixel, and the counts mean what they
+// say: every step looks nodes up, every look-up reads words, the wide footprint reads more than the narrow,
+// one specular cone costs less than six diffuse ones.
+#include <gtest/gtest.h>
+
+#include "gl/Readback.h"
+#include "support/GpuTest.h"
+
+using namespace svogi;
+
+namespace {
+
+struct Traced {
+    cpu::ImageF diffuse, specular;
+    gi::TraceCosts costs;
+};
+
+Traced trace(gi::Footprint footprint, bool counting) {
+    const scene::Scene s = scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 6;
+    r.gi().settings.footprint = footprint;
+    r.gi().setCounting(counting);
+    test::renderView(r, s.cameras.front(), 48, 48, "final");
+    return {gl::readRgbaFloat(r.gi().diffuse()), gl::readRgbaFloat(r.gi().specular()), r.gi().lastCosts()};
+}
+
+}  // namespace
+
+class TraceCost : public test::GpuTest {};
+
+TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
+    const Traced plain = trace(gi::Footprint::Wide, false);
+    const Traced counted = trace(gi::Footprint::Wide, true);
+    EXPECT_EQ(plain.diffuse.rgba, counted.diffuse.rgba);
+    EXPECT_EQ(plain.specular.rgba, counted.specular.rgba);
+    EXPECT_EQ(plain.costs.pixels, 0u);  // nothing counted without counting
+
+    const gi::TraceCosts& c = counted.costs;
+    EXPECT_GT(c.pixels, 48u * 48u / 2);  // the room fills most of the view
+    EXPECT_LE(c.pixels, 48u * 48u);
+    for (const auto* k : {&c.diffuse, &c.specular}) {
+        EXPECT_GT(k->steps, 1.0);
+        EXPECT_GE(k->descents, k->steps);  // a step looks up 8 nodes (or skips empty ones in the axis march)
+        EXPECT_GT(k->levels, k->descents);  // look-ups below the root go down levels
+        EXPECT_GE(k->words, k->levels);     // each level read one child word, then the node's values
+    }
+    EXPECT_DOUBLE_EQ(c.diffuse.fetches, 4.0);  // depth, normal, albedo, material
+    EXPECT_DOUBLE_EQ(c.specular.fetches, 0.0);
+    EXPECT_LT(c.specular.words, c.diffuse.words);
+
+    const Traced narrow = trace(gi::Footprint::Narrow, true);
+    EXPECT_LT(narrow.costs.diffuse.descents, c.diffuse.descents);
+    EXPECT_LT(narrow.costs.diffuse.words, c.diffuse.words);
+}
