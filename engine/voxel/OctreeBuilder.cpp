@@ -354,10 +354,22 @@ void OctreeBuilder::growOrSplitFragments(std::size_t b, std::uint32_t needed) {
     const std::uint32_t tris = r.indexCount / 3;
     if (tris < 2)
         throw std::runtime_error("octree: one triangle makes more fragments than the list can hold");
-    const res::DrawRange first{r.firstIndex, (tris / 2) * 3};
-    const res::DrawRange second{r.firstIndex + first.indexCount, r.indexCount - first.indexCount};
-    batches_[b] = first;
-    batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, second);
+    // Into as many equal parts as the count asks for, with a quarter to spare (fragments are not spread
+    // evenly over the triangles), so that a large overflow costs one more voxelization, not one per halving.
+    const std::size_t wanted =
+        std::max<std::size_t>(2, (needed + maxFragments * 3 / 4 - 1) / (maxFragments * 3 / 4));
+    const std::size_t room = gpu::kMaxBatches - (batches_.size() - 1);
+    const std::uint32_t parts =
+        static_cast<std::uint32_t>(std::min({wanted, room, static_cast<std::size_t>(tris)}));
+    std::vector<res::DrawRange> split;
+    for (std::uint32_t p = 0, first = 0; p < parts; ++p) {
+        const std::uint32_t end =
+            static_cast<std::uint32_t>(static_cast<std::uint64_t>(tris) * (p + 1) / parts);
+        split.push_back({r.firstIndex + first * 3, (end - first) * 3});
+        first = end;
+    }
+    batches_[b] = split.front();
+    batches_.insert(batches_.begin() + static_cast<std::ptrdiff_t>(b) + 1, split.begin() + 1, split.end());
     ++stats_.batchSplits;
     stats_.lastEvent = "fragment list full at " + std::to_string(fragmentCapacity_) +
                        " fragments: triangles split into " + std::to_string(batches_.size()) + " batches";
