@@ -275,6 +275,10 @@ int runBench(const BenchOptions& o) {
         frameMs.push_back(total);
         rebuildMs.push_back(rebuild);
     }
+    // The timed frames' stages, before the counted frame (which is slower) joins the profiler's history.
+    std::vector<std::pair<std::string, platform::TimingStats>> stages;
+    for (const auto& name : renderer.profiler().names())
+        stages.emplace_back(name, renderer.profiler().stats(name));
     gi::TraceCosts costs;
     if (o.count && renderer.gi().settings.enabled) {  // after the timed frames: counting costs time
         renderer.gi().setCounting(true);
@@ -325,7 +329,7 @@ int runBench(const BenchOptions& o) {
             std::printf("%-16s %10.2f %10.2f %10.2f\n", name.c_str(), stats.median, stats.min, stats.max);
         j["stage_ms"][name] = {{"median", stats.median}, {"min", stats.min}, {"max", stats.max}};
     };
-    for (const auto& name : renderer.profiler().names()) row(name, renderer.profiler().stats(name));
+    for (const auto& [name, stats] : stages) row(name, stats);
     auto statsOf = [](std::vector<double> v) {
         std::sort(v.begin(), v.end());
         platform::TimingStats t;
