@@ -11,15 +11,6 @@
 
 namespace svogi::app {
 
-namespace detail {
-inline std::string number(double v) {
-    std::string s = std::to_string(v);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.') s.pop_back();
-    return s;
-}
-}  // namespace detail
-
 // The value as the command line writes it.
 template <class T>
 std::string cliValue(const settings::Field<T>& f, double v) {
@@ -29,7 +20,7 @@ std::string cliValue(const settings::Field<T>& f, double v) {
         case settings::Kind::Choice:
             return settings::choiceNames(f.meta)[static_cast<std::size_t>(v)];
         default:
-            return detail::number(
+            return settings::numberText(
                 f.meta.scale == settings::Scale::Exponent ? std::ldexp(1.0, static_cast<int>(v)) : v);
     }
 }

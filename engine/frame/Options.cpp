@@ -12,16 +12,15 @@ glm::vec3 parseSun(const std::string& text) {
     std::istringstream in(text);
     if (!(in >> v.x >> c1 >> v.y >> c2 >> v.z) || c1 != ',' || c2 != ',' || (in >> extra))
         throw std::invalid_argument("--sun '" + text + "' is not AZIMUTH,ELEVATION,LUX");
-    const float values[3] = {v.x, v.y, v.z};
-    int i = 0;
+    // Each of the three against its field of SunSettings' table, found by key.
     std::string problem;
     settings::forEachField<SunSettings>([&](const auto& f) {
         const std::string key = f.meta.key;
+        const float value = key == "azimuth_deg" ? v.x : key == "elevation_deg" ? v.y : v.z;
         if (key != "azimuth_deg" && key != "elevation_deg" && key != "illuminance") return;
-        if (problem.empty() && !settings::inRange(f, values[i]))
-            problem = std::string(f.meta.label) + " " + std::to_string(values[i]) + " is outside " +
+        if (problem.empty() && !settings::inRange(f, value))
+            problem = std::string(f.meta.label) + " " + settings::numberText(value) + " is outside " +
                       settings::rangeText(f);
-        ++i;
     });
     if (!problem.empty()) throw std::invalid_argument("--sun '" + text + "': " + problem);
     return v;

@@ -115,6 +115,14 @@ inline std::vector<std::string> choiceNames(const Meta& m) {
     return names;
 }
 
+// A number for people: 0.5, 16, 0.0002 (no trailing zeros).
+inline std::string numberText(double v) {
+    std::string s = std::to_string(v);
+    s.erase(s.find_last_not_of('0') + 1);
+    if (!s.empty() && s.back() == '.') s.pop_back();
+    return s;
+}
+
 // Whether v is an allowed value of the field (in range, a power of two where it must be one, a choice).
 template <class T>
 bool inRange(const Field<T>& f, double v) {
@@ -141,18 +149,12 @@ bool inRange(const Field<T>& f, double v) {
 // The range for people: "1..16", "10..120 deg", "32..2048 (a power of two)", with the special zero.
 template <class T>
 std::string rangeText(const Field<T>& f) {
-    auto num = [](double v) {
-        std::string s = std::to_string(v);
-        s.erase(s.find_last_not_of('0') + 1);
-        if (!s.empty() && s.back() == '.') s.pop_back();
-        return s;
-    };
     if (f.kind == Kind::Bool) return "on|off";
     if (f.kind == Kind::Choice) return f.meta.choices;
     if (f.kind == Kind::Color) return "linear RGB";
     const bool exponent = f.meta.scale == Scale::Exponent;
-    std::string r = num(exponent ? std::ldexp(1.0, static_cast<int>(f.meta.min)) : f.meta.min) + ".." +
-                    num(exponent ? std::ldexp(1.0, static_cast<int>(f.meta.max)) : f.meta.max);
+    std::string r = numberText(exponent ? std::ldexp(1.0, static_cast<int>(f.meta.min)) : f.meta.min) + ".." +
+                    numberText(exponent ? std::ldexp(1.0, static_cast<int>(f.meta.max)) : f.meta.max);
     if (*f.meta.unit) r += std::string(" ") + f.meta.unit;
     if (f.meta.scale == Scale::Pow2 || exponent) r += ", a power of two";
     if (f.meta.zeroMeans) r += std::string("; 0: ") + f.meta.zeroMeans;
