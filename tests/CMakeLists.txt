@@ -22,12 +22,19 @@ gtest_discover_tests(svogi_cpu_tests PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}" 
 if(NOT SVOGI_SANITIZE)
   # GPU tests on whatever GL 4.5 the machine has (llvmpipe here), headless through EGL.
   file(GLOB SVOGI_GPU_TEST_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
-  add_executable(svogi_gpu_tests ${SVOGI_GPU_TEST_SOURCES} support/GltfWriter.cpp support/GpuTest.cpp)
+  add_executable(svogi_gpu_tests ${SVOGI_GPU_TEST_SOURCES} support/GltfWriter.cpp support/GpuTest.cpp
+                                  support/RoomSuite.cpp)
   target_include_directories(svogi_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(svogi_gpu_tests PRIVATE SVOGI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
   target_link_libraries(svogi_gpu_tests PRIVATE svogi_engine GTest::gtest nlohmann_json::nlohmann_json CLI11::CLI11)
   svogi_target_defaults(svogi_gpu_tests)
   gtest_discover_tests(svogi_gpu_tests PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}" DISCOVERY_TIMEOUT 120)
+
+  # The generated room suite's rooms and cached references (scripts/suite-references.sh).
+  add_executable(svogi_suite suite/SuiteTool.cpp support/GltfWriter.cpp support/RoomSuite.cpp)
+  target_include_directories(svogi_suite PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(svogi_suite PRIVATE svogi_engine nlohmann_json::nlohmann_json)
+  svogi_target_defaults(svogi_suite)
 
   # The command line: help, errors (one line, non-zero exit), headless output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:svogi> ${CMAKE_SOURCE_DIR}

@@ -1,0 +1,141 @@
+// svogi_suite: writes the generated rooms (tests/support/RoomSuite.h) and their cached CPU references.
+//
+//   svogi_suite write DIR                 the rooms and sealed rooms as glTF, one line each on stdout
+//   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
+//                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
+//
+// A reference is the mean of batches of 1024 Monte-Carlo samples per pixel with seeds 1, 2, 3, ... The odd
+// and the even batches make two independent references; batches are added in pairs until those two differ by
+// at most kSeedDifference (relative MAE, as the tests measure), and the stored image is their mean.
+// scripts/suite-references.sh runs this; nothing in the cache is made by hand.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "cpu/Image.h"
+#include "cpu/RayTracer.h"
+#include "gi/GiPass.h"
+#include "scene/Scene.h"
+#include "support/RoomSuite.h"
+
+using namespace svogi;
+
+namespace {
+
+constexpr int kPixels = 128;
+constexpr int kBatchSamples = 1024;
+constexpr int kMaxBatches = 24;
+constexpr double kSeedDifference = 0.03;
+constexpr int kIdealRaysPerCone = 256;
+
+cpu::ImageF scaled(const cpu::ImageF& a, float s) {
+    cpu::ImageF r = a;
+    for (float& v : r.rgba) v *= s;
+    return r;
+}
+void accumulate(cpu::ImageF& sum, const cpu::ImageF& a) {
+    if (sum.rgba.empty()) {
+        sum = a;
+        return;
+    }
+    for (size_t i = 0; i < sum.rgba.size(); ++i) sum.rgba[i] += a.rgba[i];
+}
+cpu::ImageF mean2(const cpu::ImageF& a, const cpu::ImageF& b) {
+    cpu::ImageF r = a;
+    for (size_t i = 0; i < r.rgba.size(); ++i) r.rgba[i] = 0.5f * (a.rgba[i] + b.rgba[i]);
+    return r;
+}
+
+nlohmann::json readManifest(const std::filesystem::path& file) {
+    if (!std::filesystem::exists(file)) return nlohmann::json::object();
+    std::ifstream in(file);
+    return nlohmann::json::parse(in);
+}
+
+void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohmann::json& manifest) {
+    const auto start = std::chrono::steady_clock::now();
+    const scene::Scene s = scene::loadScene(room.gltf);
+    const cpu::RayTracer rt(s);
+    const auto cam = cpu::ReferenceCamera::from(*s.findCamera(camera), kPixels, kPixels);
+    cpu::ImageF odd, even;
+    int batches = 0;
+    double difference = 1.0;
+    while (batches < kMaxBatches) {
+        for (int k = 0; k < 2; ++k) {
+            ++batches;
+            accumulate(k == 0 ? odd : even,
+                       cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels,
+                                                  {kBatchSamples, static_cast<std::uint32_t>(batches)}));
+        }
+        const float share = 2.0f / static_cast<float>(batches);
+        difference = cpu::relativeMeanAbsoluteError(scaled(odd, share), scaled(even, share));
+        if (difference <= kSeedDifference) break;
+    }
+    const float share = 2.0f / static_cast<float>(batches);
+    const auto dir = test::suiteReferenceDir();
+    std::filesystem::create_directories(dir);
+    cpu::writeHdr(dir / (room.name + "-indirect.hdr"), mean2(scaled(odd, share), scaled(even, share)));
+
+    // The ideal cone tracer with the default cone set: the error floor of the cones themselves.
+    gi::GiSettings defaults;
+    std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
+    gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
+    cpu::writeHdr(dir / (room.name + "-ideal.hdr"),
+                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones, glm::radians(defaults.apertureDeg),
+                                               kIdealRaysPerCone));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    manifest[room.name] = {{"hash", std::to_string(room.hash)},
+                           {"camera", camera},
+                           {"description", room.description},
+                           {"samples_per_pixel", batches * kBatchSamples},
+                           {"seed_difference", difference},
+                           {"ideal", {{"cones", defaults.coneCount}, {"aperture_deg", defaults.apertureDeg},
+                                      {"rays_per_cone", kIdealRaysPerCone}}},
+                           {"seconds", seconds}};
+    std::printf("%s: %d samples per pixel, two references differ by %.4f (%.0f s)\n", room.name.c_str(),
+                batches * kBatchSamples, difference, seconds);
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const std::string cmd = argc > 1 ? argv[1] : "";
+        if (cmd == "write" && argc == 3) {
+            for (std::uint32_t seed = 1; seed <= test::kSuiteRooms; ++seed) {
+                const auto r = test::writeSuiteRoom(seed, argv[2]);
+                std::printf("%s %s: %s\n", r.name.c_str(), test::isHeldOut(seed) ? "held-out" : "tuning",
+                            r.description.c_str());
+            }
+            for (int k = 0; k < test::kSuiteSealedRooms; ++k) {
+                const auto r = test::writeSealedRoom(test::kSuiteFirstSealedSeed + k, argv[2]);
+                std::printf("%s: %s\n", r.name.c_str(), r.description.c_str());
+            }
+            return 0;
+        }
+        if (cmd == "references" && (argc == 2 || argc == 4)) {
+            const int first = argc == 4 ? std::stoi(argv[2]) : 1, last = argc == 4 ? std::stoi(argv[3]) : test::kSuiteRooms;
+            const auto tmp = std::filesystem::temp_directory_path() / "svogi-suite-rooms";
+            const auto manifestFile = test::suiteReferenceDir() / "manifest.json";
+            for (int seed = first; seed <= last; ++seed) {
+                const auto room = test::writeSuiteRoom(static_cast<std::uint32_t>(seed), tmp);
+                nlohmann::json manifest = readManifest(manifestFile);  // re-read: runs may go side by side
+                referenceFor(room, "front", manifest);
+                std::vector<unsigned char> bytes;
+                const std::string text = manifest.dump(1) + "\n";
+                bytes.assign(text.begin(), text.end());
+                cpu::writeFileAtomically(manifestFile, bytes);
+            }
+            return 0;
+        }
+        std::fprintf(stderr, "usage: svogi_suite write DIR | svogi_suite references [FIRST LAST]\n");
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "svogi_suite: %s\n", e.what());
+        return 1;
+    }
+}
