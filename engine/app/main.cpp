@@ -64,6 +64,7 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     app::addSettingsOptions(cmd, o.frame, "Global illumination");
     app::addSettingsOptions(cmd, o.frame.shadow, "Shadow map");
     app::addSettingsOptions(cmd, o.frame.toneMap, "Tone mapping");
+    app::addSettingsOptions(cmd, o.frame.voxelDebug, "Octree debug view");
     cmd->add_option("--egl", o.egl, "headless EGL platform: auto, surfaceless or device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
 }

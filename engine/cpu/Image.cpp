@@ -138,6 +138,35 @@ ImageDiff compareImages(const Image8& a, const Image8& b, int threshold) {
     return d;
 }
 
+Image8 toDisplay(const ImageF& image, float exposure) {
+    Image8 out{image.width, image.height, std::vector<std::uint8_t>(image.rgba.size())};
+    for (size_t i = 0; i < image.rgba.size(); ++i) {
+        const float v =
+            (i % 4 == 3) ? 1.0f : std::pow(std::clamp(image.rgba[i] * exposure, 0.0f, 1.0f), 1.0f / 2.2f);
+        out.rgba[i] = static_cast<std::uint8_t>(std::lround(v * 255.0f));
+    }
+    return out;
+}
+
+Image8 sideBySide(const std::vector<Image8>& images, int scale) {
+    Image8 out;
+    for (const auto& im : images) {
+        out.width += im.width * scale;
+        out.height = std::max(out.height, im.height * scale);
+    }
+    out.rgba.assign(static_cast<size_t>(out.width) * out.height * 4, 0);
+    int x0 = 0;
+    for (const auto& im : images) {
+        for (int y = 0; y < im.height * scale; ++y)
+            for (int x = 0; x < im.width * scale; ++x)
+                for (int c = 0; c < 4; ++c)
+                    out.rgba[(static_cast<size_t>(y) * out.width + x0 + x) * 4 + c] =
+                        im.at(x / scale, y / scale)[c];
+        x0 += im.width * scale;
+    }
+    return out;
+}
+
 double relativeMeanAbsoluteError(const ImageF& a, const ImageF& ref) {
     if (a.rgba.size() != ref.rgba.size()) throw std::runtime_error("images differ in size");
     double num = 0.0, den = 0.0;

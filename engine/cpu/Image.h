@@ -40,6 +40,11 @@ struct ImageDiff {
 };
 ImageDiff compareImages(const Image8& a, const Image8& b, int threshold);
 
+// For people: linear radiance x exposure, gamma 2.2, 8 bits; images side by side (same height), each scaled
+// by an integer factor (nearest).
+Image8 toDisplay(const ImageF& image, float exposure);
+Image8 sideBySide(const std::vector<Image8>& images, int scale = 1);
+
 // sum |a - ref| / sum ref over all pixels and RGB: the accuracy metric of docs/quality.md.
 double relativeMeanAbsoluteError(const ImageF& a, const ImageF& ref);
 // Mean of one channel (0..3), or of RGB when channel < 0.

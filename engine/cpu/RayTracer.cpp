@@ -263,17 +263,51 @@ ImageF renderDirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, int 
 
 namespace {
 
-// Picks surface points in proportion to area times an upper bound of their direct-diffuse radiance, so that
-// the reference sees small sunlit patches and emitters without millions of hemisphere samples.
+// Picks surface points in proportion to area times an estimate of the radiance they send towards the image's
+// surfaces, so that the reference sees small sunlit patches and emitters without millions of hemisphere
+// samples. Each triangle is split into k x k x 2 sub-triangles on a barycentric grid (k from its longest
+// edge); a sub-triangle's density is the largest direct-diffuse radiance at its corners and centre, on the
+// sides that face some of `receivers` (surface points the camera sees), plus a floor of kFloor times the
+// unshadowed bound so that every point that could send light keeps a non-zero density: the estimate stays
+// unbiased whatever the heuristic misses, it only decides the variance. Without the shadowed radiance, a
+// sunlit patch on a large floor triangle got a few per cent of the samples and the sunlit roof outside the
+// room most.
 struct SurfaceSampler {
-    std::vector<double> cdf;
-    std::vector<float> bound;  // per triangle: max over RGB of emission + albedo/pi * E * |cos|
+    static constexpr float kFloor = 0.002f;
+    static constexpr int kMaxSplit = 32;
+    struct Tri {
+        std::uint32_t first = 0;  // first sub-triangle
+        int k = 1;
+        float subArea = 0.0f;
+    };
+    std::vector<Tri> tris;
+    std::vector<double> cdf;     // over all sub-triangles: area x density
+    std::vector<float> density;  // per sub-triangle
     double total = 0.0;
 
-    explicit SurfaceSampler(const scene::Scene& s) {
+    static int subIndex(int k, float u, float v) {
+        const float fu = u * k, fv = v * k;
+        const int i = std::clamp(static_cast<int>(fu), 0, k - 1);
+        const int j = std::clamp(static_cast<int>(fv), 0, k - 1 - i);
+        const bool upper = (fu - i) + (fv - j) > 1.0f && i + j < k - 1;
+        return (i * k + j) * 2 + (upper ? 1 : 0);
+    }
+    // Barycentric corners (u, v) of sub-triangle `sub` of a k-split triangle.
+    static void subCorners(int k, int sub, glm::vec2 c[3]) {
+        const int cell = sub / 2, i = cell / k, j = cell % k;
+        const float s = 1.0f / static_cast<float>(k);
+        if (sub % 2 == 0) {
+            c[0] = {i * s, j * s}, c[1] = {(i + 1) * s, j * s}, c[2] = {i * s, (j + 1) * s};
+        } else {
+            c[0] = {(i + 1) * s, j * s}, c[1] = {(i + 1) * s, (j + 1) * s}, c[2] = {i * s, (j + 1) * s};
+        }
+    }
+
+    SurfaceSampler(const RayTracer& rt, const std::vector<glm::vec3>& receivers) {
+        const scene::Scene& s = rt.scene();
         const std::size_t n = s.triangleCount();
-        cdf.resize(n);
-        bound.resize(n);
+        const float cell = 0.02f * std::max(1e-6f, glm::length(s.bounds.size()));
+        tris.resize(n);
         for (std::size_t t = 0; t < n; ++t) {
             const auto& a = s.vertices[s.indices[3 * t]];
             const glm::vec3 pa = a.position, pb = s.vertices[s.indices[3 * t + 1]].position,
@@ -282,25 +316,93 @@ struct SurfaceSampler {
             const float area = 0.5f * glm::length(c);
             const glm::vec3 nrm = area > 0.0f ? glm::normalize(c) : glm::vec3(0.0f);
             const scene::Material& m = s.materials[a.material];
-            glm::vec3 e = m.emissiveFactor * m.emissiveStrength;
+            const glm::vec3 e = m.emissiveFactor * m.emissiveStrength;
             glm::vec3 irr(0.0f);
             for (const auto& l : s.lights)
                 if (l.type == scene::LightType::Directional)
                     irr += l.color * l.intensity * std::abs(glm::dot(nrm, glm::normalize(l.direction)));
             const glm::vec3 lmax = e + glm::vec3(m.baseColorFactor) / kPi * irr;
-            bound[t] = std::max({lmax.x, lmax.y, lmax.z});
-            total += static_cast<double>(area) * bound[t];
-            cdf[t] = total;
+            const float bound = std::max({lmax.x, lmax.y, lmax.z});
+            const float longest =
+                std::max({glm::length(pb - pa), glm::length(pc - pb), glm::length(pa - pc)});
+            Tri& tri = tris[t];
+            tri.first = static_cast<std::uint32_t>(density.size());
+            tri.k = bound > 0.0f ? std::clamp(static_cast<int>(std::ceil(longest / cell)), 1, kMaxSplit) : 1;
+            tri.subArea = area / static_cast<float>(tri.k * tri.k);
+            // Which sides face a receiver.
+            bool front = false, back = false;
+            for (const auto& r : receivers) {
+                const float h = glm::dot(r - pa, nrm);
+                front |= h > 0.0f;
+                back |= h < 0.0f;
+            }
+            for (int sub = 0; sub < 2 * tri.k * tri.k; ++sub) {
+                const int cellIndex = sub / 2;
+                const bool exists = cellIndex / tri.k + cellIndex % tri.k + (sub % 2) <= tri.k - 1;
+                float d = 0.0f;
+                if (exists && bound > 0.0f) {
+                    glm::vec2 corner[3];
+                    subCorners(tri.k, sub, corner);
+                    const glm::vec2 points[4] = {corner[0], corner[1], corner[2],
+                                                 (corner[0] + corner[1] + corner[2]) / 3.0f};
+                    float best = 0.0f;
+                    for (const glm::vec2& uv : points)
+                        for (int side = 0; side < 2; ++side) {
+                            if (!(side == 0 ? front : back)) continue;
+                            Hit h;
+                            h.triangle = static_cast<std::uint32_t>(t);
+                            h.u = uv.x, h.v = uv.y;
+                            const glm::vec3 L = rt.directDiffuse(rt.surface(h, side == 0 ? -nrm : nrm));
+                            best = std::max({best, L.x, L.y, L.z});
+                        }
+                    d = best + kFloor * bound;
+                }
+                density.push_back(d);
+                total += static_cast<double>(tri.subArea) * d;
+                cdf.push_back(total);
+            }
         }
     }
-    std::uint32_t pick(float u) const {
+    // A point in proportion to area x density: its triangle and barycentrics.
+    std::uint32_t pick(float u, float su, float sv, float& bu, float& bv) const {
         const double target = u * total;
-        return static_cast<std::uint32_t>(std::min<std::size_t>(
-            std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin(), cdf.size() - 1));
+        const std::size_t sub = std::min<std::size_t>(
+            std::lower_bound(cdf.begin(), cdf.end(), target) - cdf.begin(), cdf.size() - 1);
+        const auto it = std::upper_bound(tris.begin(), tris.end(), static_cast<std::uint32_t>(sub),
+                                         [](std::uint32_t v, const Tri& t) { return v < t.first; });
+        const std::uint32_t t = static_cast<std::uint32_t>(it - tris.begin()) - 1;
+        glm::vec2 c[3];
+        subCorners(tris[t].k, static_cast<int>(sub - tris[t].first), c);
+        if (su + sv > 1.0f) {
+            su = 1.0f - su;
+            sv = 1.0f - sv;
+        }
+        const glm::vec2 uv = c[0] + su * (c[1] - c[0]) + sv * (c[2] - c[0]);
+        bu = uv.x, bv = uv.y;
+        return t;
     }
-    // Area pdf of a point on triangle t.
-    double areaPdf(std::uint32_t t) const { return total > 0.0 ? bound[t] / total : 0.0; }
+    // Area pdf of the point at barycentrics (u, v) of triangle t.
+    double areaPdf(std::uint32_t t, float u, float v) const {
+        if (total <= 0.0) return 0.0;
+        const Tri& tri = tris[t];
+        return density[tri.first + static_cast<std::uint32_t>(subIndex(tri.k, u, v))] / total;
+    }
 };
+
+// Surface points the camera sees (a grid over the image), for the sampler's choice of sides.
+std::vector<glm::vec3> receiverPoints(const RayTracer& rt, const ReferenceCamera& cam, int width,
+                                      int height) {
+    std::vector<glm::vec3> out;
+    constexpr int kGrid = 24;
+    for (int gy = 0; gy < kGrid; ++gy)
+        for (int gx = 0; gx < kGrid; ++gx) {
+            const int x = (2 * gx + 1) * width / (2 * kGrid), y = (2 * gy + 1) * height / (2 * kGrid);
+            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+            Hit h;
+            if (rt.closestHit(cam.position, d, 1e30f, h)) out.push_back(rt.surface(h, d).position);
+        }
+    return out;
+}
 
 }  // namespace
 
@@ -308,7 +410,7 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
                              const ReferenceSettings& settings) {
     const scene::Scene& sc = rt.scene();
     const float eps = 1e-4f * std::max(1.0f, glm::length(sc.bounds.size()));
-    const SurfaceSampler surfaces(sc);
+    const SurfaceSampler surfaces(rt, receiverPoints(rt, cam, width, height));
     // Multiple importance sampling (balance heuristic) of cosine-weighted directions and surface points.
     const int nh = settings.indirectSamples;
     const int na = surfaces.total > 0.0 ? settings.indirectSamples : 0;
@@ -339,22 +441,21 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
                 const double cosX = std::max(0.0f, glm::dot(n, w));
                 const double pH = cosX / kPi;
                 const double cosY = std::abs(glm::dot(s2.normal, w));
-                const double pA = cosY > 0.0 ? surfaces.areaPdf(h2.triangle) * h2.t * h2.t / cosY : 0.0;
+                const double pA =
+                    cosY > 0.0 ? surfaces.areaPdf(h2.triangle, h2.u, h2.v) * h2.t * h2.t / cosY : 0.0;
                 const double weight = nh * pH / (nh * pH + na * pA);
                 if (pH > 0.0) irradiance += glm::dvec3(L1) * (weight * cosX / pH / nh);
             }
             for (int j = 0; j < na; ++j) {
-                const std::uint32_t tri = surfaces.pick(rng.next());
-                float su = rng.next(), sv = rng.next();
-                if (su + sv > 1.0f) {
-                    su = 1.0f - su;
-                    sv = 1.0f - sv;
-                }
+                const float pu = (static_cast<float>(j) + rng.next()) / static_cast<float>(na),
+                            su = rng.next(), sv = rng.next();  // stratified over the sub-triangles
+                float bu, bv;
+                const std::uint32_t tri = surfaces.pick(pu, su, sv, bu, bv);
                 const auto& V = sc.vertices;
                 const auto& I = sc.indices;
                 const glm::vec3 pa = V[I[3 * tri]].position, pb = V[I[3 * tri + 1]].position,
                                 pc = V[I[3 * tri + 2]].position;
-                const glm::vec3 py = pa + su * (pb - pa) + sv * (pc - pa);
+                const glm::vec3 py = pa + bu * (pb - pa) + bv * (pc - pa);
                 glm::vec3 dv = py - s.position;
                 const float dist = glm::length(dv);
                 if (dist <= 2.0f * eps) continue;
@@ -367,7 +468,8 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
                 const auto s2 = rt.surface(h2, w);
                 const double cosY = std::abs(glm::dot(s2.normal, w));
                 if (cosY <= 0.0) continue;
-                const double pOmega = surfaces.areaPdf(tri) * h2.t * h2.t / cosY;
+                const double pOmega = surfaces.areaPdf(tri, bu, bv) * h2.t * h2.t / cosY;
+                if (pOmega <= 0.0) continue;  // a zero-density sub-triangle (only at u = 0 exactly)
                 const double pH = cosX / kPi;
                 const double weight = na * pOmega / (nh * pH + na * pOmega);
                 irradiance += glm::dvec3(rt.directDiffuse(s2)) * (weight * cosX / pOmega / na);

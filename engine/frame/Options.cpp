@@ -31,6 +31,7 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
     r.gi().settings = o.gi;
     r.shadow().settings = o.shadow;
     r.toneMap().settings = o.toneMap;
+    r.voxelDebug().settings = o.voxelDebug;
     if (o.sun) {
         r.sun.azimuthDeg = o.sun->x;
         r.sun.elevationDeg = o.sun->y;

@@ -13,6 +13,7 @@
 #include "render/ToneMapPass.h"
 #include "settings/Field.h"
 #include "voxel/OctreeBuilder.h"
+#include "voxel/VoxelDebugPass.h"
 
 namespace svogi::frame {
 
@@ -23,6 +24,7 @@ struct FrameOptions {
     gi::GiSettings gi;
     render::ShadowSettings shadow;
     render::ToneMapSettings toneMap;
+    voxel::VoxelDebugSettings voxelDebug;  // the voxels view (its level comes from voxels:K)
     TraceResolution trace = TraceResolution::Auto;
     std::optional<glm::vec3> sun;  // azimuth (deg), elevation (deg), illuminance (lux); else the scene's
 

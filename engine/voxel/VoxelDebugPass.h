@@ -16,7 +16,8 @@ namespace svogi::voxel {
 enum class DebugColor : std::uint32_t {
     Albedo = gpu::kDebugColorAlbedo,
     Normal = gpu::kDebugColorNormal,
-    Level = gpu::kDebugColorLevel
+    Level = gpu::kDebugColorLevel,
+    Radiance = gpu::kDebugColorRadiance
 };
 
 struct VoxelDebugSettings {
@@ -36,9 +37,14 @@ struct VoxelDebugSettings {
                               .max = gpu::kMaxLevels - 1}),
             field<&S::color>({.key = "color",
                               .label = "colour by",
-                              .help = "what colours the boxes",
-                              .choices = "albedo|normal|level"}),
-            field<&S::wireframe>({.key = "wireframe", .label = "wireframe", .help = "boxes as edges"}),
+                              .help = "what colours the boxes (radiance: the light injected into the leaves, "
+                                      "or an interior node's mean mipmapped radiance, linear)",
+                              .cli = "voxel-color",
+                              .choices = "albedo|normal|level|radiance"}),
+            field<&S::wireframe>({.key = "wireframe",
+                                  .label = "wireframe",
+                                  .help = "boxes as edges",
+                                  .cli = "voxel-wireframe"}),
             field<&S::overScene>({.key = "over_scene",
                                   .label = "over the scene",
                                   .help = "draw over the lit scene instead of on black"}),

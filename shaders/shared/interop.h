@@ -62,6 +62,7 @@ SVOGI_CONST(int, kLocDebugViewProj, 4);  // world -> clip
 SVOGI_CONST(uint, kDebugColorAlbedo, 0u);
 SVOGI_CONST(uint, kDebugColorNormal, 1u);
 SVOGI_CONST(uint, kDebugColorLevel, 2u);
+SVOGI_CONST(uint, kDebugColorRadiance, 3u);  // injected (leaves) or mean mipmapped radiance, linear
 SVOGI_CONST(uint, kDebugModeSolid, 0u);
 SVOGI_CONST(uint, kDebugModeWireframe, 1u);
 SVOGI_CONST(uint, kDebugModePoints, 2u);  // the fragment list

@@ -5,6 +5,7 @@
 #include "octree.glsl"
 
 layout(std430, binding = kSsboFragments) readonly buffer FragmentBlock { VoxelFragment fragments[]; };
+layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlock { uint nodeRadiance[]; };
 
 layout(location = kLocDebugRange) uniform uint uRange;
 layout(location = kLocDebugLevel) uniform uint uLevel;
@@ -35,7 +36,7 @@ void hide() {
 
 void main() {
     uint mode = uMode;
-    vec3 albedo, normal;
+    vec3 albedo, normal, radiance = vec3(0.0);  // radiance: unshaded, so that it reads as the light it is
     vec3 cell;
     float size;
     uint level = uLevel;
@@ -61,11 +62,15 @@ void main() {
         gl_Position = uViewProj * vec4(octree.origin + p * size, 1.0);
         albedo = unpackUnorm4x8(nodeAlbedo[node]).rgb;
         normal = unpackSnorm4x8(nodeNormal[node]).xyz;
+        radiance = unpackRgb9e5(nodeRadiance[node]);
         if (mode == kDebugModeSolid) {
             float shade = kFaceShade[v / 6];
             albedo *= shade;
             normal = (normal * 0.5 + 0.5) * shade * 2.0 - 1.0;
         }
     }
-    vColor = uColor == kDebugColorAlbedo ? albedo : (uColor == kDebugColorNormal ? normal * 0.5 + 0.5 : levelColor(level));
+    vColor = uColor == kDebugColorAlbedo   ? albedo
+             : uColor == kDebugColorNormal ? normal * 0.5 + 0.5
+             : uColor == kDebugColorLevel  ? levelColor(level)
+                                           : radiance;
 }

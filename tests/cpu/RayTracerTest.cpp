@@ -71,3 +71,63 @@ TEST(RayTracer, IdealConesSeeTheirExactMeanRadiance) {
     const cpu::ImageF side = cpu::renderIdealConeIndirect(rt, cam, 4, 4, {{1, 0, 0, pi}}, 1.0f, 4096);
     EXPECT_NEAR(side.at(2, 2)[0], 0.5f, 0.03f);
 }
+
+// The area strategy picks points on sub-triangles by their shadowed direct light and by which side faces the
+// camera's surfaces (engine/cpu/RayTracer.cpp): a heuristic for the variance, never a bias. Here almost all
+// the light is a small sunlit patch on a large floor triangle, seen through a hole in the ceiling; the MIS
+// estimate agrees with plain cosine-weighted hemisphere sampling (no area strategy) at 16 times the samples.
+TEST(RayTracer, SubTriangleAreaSamplingIsUnbiased) {
+    test::GltfWriter w;
+    test::TestMaterial grey;
+    grey.baseColor = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
+    const int m = w.addMaterial(grey);
+    w.addQuad({-2, 0, 2}, {2, 0, 2}, {2, 0, -2}, {-2, 0, -2}, m);  // floor, facing up
+    // Ceiling at y = 2, facing down, with a 0.6 m hole at the centre; its top is sunlit.
+    const float a = 0.3f;
+    const auto ceiling = [&](float x0, float z0, float x1, float z1) {
+        w.addQuad({x0, 2, z0}, {x1, 2, z0}, {x1, 2, z1}, {x0, 2, z1}, m);                  // facing down
+        w.addQuad({x0, 2.01f, z1}, {x1, 2.01f, z1}, {x1, 2.01f, z0}, {x0, 2.01f, z0}, m);  // facing up
+    };
+    ceiling(-2, -2, -a, 2);
+    ceiling(a, -2, 2, 2);
+    ceiling(-a, -2, a, -a);
+    ceiling(-a, a, a, 2);
+    w.addSun(glm::normalize(glm::vec3(0.15f, -1.0f, 0.1f)), 5.0f);
+    w.addCamera("up", {0.8f, 0.5f, 0.6f}, {0.8f, 2.0f, 0.7f}, 0.8f);  // the ceiling beside the hole
+    const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("raytracer"), "patch"));
+    const cpu::RayTracer rt(s);
+    constexpr int N = 4;
+    const auto cam = cpu::ReferenceCamera::from(*s.findCamera("up"), N, N);
+    const cpu::ImageF mis = cpu::renderIndirectDiffuse(rt, cam, N, N, {4096, 3});
+    // Cosine-weighted hemisphere sampling only, from the same surface points.
+    double hemisphere = 0.0;
+    std::uint32_t state = 12345u;
+    const auto next = [&] {
+        state = state * 1664525u + 1013904223u;
+        return static_cast<float>(state >> 8) / 16777216.0f;
+    };
+    constexpr int kSamples = 65536;
+    for (int y = 0; y < N; ++y)
+        for (int x = 0; x < N; ++x) {
+            const glm::vec3 d = cam.rayThroughPixelCentre(x, y, N, N);
+            cpu::Hit h;
+            ASSERT_TRUE(rt.closestHit(cam.position, d, 1e30f, h));
+            const auto sf = rt.surface(h, d);
+            const glm::vec3 n = sf.normal, t = glm::normalize(glm::cross(n, glm::vec3(1, 0, 0))),
+                            b = glm::cross(n, t);
+            glm::dvec3 sum(0.0);
+            for (int i = 0; i < kSamples; ++i) {
+                const float u1 = next(), u2 = next(), r = std::sqrt(u1), phi = 6.2831853f * u2;
+                const glm::vec3 dir =
+                    glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0f - u1) * n);
+                cpu::Hit h2;
+                if (rt.closestHit(sf.position + n * 1e-4f, dir, 1e30f, h2))
+                    sum += glm::dvec3(rt.directDiffuse(rt.surface(h2, dir)));
+            }
+            hemisphere += (sf.albedo.x * sum.x / kSamples) / (N * N);
+        }
+    const double estimate = cpu::meanValue(mis, 0);
+    std::printf("MIS %.5f, hemisphere only %.5f\n", estimate, hemisphere);
+    EXPECT_GT(hemisphere, 0.01);
+    EXPECT_NEAR(estimate / hemisphere, 1.0, 0.03) << "MIS " << estimate << ", hemisphere only " << hemisphere;
+}
