@@ -73,6 +73,46 @@ TEST_F(DirectLighting, CornellSunMatchesAnalyticSunlightAndShadow) {
     EXPECT_GT(shadowed, 2000);
 }
 
+// The light injected into the leaves (the voxels view coloured by radiance) is the direct light of the
+// surfaces they hold: seen from the camera it carries the direct-diffuse image's energy (the boxes stand a
+// little proud of the surfaces, hence the margin), it is lit where the image is lit and dark in its shadow.
+TEST_F(DirectLighting, InjectedLeafRadianceCarriesTheDirectLight) {
+    const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 7;
+    r.voxelDebug().settings.color = voxel::DebugColor::Radiance;
+    const scene::Camera& cam = *s.findCamera("front");
+    const int N = 128;
+    const auto direct = test::renderView(r, cam, N, N, "direct-diffuse").hdr;
+    const auto leaves = test::renderView(r, cam, N, N, "voxels").hdr;
+    const double ratio = cpu::meanValue(leaves) / cpu::meanValue(direct);
+    std::printf("cornell-sun at 128^3: leaf radiance seen from the camera / direct-diffuse = %.3f\n", ratio);
+    EXPECT_NEAR(ratio, 1.0, 0.15);
+    // Pixels deep inside the sunlit patch and deep in shadow (the same over a 7x7 neighbourhood).
+    int lit = 0, dark = 0, litOk = 0, darkOk = 0;
+    for (int y = 3; y < N - 3; ++y)
+        for (int x = 3; x < N - 3; ++x) {
+            float lo = 1e30f, hi = 0.0f;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx) {
+                    lo = std::min(lo, luminance(direct.at(x + dx, y + dy)));
+                    hi = std::max(hi, luminance(direct.at(x + dx, y + dy)));
+                }
+            const float v = luminance(leaves.at(x, y));
+            if (lo > 0.05f && hi < 1.2f * lo) {
+                ++lit;
+                litOk += std::abs(v / luminance(direct.at(x, y)) - 1.0f) < 0.25f;
+            } else if (hi == 0.0f) {
+                ++dark;
+                darkOk += v < 0.02f;
+            }
+        }
+    ASSERT_GT(lit, 50);
+    ASSERT_GT(dark, 1000);
+    EXPECT_GT(litOk, 0.9 * lit) << litOk << " of " << lit << " sunlit pixels";
+    EXPECT_GT(darkOk, 0.98 * dark) << darkOk << " of " << dark << " shadowed pixels";
+}
+
 TEST_F(DirectLighting, AlphaMaskCutsHolesInImageAndShadow) {
     // A 1x1 m masked checkerboard quad (2x2 cells, two transparent) at y = 1 above a white floor, a sun
     // straight down, a camera looking obliquely so that it sees the floor through the holes and beside the
