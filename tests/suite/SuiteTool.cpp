@@ -1,6 +1,10 @@
 // svogi_suite: writes the generated rooms (tests/support/RoomSuite.h) and their cached CPU references.
 //
 //   svogi_suite write DIR                 the rooms and sealed rooms as glTF, one line each on stdout
+//   svogi_suite compare ROOM IMAGE.hdr    relative MAE and energy of an indirect-diffuse image against ROOM's
+//                                         reference (room-07, or a .hdr file)
+//   svogi_suite reference FILE CAMERA SAMPLES OUT.hdr   one indirect-diffuse reference of any scene, 128x128
+//   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
 //
@@ -27,9 +31,11 @@ namespace {
 
 constexpr int kPixels = 128;
 constexpr int kBatchSamples = 1024;
-constexpr int kMaxBatches = 24;
+constexpr int kMaxBatches = 32;
 constexpr double kSeedDifference = 0.03;
 constexpr int kIdealRaysPerCone = 256;
+// Names the CPU estimator (engine/cpu/RayTracer.cpp): a cached reference of another estimator is redone.
+constexpr const char* kEstimator = "mis cosine + sub-triangle area, stratified, v1";
 
 cpu::ImageF scaled(const cpu::ImageF& a, float s) {
     cpu::ImageF r = a;
@@ -84,16 +90,19 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
     std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
     gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
     cpu::writeHdr(dir / (room.name + "-ideal.hdr"),
-                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones, glm::radians(defaults.apertureDeg),
-                                               kIdealRaysPerCone));
+                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones,
+                                               glm::radians(defaults.apertureDeg), kIdealRaysPerCone));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     manifest[room.name] = {{"hash", std::to_string(room.hash)},
+                           {"estimator", kEstimator},
                            {"camera", camera},
                            {"description", room.description},
                            {"samples_per_pixel", batches * kBatchSamples},
                            {"seed_difference", difference},
-                           {"ideal", {{"cones", defaults.coneCount}, {"aperture_deg", defaults.apertureDeg},
-                                      {"rays_per_cone", kIdealRaysPerCone}}},
+                           {"ideal",
+                            {{"cones", defaults.coneCount},
+                             {"aperture_deg", defaults.apertureDeg},
+                             {"rays_per_cone", kIdealRaysPerCone}}},
                            {"seconds", seconds}};
     std::printf("%s: %d samples per pixel, two references differ by %.4f (%.0f s)\n", room.name.c_str(),
                 batches * kBatchSamples, difference, seconds);
@@ -118,12 +127,20 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (cmd == "references" && (argc == 2 || argc == 4)) {
-            const int first = argc == 4 ? std::stoi(argv[2]) : 1, last = argc == 4 ? std::stoi(argv[3]) : test::kSuiteRooms;
+            const int first = argc == 4 ? std::stoi(argv[2]) : 1,
+                      last = argc == 4 ? std::stoi(argv[3]) : test::kSuiteRooms;
             const auto tmp = std::filesystem::temp_directory_path() / "svogi-suite-rooms";
             const auto manifestFile = test::suiteReferenceDir() / "manifest.json";
             for (int seed = first; seed <= last; ++seed) {
                 const auto room = test::writeSuiteRoom(static_cast<std::uint32_t>(seed), tmp);
                 nlohmann::json manifest = readManifest(manifestFile);  // re-read: runs may go side by side
+                if (manifest.contains(room.name) &&
+                    manifest[room.name]["hash"] == std::to_string(room.hash) &&
+                    manifest[room.name].value("estimator", "") == kEstimator &&
+                    std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-ideal.hdr"))) {
+                    std::printf("%s: cached reference is current\n", room.name.c_str());
+                    continue;
+                }
                 referenceFor(room, "front", manifest);
                 std::vector<unsigned char> bytes;
                 const std::string text = manifest.dump(1) + "\n";
@@ -132,7 +149,55 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
-        std::fprintf(stderr, "usage: svogi_suite write DIR | svogi_suite references [FIRST LAST]\n");
+        if (cmd == "compare" &&
+            (argc == 4 || argc == 5)) {  // an indirect-diffuse image of room ROOM against its reference
+            const std::string what = argv[2];
+            const auto ref =
+                cpu::readHdr(what.ends_with(".hdr") ? std::filesystem::path(what)
+                                                    : test::suiteReferenceDir() / (what + "-indirect.hdr"));
+            const auto img = cpu::readHdr(argv[3]);
+            std::printf("%s: relative MAE %.3f, energy %.2f\n", argv[2],
+                        cpu::relativeMeanAbsoluteError(img, ref), cpu::meanValue(img) / cpu::meanValue(ref));
+            if (argc == 5) {  // image | reference, exposed for the reference's mean, 2x
+                const float exposure = static_cast<float>(0.18 / std::max(1e-6, cpu::meanValue(ref)));
+                cpu::writePng(
+                    argv[4],
+                    cpu::sideBySide({cpu::toDisplay(img, exposure), cpu::toDisplay(ref, exposure)}, 2));
+            }
+            return 0;
+        }
+        if (cmd == "reference" && argc == 6) {  // any scene: FILE CAMERA SAMPLES OUT.hdr
+            const scene::Scene s = scene::loadScene(argv[2]);
+            const cpu::RayTracer rt(s);
+            const auto* camera = s.findCamera(argv[3]);
+            if (!camera) throw std::runtime_error(std::string(argv[2]) + ": no camera " + argv[3]);
+            const auto cam = cpu::ReferenceCamera::from(*camera, kPixels, kPixels);
+            cpu::writeHdr(argv[5],
+                          cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {std::stoi(argv[4]), 1}));
+            return 0;
+        }
+        if (cmd == "noise" && argc == 4) {  // how far two references of one room differ at SAMPLES
+            const auto room =
+                test::writeSuiteRoom(static_cast<std::uint32_t>(std::stoi(argv[2])),
+                                     std::filesystem::temp_directory_path() / "svogi-suite-rooms");
+            const scene::Scene s = scene::loadScene(room.gltf);
+            const cpu::RayTracer rt(s);
+            const auto cam = cpu::ReferenceCamera::from(*s.findCamera("front"), kPixels, kPixels);
+            const int samples = std::stoi(argv[3]);
+            const auto start = std::chrono::steady_clock::now();
+            const auto a = cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {samples, 1});
+            const auto b = cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {samples, 2});
+            cpu::writePng(std::filesystem::temp_directory_path() / (room.name + "-noise.png"),
+                          cpu::sideBySide({cpu::toDisplay(a, 10.0f), cpu::toDisplay(b, 10.0f)}, 2));
+            std::printf(
+                "%s: two references of %d samples differ by %.4f (%.1f s each)\n", room.name.c_str(), samples,
+                cpu::relativeMeanAbsoluteError(a, b),
+                0.5 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            return 0;
+        }
+        std::fprintf(stderr,
+                     "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
+                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | reference FILE CAMERA SAMPLES OUT.hdr\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());

@@ -21,7 +21,9 @@ class SuiteRng {
     // The seed is mixed first: consecutive seeds would otherwise give the same stream shifted by one.
     explicit SuiteRng(std::uint64_t seed) : s_(mix(mix(seed ^ 0x632BE59BD9B4E019ull))) {}
     std::uint64_t next() { return mix(s_ += 0x9E3779B97F4A7C15ull); }
-    float uniform(float lo, float hi) { return lo + (hi - lo) * static_cast<float>(next() >> 40) / 16777216.0f; }
+    float uniform(float lo, float hi) {
+        return lo + (hi - lo) * static_cast<float>(next() >> 40) / 16777216.0f;
+    }
     int pick(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
     bool chance(float p) { return uniform(0.0f, 1.0f) < p; }
 
@@ -62,7 +64,8 @@ class Geometry {
                 u[(axis + 1) % 3] = 1.0f;
                 v[(axis + 2) % 3] = 1.0f;
                 if (sign < 0) std::swap(u, v);  // u x v points out of the face
-                const glm::vec3 q[4] = {world(a - u - v), world(a + u - v), world(a + u + v), world(a - u + v)};
+                const glm::vec3 q[4] = {world(a - u - v), world(a + u - v), world(a + u + v),
+                                        world(a - u + v)};
                 for (int k : {0, 1, 2, 0, 2, 3}) tris.push_back(q[k]);
             }
     }
@@ -111,6 +114,12 @@ TestMaterial diffuse(const glm::vec4& colour) {
 glm::vec3 sunTravel(float elevation, float azimuth) {
     return glm::normalize(glm::vec3(std::cos(elevation) * std::cos(azimuth), -std::sin(elevation),
                                     std::cos(elevation) * std::sin(azimuth)));
+}
+
+// Whether the ray from `from` along `travel` meets the floor (y = 0) well inside the room.
+bool landsInside(const glm::vec3& from, const glm::vec3& travel) {
+    const glm::vec3 p = from + travel * (from.y / -travel.y);
+    return std::abs(p.x) < 0.8f && std::abs(p.z) < 0.8f;
 }
 
 SuiteRoom finish(GltfWriter& w, const std::filesystem::path& dir, std::string name, std::string description) {
@@ -183,8 +192,8 @@ SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir) {
         const float along = rng.uniform(-0.4f, 0.4f), height = rng.uniform(0.7f, 1.4f);
         wLo = glm::vec3(along - 0.5f * size.x, height - 0.5f * size.y, along - 0.5f * size.x);
         wHi = glm::vec3(along + 0.5f * size.x, height + 0.5f * size.y, along + 0.5f * size.x);
-        what += format("%s wall opening %.2f x %.2f m; ", std::array{"left", "right", "back"}[wallHole], size.x,
-                       size.y);
+        what += format("%s wall opening %.2f x %.2f m; ", std::array{"left", "right", "back"}[wallHole],
+                       size.x, size.y);
     }
     if (wallHole == 2)
         g.slabWithHole({-1 - t, 0, -1 - t}, {1 + t, 2, -1}, 2, wLo, wHi, back);
@@ -203,17 +212,33 @@ SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir) {
     if (ceilingHole) {
         // Travelling towards +Z at 50-85 degrees: through the opening onto the floor and walls, not in
         // through the open front.
-        const float el = glm::radians(rng.uniform(50.0f, 85.0f)), az = glm::radians(rng.uniform(20.0f, 160.0f));
+        // The beam through the opening's centre lands inside the room (most of it otherwise leaves through
+        // the open front, and the room's indirect light is then mostly what leaks in from the sunlit roof).
+        const glm::vec3 centre(0.5f * (holeLo.x + holeHi.x), 2.0f, 0.5f * (holeLo.z + holeHi.z));
+        float el = 0.0f, az = 0.0f;
+        for (int tries = 0; tries < 64; ++tries) {
+            el = glm::radians(rng.uniform(50.0f, 85.0f));
+            az = glm::radians(rng.uniform(20.0f, 160.0f));
+            if (landsInside(centre, sunTravel(el, az))) break;
+        }
         const float lux = rng.uniform(1.5f, 12.0f);
         w.addSun(sunTravel(el, az), lux);
         what += format("sun %.0f deg high, %.1f lux; ", glm::degrees(el), lux);
     }
     if (kind == kWallSun) {
         // Low sun through the wall opening, travelling away from the open front (+Z component >= 0).
-        const float el = glm::radians(rng.uniform(15.0f, 40.0f));
-        const float az = wallHole == 0   ? glm::radians(rng.uniform(0.0f, 60.0f))
-                         : wallHole == 1 ? glm::radians(rng.uniform(120.0f, 180.0f))
-                                         : glm::radians(rng.uniform(60.0f, 120.0f));
+        const float along = 0.5f * (wLo.x + wHi.x), height = 0.5f * (wLo.y + wHi.y);
+        const glm::vec3 centre = wallHole == 0   ? glm::vec3(-1.0f, height, along)
+                                 : wallHole == 1 ? glm::vec3(1.0f, height, along)
+                                                 : glm::vec3(along, height, -1.0f);
+        float el = 0.0f, az = 0.0f;
+        for (int tries = 0; tries < 64; ++tries) {
+            el = glm::radians(rng.uniform(15.0f, 40.0f));
+            az = wallHole == 0   ? glm::radians(rng.uniform(0.0f, 60.0f))
+                 : wallHole == 1 ? glm::radians(rng.uniform(120.0f, 180.0f))
+                                 : glm::radians(rng.uniform(60.0f, 120.0f));
+            if (landsInside(centre, sunTravel(el, az))) break;
+        }
         const float lux = rng.uniform(1.5f, 12.0f);
         w.addSun(sunTravel(el, az), lux);
         what += format("sun %.0f deg high, %.1f lux; ", glm::degrees(el), lux);
@@ -229,14 +254,16 @@ SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir) {
         const glm::vec2 size(rng.uniform(0.15f, 0.8f), rng.uniform(0.15f, 0.8f));
         const float strength = rng.uniform(4.0f, 40.0f);
         const glm::vec2 c(rng.uniform(-0.5f, 0.5f), rng.uniform(-0.5f, 0.5f));
-        g.box({c.x, 2.0f - 0.005f - 0.015f, c.y}, {0.5f * size.x, 0.015f, 0.5f * size.y}, 0.0f, emitter(strength));
+        g.box({c.x, 2.0f - 0.005f - 0.015f, c.y}, {0.5f * size.x, 0.015f, 0.5f * size.y}, 0.0f,
+              emitter(strength));
         what += format("ceiling panel %.2f x %.2f m, radiance %.0f; ", size.x, size.y, strength);
     }
     if (kind == kWallStrip || kind == kSunAndStrip) {
         const int wall = rng.pick(3);
         const float length = rng.uniform(0.5f, 1.8f), height = rng.uniform(0.04f, 0.15f);
         const float y = rng.chance(0.5f) ? rng.uniform(0.1f, 0.5f) : rng.uniform(1.2f, 1.85f);
-        const float strength = rng.uniform(kind == kSunAndStrip ? 2.0f : 5.0f, kind == kSunAndStrip ? 8.0f : 30.0f);
+        const float strength =
+            rng.uniform(kind == kSunAndStrip ? 2.0f : 5.0f, kind == kSunAndStrip ? 8.0f : 30.0f);
         const float along = rng.uniform(-0.9f + 0.5f * length, 0.9f - 0.5f * length);
         const int m = emitter(strength);
         const float d = 0.015f;  // half its depth off the wall
@@ -299,11 +326,11 @@ SuiteRoom writeSealedRoom(std::uint32_t seed, const std::filesystem::path& dir) 
     // The ground slab under everything, then a closed box standing on it: floor, ceiling and four walls.
     g.box({-3, -0.1f, -3}, {3, 0, 3}, white);
     const glm::vec3 lo(-half.x, 0, -half.z), hi(half.x, 2 * half.y, half.z);
-    g.box({lo.x - t, 2 * half.y, lo.z - t}, {hi.x + t, 2 * half.y + t, hi.z + t}, white);   // ceiling
+    g.box({lo.x - t, 2 * half.y, lo.z - t}, {hi.x + t, 2 * half.y + t, hi.z + t}, white);  // ceiling
     g.box({lo.x - t, 0, lo.z - t}, {hi.x + t, 2 * half.y, lo.z}, white);                   // back
     g.box({lo.x - t, 0, hi.z}, {hi.x + t, 2 * half.y, hi.z + t}, white);                   // front
-    g.box({lo.x - t, 0, lo.z}, {lo.x, 2 * half.y, hi.z}, colour);                           // left
-    g.box({hi.x, 0, lo.z}, {hi.x + t, 2 * half.y, hi.z}, colour);                           // right
+    g.box({lo.x - t, 0, lo.z}, {lo.x, 2 * half.y, hi.z}, colour);                          // left
+    g.box({hi.x, 0, lo.z}, {hi.x + t, 2 * half.y, hi.z}, colour);                          // right
     // A block inside, so that the inside view is not a bare box.
     g.box({rng.uniform(-0.3f, 0.3f), 0.2f, rng.uniform(-0.4f, 0.0f)}, {0.2f, 0.2f, 0.2f},
           rng.uniform(0.0f, 1.5f), white);
@@ -314,8 +341,8 @@ SuiteRoom writeSealedRoom(std::uint32_t seed, const std::filesystem::path& dir) 
     w.addCamera("inside", {0.0f, half.y, hi.z - 0.2f}, {0.0f, 0.9f * half.y, lo.z}, 1.2f);
     w.addCamera("outside", {0.0f, 3.5f, 6.5f}, {0.0f, 1.0f, 0.0f}, 0.7f);
     return finish(w, dir, format("sealed-%u", seed),
-                  format("sealed room %.2f x %.2f x %.2f m, walls %.2f m, sun %.0f deg high, %.1f lux", 2 * half.x,
-                         2 * half.y, 2 * half.z, t, glm::degrees(el), lux));
+                  format("sealed room %.2f x %.2f x %.2f m, walls %.2f m, sun %.0f deg high, %.1f lux",
+                         2 * half.x, 2 * half.y, 2 * half.z, t, glm::degrees(el), lux));
 }
 
 }  // namespace svogi::test
