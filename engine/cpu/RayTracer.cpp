@@ -308,6 +308,10 @@ struct SurfaceSampler {
         const std::size_t n = s.triangleCount();
         const float cell = 0.02f * std::max(1e-6f, glm::length(s.bounds.size()));
         tris.resize(n);
+        std::vector<float> bounds(n);
+        std::vector<glm::vec3> normals(n);
+        std::vector<std::uint8_t> sides(n);  // bit 0: the front faces a receiver, bit 1: the back
+        std::uint32_t subs = 0;
         for (std::size_t t = 0; t < n; ++t) {
             const auto& a = s.vertices[s.indices[3 * t]];
             const glm::vec3 pa = a.position, pb = s.vertices[s.indices[3 * t + 1]].position,
@@ -322,46 +326,54 @@ struct SurfaceSampler {
                 if (l.type == scene::LightType::Directional)
                     irr += l.color * l.intensity * std::abs(glm::dot(nrm, glm::normalize(l.direction)));
             const glm::vec3 lmax = e + glm::vec3(m.baseColorFactor) / kPi * irr;
-            const float bound = std::max({lmax.x, lmax.y, lmax.z});
+            bounds[t] = std::max({lmax.x, lmax.y, lmax.z});
+            normals[t] = nrm;
             const float longest =
                 std::max({glm::length(pb - pa), glm::length(pc - pb), glm::length(pa - pc)});
             Tri& tri = tris[t];
-            tri.first = static_cast<std::uint32_t>(density.size());
-            tri.k = bound > 0.0f ? std::clamp(static_cast<int>(std::ceil(longest / cell)), 1, kMaxSplit) : 1;
+            tri.first = subs;
+            tri.k =
+                bounds[t] > 0.0f ? std::clamp(static_cast<int>(std::ceil(longest / cell)), 1, kMaxSplit) : 1;
             tri.subArea = area / static_cast<float>(tri.k * tri.k);
-            // Which sides face a receiver.
-            bool front = false, back = false;
+            subs += static_cast<std::uint32_t>(2 * tri.k * tri.k);
             for (const auto& r : receivers) {
                 const float h = glm::dot(r - pa, nrm);
-                front |= h > 0.0f;
-                back |= h < 0.0f;
-            }
-            for (int sub = 0; sub < 2 * tri.k * tri.k; ++sub) {
-                const int cellIndex = sub / 2;
-                const bool exists = cellIndex / tri.k + cellIndex % tri.k + (sub % 2) <= tri.k - 1;
-                float d = 0.0f;
-                if (exists && bound > 0.0f) {
-                    glm::vec2 corner[3];
-                    subCorners(tri.k, sub, corner);
-                    const glm::vec2 points[4] = {corner[0], corner[1], corner[2],
-                                                 (corner[0] + corner[1] + corner[2]) / 3.0f};
-                    float best = 0.0f;
-                    for (const glm::vec2& uv : points)
-                        for (int side = 0; side < 2; ++side) {
-                            if (!(side == 0 ? front : back)) continue;
-                            Hit h;
-                            h.triangle = static_cast<std::uint32_t>(t);
-                            h.u = uv.x, h.v = uv.y;
-                            const glm::vec3 L = rt.directDiffuse(rt.surface(h, side == 0 ? -nrm : nrm));
-                            best = std::max({best, L.x, L.y, L.z});
-                        }
-                    d = best + kFloor * bound;
-                }
-                density.push_back(d);
-                total += static_cast<double>(tri.subArea) * d;
-                cdf.push_back(total);
+                sides[t] |= (h > 0.0f ? 1 : 0) | (h < 0.0f ? 2 : 0);
             }
         }
+        // The shadowed radiance of every sub-triangle, triangles in parallel (the same values in any order).
+        density.assign(subs, 0.0f);
+        parallelRows(static_cast<int>(n), [&](int row) {
+            const std::size_t t = static_cast<std::size_t>(row);
+            const Tri& tri = tris[t];
+            if (bounds[t] <= 0.0f) return;
+            for (int sub = 0; sub < 2 * tri.k * tri.k; ++sub) {
+                const int cellIndex = sub / 2;
+                if (cellIndex / tri.k + cellIndex % tri.k + (sub % 2) > tri.k - 1) continue;  // no such sub
+                glm::vec2 corner[3];
+                subCorners(tri.k, sub, corner);
+                const glm::vec2 points[4] = {corner[0], corner[1], corner[2],
+                                             (corner[0] + corner[1] + corner[2]) / 3.0f};
+                float best = 0.0f;
+                for (const glm::vec2& uv : points)
+                    for (int side = 0; side < 2; ++side) {
+                        if ((sides[t] & (1 << side)) == 0) continue;
+                        Hit h;
+                        h.triangle = static_cast<std::uint32_t>(t);
+                        h.u = uv.x, h.v = uv.y;
+                        const glm::vec3 L =
+                            rt.directDiffuse(rt.surface(h, side == 0 ? -normals[t] : normals[t]));
+                        best = std::max({best, L.x, L.y, L.z});
+                    }
+                density[tri.first + static_cast<std::uint32_t>(sub)] = best + kFloor * bounds[t];
+            }
+        });
+        cdf.resize(subs);
+        for (std::size_t t = 0; t < n; ++t)
+            for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(2 * tris[t].k * tris[t].k); ++k) {
+                total += static_cast<double>(tris[t].subArea) * density[tris[t].first + k];
+                cdf[tris[t].first + k] = total;
+            }
     }
     // A point in proportion to area x density: its triangle and barycentrics.
     std::uint32_t pick(float u, float su, float sv, float& bu, float& bv) const {
