@@ -148,6 +148,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         c.pixelScale = static_cast<std::uint32_t>(scale);
         c.footprint = static_cast<std::uint32_t>(settings.footprint);
         c.nearField = settings.nearField ? 1u : 0u;
+        c.clipBehind = settings.clipBehind ? 1u : 0u;
         coneSet(count, aperture, c.cones);
         coneParams_.update(c);
         coneParams_.bind(gpu::kUboPassExtra);

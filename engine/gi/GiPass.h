@@ -31,6 +31,7 @@ struct GiSettings {
     bool halfResolution = false;
     Footprint footprint = Footprint::Wide;
     bool nearField = true;
+    bool clipBehind = true;
     bool stopAtWall = true;
     float wallTransmittance = 0.5f;
     float wallMargin = 1.25f;
@@ -111,6 +112,12 @@ struct GiSettings {
                  .label = "near-field probe",
                  .help = "probe the first voxel from the surface point itself (light right beside it)",
                  .cli = "near-field"}),
+            field<&S::clipBehind>(
+                {.key = "clip_behind",
+                 .label = "clip behind the surface",
+                 .help = "leave out the nodes that reach behind the receiving surface (what lies beyond its "
+                         "wall, such as a sunlit roof)",
+                 .cli = "clip-behind"}),
             field<&S::stopAtWall>(
                 {.key = "stop_at_wall",
                  .label = "stop cones at walls",

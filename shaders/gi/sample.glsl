@@ -117,21 +117,40 @@ float trilinearWeight(vec3 f, ivec3 o) {
     return w.x * w.y * w.z;
 }
 
+// The receiver's plane while a cone marches (gClipBehind): a node that reaches behind it holds the receiver's
+// own wall and whatever lies on the wall's far side, and its directional values show that far side first
+// (a ray travelling down through a ceiling's node sees the sunlit roof above the ceiling before the ceiling
+// itself). Such nodes are left out of the trilinear sum and the others' weights renormalized, so the sample
+// is what lies in front of the receiver. Without this, sunlit outer walls and roofs lit their rooms'
+// insides (the suite's sunlit rooms carried 1.3-3.7 times the reference's indirect light).
+vec3 gPlanePoint = vec3(0.0), gPlaneNormal = vec3(0.0);
+bool gClipBehind = false;
+
 Sample sampleLevel(vec3 p, uint level, vec3 apex) {
     float size = octree.side / float(1u << level);
     ivec3 b;
     vec3 f;
     trilinearCell(p, level, b, f);
     Sample acc = Sample(vec3(0.0), 0.0);
+    float used = 0.0;
+    // How far a node reaches from its centre along the plane's normal.
+    float reach = 0.5 * size * (abs(gPlaneNormal.x) + abs(gPlaneNormal.y) + abs(gPlaneNormal.z));
     for (uint i = 0u; i < 8u; ++i) {
         ivec3 o = ivec3(octantOffset(i));
         float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
-        vec3 seen = octree.origin + (vec3(b + o) + 0.5) * size - apex;
+        vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;
+        if (gClipBehind && dot(centre - gPlanePoint, gPlaneNormal) < reach) continue;
+        used += w;
+        vec3 seen = centre - apex;
         float len = length(seen);
         Sample s = nodeSample(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0), level);
         acc.radiance += w * s.radiance;
         acc.opacity += w * s.opacity;
+    }
+    if (gClipBehind && used > 0.0) {
+        acc.radiance /= used;
+        acc.opacity /= used;
     }
     return acc;
 }
@@ -278,6 +297,7 @@ struct ConeMarch {
     float wallMargin;         // how far past the hit the cone still gathers, x the hit's distance
     bool wideFootprint;       // four samples across wide cones
     bool nearField;           // probe the first voxel from the surface point itself
+    bool clipBehind;          // leave out nodes that reach behind the receiver's plane (sampleLevel)
 };
 
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
@@ -294,6 +314,8 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
     float dist = startDist;
+    gPlanePoint = surface;
+    gPlaneNormal = surfaceNormal;
     // A cone sees nothing beyond the first wall its axis meets: coarse nodes past it would mix in what lies
     // on the wall's other side (the main source of light leaking into closed rooms).
     float hit = maxDist;
@@ -303,6 +325,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         walled = hit < maxDist;
         maxDist = min(maxDist, hit * m.wallMargin + leaf);
     }
+    gClipBehind = m.clipBehind;
     for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
         float diameter = max(leaf, 2.0 * tanHalf * dist);
         // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)
@@ -322,6 +345,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         if (dist < aoDist) aoAlpha = alpha;
         dist += step;
     }
+    gClipBehind = false;
     // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit are
     // what the whole cone sees. The march, which starts off the surface, misses such walls (a ceiling
     // right beside an emitter's edge).

@@ -340,7 +340,8 @@ struct ConeParams {
     uint pixelScale;            // G-buffer pixels per traced pixel along each axis (1 full, 2 half)
     uint footprint;             // kFootprint*
     uint nearField;             // 0/1: probe the first voxel from the surface point itself
-    uint _pad0, _pad1;          // the cone table starts on 16 bytes
+    uint clipBehind;            // 0/1: leave out nodes that reach behind the receiver's plane
+    uint _pad0;                 // the cone table starts on 16 bytes
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// The generated suite of rooms (issue #10): Cornell-like rooms built from a seed, varying what matters to cone
-// tracing: openings in the ceiling and walls, sun direction and illuminance, emissive panels and strips
+// The generated suite of rooms (issue #10): Cornell-like rooms built from a seed, varying what matters to
+// cone tracing: openings in the ceiling and walls, sun direction and illuminance, emissive panels and strips
 // (size, strength, place), blocks (size, rotation, colour), wall colours and thicknesses, narrow gaps and
 // camera heights; and sealed rooms that must stay dark inside.
 //
@@ -20,7 +20,9 @@ inline constexpr int kSuiteTuningRooms = 16;  // seeds 1 .. 16; the rest are hel
 inline constexpr std::uint32_t kSuiteFirstSealedSeed = 101;
 inline constexpr int kSuiteSealedRooms = 4;
 
-inline bool isHeldOut(std::uint32_t seed) { return seed > static_cast<std::uint32_t>(kSuiteTuningRooms); }
+inline bool isHeldOut(std::uint32_t seed) {
+    return seed > static_cast<std::uint32_t>(kSuiteTuningRooms);
+}
 
 struct SuiteRoom {
     std::filesystem::path gltf;  // the written file

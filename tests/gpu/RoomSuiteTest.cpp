@@ -1,0 +1,233 @@
+// The generated room suite (tests/support/RoomSuite.h) against its cached CPU references: indirect-diffuse
+// relative MAE and energy per room at 128^3, 128x128, default cones, the ideal CPU cone tracer's figure
+// beside each, direct-diffuse against the exact CPU value, and the leak of the sealed variants.
+//
+// CI runs a handful of rooms from each half (RoomSuite.HandfulOfRooms); the whole sweep, which writes the
+// tables and images of docs/quality.md, is disabled by default:
+//   build/tests/svogi_gpu_tests --gtest_also_run_disabled_tests --gtest_filter='RoomSuite.DISABLED_*'
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+
+#include "cpu/RayTracer.h"
+#include "support/GltfWriter.h"
+#include "support/GpuTest.h"
+#include "support/RoomSuite.h"
+
+using namespace svogi;
+
+namespace {
+
+constexpr int kPixels = 128;
+constexpr int kLevels = 7;  // 128^3
+
+struct HandfulBound {
+    std::uint32_t seed;
+    double mae;
+};
+// Rooms of both halves and every lighting kind: their relative MAE when the suite
+// was made (docs/quality.md, 2026-12-15) plus 0.05.
+constexpr HandfulBound kHandful[] = {
+    {6, 0.27},   // tuning: sun through the ceiling and a wall strip (0.221)
+    {9, 0.38},   // tuning: ceiling panel (0.331)
+    {18, 0.35},  // held out: sun through the ceiling and a wall strip (0.299)
+    {20, 0.43},  // held out: sun through a wall opening (0.383)
+    {22, 0.39},  // held out: wall strip (0.336)
+    {23, 0.32},  // held out: floor panel (0.273)
+};
+// The target is 1.5 %; the four sealed variants leak 0.72 - 2.31 % (docs/quality.md).
+constexpr double kSealedLeakBound = 0.02;
+
+const nlohmann::json& manifest() {
+    static const nlohmann::json m = [] {
+        std::ifstream in(test::suiteReferenceDir() / "manifest.json");
+        if (!in)
+            throw std::runtime_error(
+                "tests/suite/references/manifest.json is missing: run scripts/suite-references.sh");
+        return nlohmann::json::parse(in);
+    }();
+    return m;
+}
+
+std::filesystem::path roomsDir() {
+    return test::testOutputDir("suite-rooms");
+}
+
+struct RoomResult {
+    std::string name, description;
+    bool heldOut = false;
+    double mae = 0, energy = 0;            // GPU indirect-diffuse against the reference
+    double idealMae = 0, idealEnergy = 0;  // the ideal cone tracer against the reference
+    double directMae = 0;                  // GPU direct-diffuse against the exact CPU image
+    cpu::ImageF gpu, reference, ideal;
+};
+
+RoomResult measureRoom(std::uint32_t seed) {
+    const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
+    const auto& entry = manifest().at(room.name);
+    if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
+        throw std::runtime_error(room.name +
+                                 ": the cached reference is of another version of the room: run "
+                                 "scripts/suite-references.sh");
+    const scene::Scene s = scene::loadScene(room.gltf);
+    const scene::Camera& cam = *s.findCamera("front");
+    RoomResult r;
+    r.name = room.name;
+    r.description = room.description;
+    r.heldOut = test::isHeldOut(seed);
+    r.reference = cpu::readHdr(test::suiteReferenceDir() / (room.name + "-indirect.hdr"));
+    r.ideal = cpu::readHdr(test::suiteReferenceDir() / (room.name + "-ideal.hdr"));
+    frame::Renderer renderer(test::glContext().info(), s);
+    renderer.octree().settings.levels = kLevels;
+    r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
+    const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
+    const cpu::RayTracer rt(s);
+    const auto directRef =
+        cpu::renderDirectDiffuse(rt, cpu::ReferenceCamera::from(cam, kPixels, kPixels), kPixels, kPixels);
+    r.mae = cpu::relativeMeanAbsoluteError(r.gpu, r.reference);
+    r.energy = cpu::meanValue(r.gpu) / cpu::meanValue(r.reference);
+    r.idealMae = cpu::relativeMeanAbsoluteError(r.ideal, r.reference);
+    r.idealEnergy = cpu::meanValue(r.ideal) / cpu::meanValue(r.reference);
+    r.directMae = cpu::relativeMeanAbsoluteError(direct, directRef);
+    // GPU | reference | ideal cones (indirect), then GPU | CPU direct, for people.
+    const float exposure = static_cast<float>(0.18 / std::max(1e-6, cpu::meanValue(r.reference)));
+    const float directExposure = static_cast<float>(0.18 / std::max(1e-6, cpu::meanValue(directRef)));
+    cpu::writePng(test::testOutputDir("suite") / (room.name + ".png"),
+                  cpu::sideBySide({cpu::toDisplay(r.gpu, exposure), cpu::toDisplay(r.reference, exposure),
+                                   cpu::toDisplay(r.ideal, exposure), cpu::toDisplay(direct, directExposure),
+                                   cpu::toDisplay(directRef, directExposure)}));
+    return r;
+}
+
+// Inside the sealed room over the sun-lit outside, as tests/gpu/IndirectAccuracyTest's sealed room.
+double sealedLeak(std::uint32_t seed, std::string* description = nullptr) {
+    const test::SuiteRoom room = test::writeSealedRoom(seed, roomsDir());
+    if (description) *description = room.description;
+    const scene::Scene s = scene::loadScene(room.gltf);
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = kLevels;
+    const auto in = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
+    const auto out = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
+    return cpu::meanValue(in.hdr) / cpu::meanValue(out.hdr);
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+void printRow(const RoomResult& r) {
+    std::printf("| %s | %s | %.3f | %.2f | %.3f | %.2f | %.3f | %s |\n", r.name.c_str(),
+                r.heldOut ? "held-out" : "tuning", r.mae, r.energy, r.idealMae, r.idealEnergy, r.directMae,
+                r.description.c_str());
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+class RoomSuite : public test::GpuTest {};
+
+// The cache is what the generator and the reference tool make today: same rooms (file hash), and two
+// references of each differ by at most 0.03.
+TEST_F(RoomSuite, CachedReferencesMatchTheGenerator) {
+    for (std::uint32_t seed = 1; seed <= test::kSuiteRooms; ++seed) {
+        const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
+        ASSERT_TRUE(manifest().contains(room.name)) << room.name << " has no cached reference";
+        const auto& e = manifest().at(room.name);
+        EXPECT_EQ(e.at("hash").get<std::string>(), std::to_string(room.hash))
+            << room.name << ": stale reference, run scripts/suite-references.sh";
+        EXPECT_LE(e.at("seed_difference").get<double>(), 0.03) << room.name;
+        EXPECT_TRUE(std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-indirect.hdr")));
+        EXPECT_TRUE(std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-ideal.hdr")));
+    }
+}
+
+// A few rooms of each half within bounds a regression would break: the figures measured when the suite was
+// made plus a margin, not the targets (median 0.22, max 0.30 on the held-out half), which the tracer
+// does not meet yet (docs/quality.md says by how much).
+TEST_F(RoomSuite, HandfulOfRooms) {
+    for (const HandfulBound b : kHandful) {
+        const RoomResult r = measureRoom(b.seed);
+        printRow(r);
+        EXPECT_LE(r.mae, b.mae) << r.name;
+        EXPECT_GT(r.energy, 0.5) << r.name;
+        EXPECT_LT(r.energy, 1.5) << r.name;
+        EXPECT_LE(r.directMae, 0.05) << r.name << " direct-diffuse";
+    }
+}
+
+TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
+    for (int k = 0; k < test::kSuiteSealedRooms; k += 2) {  // two of the four in CI; the sweep has all
+        std::string what;
+        const double leak = sealedLeak(test::kSuiteFirstSealedSeed + static_cast<std::uint32_t>(k), &what);
+        std::printf("sealed-%u leak %.2f %% (%s)\n", test::kSuiteFirstSealedSeed + k, 100.0 * leak,
+                    what.c_str());
+        EXPECT_LE(leak, kSealedLeakBound) << what;
+    }
+}
+
+TEST(RoomSuiteSweep, DISABLED_AllRooms) {
+    std::vector<RoomResult> results;
+    std::printf(
+        "| room | half | relative MAE | energy | ideal cones MAE | ideal energy | direct MAE | room |\n");
+    std::printf("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n");
+    for (std::uint32_t seed = 1; seed <= test::kSuiteRooms; ++seed) {
+        results.push_back(measureRoom(seed));
+        printRow(results.back());
+    }
+    nlohmann::json out = nlohmann::json::object();
+    for (bool held : {false, true}) {
+        std::vector<double> mae, energy, ideal;
+        for (const auto& r : results)
+            if (r.heldOut == held) {
+                mae.push_back(r.mae);
+                energy.push_back(r.energy);
+                ideal.push_back(r.idealMae);
+            }
+        const char* half = held ? "held-out" : "tuning";
+        std::printf("%s: median MAE %.3f, max %.3f, median energy %.2f, ideal cones median %.3f max %.3f\n",
+                    half, median(mae), *std::max_element(mae.begin(), mae.end()), median(energy),
+                    median(ideal), *std::max_element(ideal.begin(), ideal.end()));
+        out[half] = {{"median_mae", median(mae)},
+                     {"max_mae", *std::max_element(mae.begin(), mae.end())},
+                     {"median_energy", median(energy)},
+                     {"ideal_median_mae", median(ideal)},
+                     {"ideal_max_mae", *std::max_element(ideal.begin(), ideal.end())}};
+    }
+    for (const auto& r : results)
+        out["rooms"][r.name] = {{"held_out", r.heldOut},
+                                {"mae", r.mae},
+                                {"energy", r.energy},
+                                {"ideal_mae", r.idealMae},
+                                {"ideal_energy", r.idealEnergy},
+                                {"direct_mae", r.directMae},
+                                {"description", r.description}};
+    std::vector<double> leaks;
+    for (int k = 0; k < test::kSuiteSealedRooms; ++k) {
+        std::string what;
+        const std::uint32_t seed = test::kSuiteFirstSealedSeed + static_cast<std::uint32_t>(k);
+        leaks.push_back(sealedLeak(seed, &what));
+        std::printf("sealed-%u leak %.2f %% (%s)\n", seed, 100.0 * leaks.back(), what.c_str());
+        out["sealed"]["sealed-" + std::to_string(seed)] = {{"leak", leaks.back()}, {"description", what}};
+    }
+    // The worst three held-out rooms: GPU | reference | ideal cones, each at 2x, exposure from the reference.
+    const auto dir = test::testOutputDir("suite");
+    std::vector<const RoomResult*> held;
+    for (const auto& r : results)
+        if (r.heldOut) held.push_back(&r);
+    std::sort(held.begin(), held.end(), [](auto* a, auto* b) { return a->mae > b->mae; });
+    for (size_t k = 0; k < std::min<size_t>(3, held.size()); ++k) {
+        const RoomResult& r = *held[k];
+        const float exposure = static_cast<float>(0.18 / std::max(1e-6, cpu::meanValue(r.reference)));
+        cpu::writePng(dir / ("worst-" + std::to_string(k + 1) + "-" + r.name + ".png"),
+                      cpu::sideBySide({cpu::toDisplay(r.gpu, exposure), cpu::toDisplay(r.reference, exposure),
+                                       cpu::toDisplay(r.ideal, exposure)},
+                                      2));
+        out["worst"].push_back(r.name);
+    }
+    std::ofstream(dir / "suite.json") << out.dump(1) << "\n";
+    std::printf("wrote %s\n", (dir / "suite.json").c_str());
+}
