@@ -11,6 +11,7 @@ packages=(
   libcli11-dev libspdlog-dev googletest libgtest-dev
   xvfb xauth
   clang libclang-rt-14-dev
+  nodejs
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Every glTF the project writes or ships, through the Khronos glTF-Validator: assets/scenes, the generated room
+# suite, Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
+# installed on first use into build/tools (a developer tool: the build itself downloads nothing). With
+# --optional (scripts/test.sh), a machine that cannot install it says so and the check is skipped.
+#   bash scripts/validate-gltf.sh [BUILD_DIR] [--optional]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${1:-${SVOGI_BUILD_DIR:-build}}
+optional=${2:-}
+tools="$build_dir/tools"
+if [ ! -f "$tools/node_modules/gltf-validator/index.js" ]; then
+    if ! command -v npm >/dev/null || ! command -v node >/dev/null ||
+        ! npm install --prefix "$tools" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 >/dev/null 2>&1; then
+        echo "validate-gltf: cannot install the npm package gltf-validator (needs node, npm and the network)" >&2
+        [ "$optional" = --optional ] && { echo "validate-gltf: skipped" >&2; exit 0; }
+        exit 1
+    fi
+fi
+rooms=$(mktemp -d)
+trap 'rm -rf "$rooms"' EXIT
+"$build_dir/tests/svogi_suite" write "$rooms" >/dev/null
+node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf
