@@ -191,6 +191,7 @@ int runView(const ViewOptions& o) {
     ui::ImGuiLayer ui(window.handle());
 
     PanelState panel;
+    panel.chosen = chosen;
     for (const auto& c : s.cameras) panel.cameraNames.push_back(c.name);
     panel.cameraNames.push_back("free");
     FlyCamera fly;

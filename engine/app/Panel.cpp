@@ -12,6 +12,7 @@ void drawPanel(frame::Renderer& r, PanelState& s) {
     ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, ImGui::GetIO().DisplaySize.y - 16)),
                              ImGuiCond_FirstUseEver);
     ImGui::Begin("svogi");
+    if (!s.chosen.empty()) ImGui::TextWrapped("%s", s.chosen.c_str());
     const auto& prof = r.profiler();
     double total = 0.0;
     for (const auto& [name, ms] : prof.lastFrame()) total += ms;

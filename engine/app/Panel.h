@@ -17,6 +17,7 @@ struct PanelState {
     bool cameraChanged = false;
     std::string lastShaderMessage;
     bool reloadRequested = false;
+    std::string chosen;  // what the software-renderer preset picked (frame::applyOptions), shown on top
 };
 
 void drawPanel(frame::Renderer& renderer, PanelState& state);

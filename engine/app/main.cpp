@@ -158,6 +158,10 @@ int main(int argc, char** argv) {
         }
         if (*viewCmd) {
             finishCommon(view.common, viewStrings);
+            // What the user set: the software-renderer preset of `view` leaves those alone.
+            for (const CLI::Option* opt : viewCmd->get_options())
+                if (opt->count() > 0 && opt->get_name().rfind("--", 0) == 0)
+                    view.common.frame.given.insert(opt->get_name().substr(2));
             return app::runView(view);
         }
         if (*benchCmd) {

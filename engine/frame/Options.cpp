@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace svogi::frame {
 
@@ -37,10 +38,29 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
         r.sun.elevationDeg = o.sun->y;
         r.sun.illuminance = o.sun->z;
     }
-    // Full-resolution cone tracing takes seconds per frame on a software renderer: keep a window usable.
-    const bool autoHalf = o.trace == TraceResolution::Auto && interactive && r.softwareRenderer();
+    // Full-resolution cone tracing and a 256^3 rebuild take seconds per frame on a software renderer: keep a
+    // window usable (docs/performance.md measures the preset).
+    const bool preset = interactive && r.softwareRenderer();
+    const bool autoHalf = o.trace == TraceResolution::Auto && preset;
     r.gi().settings.halfResolution = o.trace == TraceResolution::Half || autoHalf;
-    return autoHalf ? "cone tracing at half resolution on a software renderer (--trace full to change)" : "";
+    std::vector<std::string> chose;
+    if (autoHalf) chose.push_back("half-resolution trace (--trace)");
+    if (preset && !o.given.count("resolution") && r.octree().settings.levels > kSoftwarePreset.levels) {
+        r.octree().settings.levels = kSoftwarePreset.levels;
+        chose.push_back(std::to_string(1 << kSoftwarePreset.levels) + "^3 octree (--resolution)");
+    }
+    if (preset && !o.given.count("footprint") && r.gi().settings.footprint != kSoftwarePreset.footprint) {
+        r.gi().settings.footprint = kSoftwarePreset.footprint;
+        chose.push_back("narrow footprint (--footprint)");
+    }
+    if (preset && !o.given.count("cones") && r.gi().settings.coneCount > kSoftwarePreset.cones) {
+        r.gi().settings.coneCount = kSoftwarePreset.cones;
+        chose.push_back(std::to_string(kSoftwarePreset.cones) + " cones (--cones)");
+    }
+    if (chose.empty()) return "";
+    std::string line = "software renderer: ";
+    for (size_t i = 0; i < chose.size(); ++i) line += (i ? ", " : "") + chose[i];
+    return line;
 }
 
 }  // namespace svogi::frame

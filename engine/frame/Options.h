@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include <optional>
+#include <set>
 #include <string>
 
 #include "frame/Renderer.h"
@@ -27,6 +28,7 @@ struct FrameOptions {
     voxel::VoxelDebugSettings voxelDebug;  // the voxels view (its level comes from voxels:K)
     TraceResolution trace = TraceResolution::Auto;
     std::optional<glm::vec3> sun;  // azimuth (deg), elevation (deg), illuminance (lux); else the scene's
+    std::set<std::string> given;   // command-line option names the user set (without "--")
 
     static constexpr auto fields() {
         return std::tuple{settings::field<&FrameOptions::trace>(
@@ -40,11 +42,21 @@ struct FrameOptions {
     }
 };
 
+// What `svogi view` uses on a software renderer unless told otherwise (applyOptions).
+struct SoftwarePreset {
+    int levels;
+    gi::Footprint footprint;
+    int cones;
+};
+inline constexpr SoftwarePreset kSoftwarePreset{7, gi::Footprint::Narrow, 4};
+
 // "AZIMUTH,ELEVATION,LUX", each in SunSettings' range; throws std::invalid_argument naming --sun.
 glm::vec3 parseSun(const std::string& text);
 
-// Gives each pass its settings and the sun its override; `interactive` decides what --trace auto means.
-// Returns a line that says what auto chose, or an empty string.
+// Gives each pass its settings and the sun its override. `interactive` on a software renderer (`svogi view`
+// on llvmpipe) also picks a cheaper frame where the user did not set the option: the trace at half
+// resolution (--trace auto), a 128^3 octree, the narrow footprint and 4 cones (kSoftwarePreset). Returns a
+// line that says what it chose, or an empty string.
 std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive);
 
 }  // namespace svogi::frame
