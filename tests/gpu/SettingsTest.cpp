@@ -10,6 +10,7 @@
 #include "frame/Options.h"
 #include "frame/Renderer.h"
 #include "render/LightingPass.h"
+#include "support/GpuTest.h"
 #include "voxel/VoxelDebugPass.h"
 
 using namespace svogi;
@@ -129,4 +130,40 @@ TEST(Settings, TheSunIsCheckedAgainstItsTable) {
     EXPECT_EQ(frame::parseSun("30,50,5"), glm::vec3(30, 50, 5));
     for (const char* bad : {"30,50", "30,50,-1", "30,95,5", "400,50,5", "30,50,1000", "a,b,c", "30,50,5,1"})
         EXPECT_THROW(frame::parseSun(bad), std::invalid_argument) << bad;
+}
+
+// `svogi view` on a software renderer takes a cheaper frame where the command line is silent, and keeps what
+// it sets; `render` and `bench` (not interactive) take the settings as given.
+TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
+    const scene::Scene s =
+        scene::loadScene(std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/scenes/cornell-sun.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    ASSERT_TRUE(r.softwareRenderer()) << "this test expects llvmpipe";
+    frame::FrameOptions o;
+    std::string line = frame::applyOptions(o, r, true);
+    EXPECT_EQ(r.octree().settings.levels, frame::kSoftwarePreset.levels);
+    EXPECT_EQ(r.gi().settings.footprint, frame::kSoftwarePreset.footprint);
+    EXPECT_EQ(r.gi().settings.coneCount, frame::kSoftwarePreset.cones);
+    EXPECT_TRUE(r.gi().settings.halfResolution);
+    for (const char* option : {"--trace", "--resolution", "--footprint", "--cones"})
+        EXPECT_NE(line.find(option), std::string::npos) << line;
+
+    o.octree.levels = 8;
+    o.gi.footprint = gi::Footprint::Wide;
+    o.gi.coneCount = 6;
+    o.trace = frame::TraceResolution::Full;
+    o.given = {"resolution", "footprint", "cones", "trace"};
+    line = frame::applyOptions(o, r, true);
+    EXPECT_EQ(r.octree().settings.levels, 8);
+    EXPECT_EQ(r.gi().settings.footprint, gi::Footprint::Wide);
+    EXPECT_EQ(r.gi().settings.coneCount, 6);
+    EXPECT_FALSE(r.gi().settings.halfResolution);
+    EXPECT_EQ(line, "");
+
+    o.given.clear();
+    o.trace = frame::TraceResolution::Auto;
+    EXPECT_EQ(frame::applyOptions(o, r, false), "");
+    EXPECT_EQ(r.octree().settings.levels, 8);
+    EXPECT_EQ(r.gi().settings.coneCount, 6);
+    EXPECT_FALSE(r.gi().settings.halfResolution);
 }
