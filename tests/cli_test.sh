@@ -38,6 +38,7 @@ printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
 expect_error "eye equals target" "same point" render "$scene" --out "$out/x.png" --eye 1,2,3 --target 1,2,3 --log-level off
 expect_error "sun below zero lux" "--sun" render "$scene" --out "$out/x.png" --sun 10,40,-3 --log-level off
+expect_error "negative time" "--time" render "$scene" --out "$out/x.png" --time -1 --log-level off
 expect_error "unwritable output found first" "cannot write" render "$scene" --out /proc/svogi-nope/x.png --log-level off
 expect_error "garbage byte escaped" 'bad\\x01name' render "$out/bad$(printf '\001')name.gltf" --out "$out/x.png" --log-level off
 msg=$("$svogi" render "$out/bad$(printf '\001')name.gltf" --out "$out/x.png" 2>&1 >/dev/null)

@@ -46,11 +46,11 @@ glm::vec3 parseVec3(const std::string& s, const char* what) {
 
 namespace {
 
-scene::Scene loadReported(const std::string& file) {
+scene::Scene loadReported(const std::string& file, const std::optional<double>& time) {
     const auto t0 = std::chrono::steady_clock::now();
     scene::Scene s;
     try {
-        s = scene::loadScene(file);
+        s = scene::loadScene(file, {time});
     } catch (const std::bad_alloc&) {  // a size the file asks for that memory cannot hold: name the file
         throw std::runtime_error(file + ": out of memory while loading");
     } catch (const std::length_error&) {
@@ -62,6 +62,9 @@ scene::Scene loadReported(const std::string& file) {
                  s.triangleCount(), s.materials.size(), s.images.size(), s.lights.size(), s.cameras.size(),
                  ms);
     if (scene::needsDefaultSun(s)) spdlog::info("{}: nothing lights the scene, a default sun is used", file);
+    if (s.animationCount > 0)
+        spdlog::info("{}: {} animation(s), {:.2f} s; {}", file, s.animationCount, s.animationDuration,
+                     time ? "posed at " + std::to_string(*time) + " s" : "not played (--time poses them)");
     return s;
 }
 
@@ -146,7 +149,7 @@ int runRender(const RenderOptions& o) {
         throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
     cpu::checkWritable(o.out);  // before the render, not after it
     const frame::View view = *frame::parseView(o.view);
-    scene::Scene s = loadReported(o.common.scene);
+    scene::Scene s = loadReported(o.common.scene, o.common.time);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);
@@ -182,7 +185,7 @@ int runRender(const RenderOptions& o) {
 
 int runView(const ViewOptions& o) {
     if (!o.screenshot.empty()) cpu::checkWritable(o.screenshot);
-    scene::Scene s = loadReported(o.common.scene);
+    scene::Scene s = loadReported(o.common.scene, o.common.time);
     platform::Window window(o.common.width, o.common.height,
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
     frame::Renderer renderer(window.info(), s);
@@ -252,7 +255,7 @@ int runView(const ViewOptions& o) {
 
 int runBench(const BenchOptions& o) {
     if (!o.json.empty()) cpu::checkWritable(o.json);
-    scene::Scene s = loadReported(o.common.scene);
+    scene::Scene s = loadReported(o.common.scene, o.common.time);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);

@@ -59,6 +59,10 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)")
         ->check(CLI::Range(1.0f, 179.0f));
     cmd->add_option("--sun", s.sun, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
+    cmd->add_option("--time", o.time,
+                    "scene time in seconds: every node an animation targets is posed as it is then (times "
+                    "past an animation's keys hold its first or last)")
+        ->check(CLI::Range(0.0, 1e9));
     app::addSettingsOptions(cmd, o.frame.octree, "Octree");
     app::addSettingsOptions(cmd, o.frame.gi, "Global illumination");
     app::addSettingsOptions(cmd, o.frame, "Global illumination");

@@ -693,11 +693,148 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
     }
 }
 
+// ---- animations (glTF 2.0, 3.11) -------------------------------------------------------------------------
+enum class Interpolation { Step, Linear, CubicSpline };
+
+// The value of one channel at time t: keys clamp at both ends; STEP holds the last key; LINEAR interpolates
+// (rotations by spherical interpolation along the shorter arc); CUBICSPLINE is the Hermite spline whose
+// tangents are scaled by the key interval (outputs per key: in-tangent, value, out-tangent). Rotations are
+// normalized.
+glm::vec4 sampleChannel(const AccessorView& in, const AccessorView& out, Interpolation interp, bool rotation,
+                        double t) {
+    const size_t n = in.count;
+    const bool cubic = interp == Interpolation::CubicSpline;
+    const auto value = [&](size_t k) { return out.vec(cubic ? 3 * k + 1 : k); };
+    const auto finish = [&](glm::vec4 v) {
+        if (!rotation) return v;
+        const float len = glm::length(v);
+        return len > 0.0f ? v / len : glm::vec4(0, 0, 0, 1);
+    };
+    if (n == 1 || t <= in.component(0, 0)) return finish(value(0));
+    if (t >= in.component(n - 1, 0)) return finish(value(n - 1));
+    size_t lo = 0, hi = n - 1;  // in[lo] <= t < in[hi]
+    while (hi - lo > 1) {
+        const size_t mid = (lo + hi) / 2;
+        (in.component(mid, 0) <= t ? lo : hi) = mid;
+    }
+    const double t0 = in.component(lo, 0), t1 = in.component(hi, 0);
+    const float dt = static_cast<float>(t1 - t0), s = static_cast<float>((t - t0) / (t1 - t0));
+    if (interp == Interpolation::Step) return finish(value(lo));
+    if (interp == Interpolation::Linear) {
+        const glm::vec4 a = value(lo), b = value(hi);
+        if (!rotation) return glm::mix(a, b, s);
+        const glm::quat qa(a.w, a.x, a.y, a.z);
+        glm::quat qb(b.w, b.x, b.y, b.z);
+        if (glm::dot(qa, qb) < 0.0f) qb = -qb;  // the shorter arc
+        const glm::quat q = glm::slerp(qa, qb, s);
+        return finish(glm::vec4(q.x, q.y, q.z, q.w));
+    }
+    const float s2 = s * s, s3 = s2 * s;
+    const glm::vec4 v0 = value(lo), b0 = out.vec(3 * lo + 2), v1 = value(hi), a1 = out.vec(3 * hi);
+    return finish((2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * dt * b0 + (-2 * s3 + 3 * s2) * v1 +
+                  (s3 - s2) * dt * a1);
+}
+
+// Checks every animation (a malformed one is an error at load, whatever the time) and, with a time, poses
+// the nodes they target by writing their translation, rotation and scale into the model.
+void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optional<double>& time) {
+    struct Pose {
+        size_t node;
+        int path;  // 0 translation, 1 rotation, 2 scale
+        glm::vec4 value;
+    };
+    std::vector<Pose> poses;
+    bool warnedWeights = false;
+    double duration = 0.0;
+    for (size_t ai = 0; ai < model.animations.size(); ++ai) {
+        const auto& anim = model.animations[ai];
+        const std::string an = "animations[" + std::to_string(ai) + "]";
+        for (size_t ci = 0; ci < anim.channels.size(); ++ci) {
+            const auto& ch = anim.channels[ci];
+            const std::string cp = an + ".channels[" + std::to_string(ci) + "]";
+            if (ch.sampler < 0 || static_cast<size_t>(ch.sampler) >= anim.samplers.size())
+                ctx.fail(cp + ".sampler " + std::to_string(ch.sampler) + " does not exist");
+            if (ch.target_node < 0 || static_cast<size_t>(ch.target_node) >= model.nodes.size())
+                ctx.fail(cp + ".target.node " + std::to_string(ch.target_node) + " does not exist");
+            const size_t node = static_cast<size_t>(ch.target_node);
+            int path = -1;
+            if (ch.target_path == "translation")
+                path = 0;
+            else if (ch.target_path == "rotation")
+                path = 1;
+            else if (ch.target_path == "scale")
+                path = 2;
+            else if (ch.target_path == "weights") {
+                if (!warnedWeights)
+                    ctx.warn(an + " animates morph-target weights, which are not supported (ignored)");
+                warnedWeights = true;
+                continue;
+            } else {
+                ctx.fail(cp + ".target.path '" + ch.target_path +
+                         "' is not translation, rotation, scale or weights");
+            }
+            if (model.nodes[node].matrix.size() == 16)
+                ctx.fail(cp + " animates " + nodeName(model, node) +
+                         ", which has a matrix (animated nodes take TRS)");
+            const auto& smp = anim.samplers[static_cast<size_t>(ch.sampler)];
+            const std::string sp = an + ".samplers[" + std::to_string(ch.sampler) + "]";
+            Interpolation interp = Interpolation::Linear;
+            if (smp.interpolation == "STEP")
+                interp = Interpolation::Step;
+            else if (smp.interpolation == "CUBICSPLINE")
+                interp = Interpolation::CubicSpline;
+            else if (!smp.interpolation.empty() && smp.interpolation != "LINEAR")
+                ctx.fail(sp + ".interpolation '" + smp.interpolation +
+                         "' is not LINEAR, STEP or CUBICSPLINE");
+            const AccessorView in = viewAccessor(ctx, smp.input, sp + ".input");
+            if (in.components != 1 || in.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                ctx.fail(sp + ".input is not a SCALAR float accessor of key times");
+            if (in.count == 0) ctx.fail(sp + ".input has no keys");
+            for (size_t k = 0; k < in.count; ++k) {
+                const double tk = in.component(k, 0);
+                if (!std::isfinite(tk) || tk < 0.0)
+                    ctx.fail(sp + ".input key " + std::to_string(k) + " is " + number(tk) +
+                             ", not a finite time >= 0");
+                if (k > 0 && tk <= in.component(k - 1, 0))
+                    ctx.fail(sp + ".input times do not increase (key " + std::to_string(k) + ": " +
+                             number(tk) + " after " + number(in.component(k - 1, 0)) + ")");
+            }
+            duration = std::max(duration, in.component(in.count - 1, 0));
+            const AccessorView out = viewAccessor(ctx, smp.output, sp + ".output");
+            const int want = path == 1 ? 4 : 3;
+            if (out.components != want)
+                ctx.fail(sp + ".output is not a " + (want == 4 ? "VEC4" : "VEC3") + " accessor (" +
+                         ch.target_path + ")");
+            if (path != 1 && out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                ctx.fail(sp + ".output of " + ch.target_path + " is not float");
+            const bool cubic = interp == Interpolation::CubicSpline;
+            const size_t expected = cubic ? 3 * in.count : in.count;
+            if (out.count != expected)
+                ctx.fail(sp + ".output has " + std::to_string(out.count) + " values, expected " +
+                         std::to_string(expected) + " (" + std::to_string(in.count) + " keys" +
+                         (cubic ? " x 3: in-tangent, value, out-tangent" : "") + ")");
+            for (size_t k = 0; k < out.count; ++k)
+                for (int c = 0; c < want; ++c)
+                    if (!std::isfinite(out.component(k, c)))
+                        ctx.fail(sp + ".output value " + std::to_string(k) + " is not finite");
+            if (time) poses.push_back({node, path, sampleChannel(in, out, interp, path == 1, *time)});
+        }
+    }
+    ctx.scene.animationCount = model.animations.size();
+    ctx.scene.animationDuration = duration;
+    for (const Pose& p : poses) {
+        auto& n = model.nodes[p.node];
+        if (p.path == 0) n.translation = {p.value.x, p.value.y, p.value.z};
+        if (p.path == 1) n.rotation = {p.value.x, p.value.y, p.value.z, p.value.w};
+        if (p.path == 2) n.scale = {p.value.x, p.value.y, p.value.z};
+    }
+}
+
 }  // namespace
 
 namespace {
 Scene buildScene(tinygltf::Model& model, const std::string& name, const std::string& warn,
-                 const std::filesystem::path& file);
+                 const std::filesystem::path& file, const LoadOptions& options);
 
 [[noreturn]] void parseFailed(const std::string& name, const std::string& err) {
     std::string reason = err.empty() ? "cannot be parsed" : err;
@@ -707,7 +844,7 @@ Scene buildScene(tinygltf::Model& model, const std::string& name, const std::str
 }
 }  // namespace
 
-Scene loadScene(const std::filesystem::path& file) {
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) throw SceneError(name + ": no such file");
@@ -724,11 +861,11 @@ Scene loadScene(const std::filesystem::path& file) {
     else
         throw SceneError(name + ": not a glTF file (expected .gltf or .glb)");
     if (!ok) parseFailed(name, err);
-    return buildScene(model, name, warn, file);
+    return buildScene(model, name, warn, file, options);
 }
 
 Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
-                          const std::filesystem::path& baseDir) {
+                          const std::filesystem::path& baseDir, const LoadOptions& options) {
     if (size > std::numeric_limits<unsigned int>::max()) throw SceneError(name + ": larger than 4 GiB");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(decodeImage, nullptr);
@@ -741,12 +878,12 @@ Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, s
                : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(bytes),
                                             static_cast<unsigned int>(size), baseDir.string());
     if (!ok) parseFailed(name, err);
-    return buildScene(model, name, warn, baseDir / name);
+    return buildScene(model, name, warn, baseDir / name, options);
 }
 
 namespace {
 Scene buildScene(tinygltf::Model& model, const std::string& name, const std::string& warn,
-                 const std::filesystem::path& file) {
+                 const std::filesystem::path& file, const LoadOptions& options) {
     Scene scene;
     scene.path = file;
     Context ctx{model, name, scene};
@@ -762,6 +899,7 @@ Scene buildScene(tinygltf::Model& model, const std::string& name, const std::str
 
     loadMaterials(ctx);
     const std::vector<size_t> parent = checkNodeTrees(ctx);
+    poseAnimations(ctx, model, options.time);
     constexpr size_t kNone = std::numeric_limits<size_t>::max();
     std::vector<size_t> roots;
     if (!model.scenes.empty()) {

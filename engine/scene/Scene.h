@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,19 +108,28 @@ struct Scene {
     std::vector<std::string> warnings;
     Bounds bounds;
     std::size_t primitiveCount = 0;
+    std::size_t animationCount = 0;  // glTF animations (checked at load; posed when LoadOptions::time is set)
+    double animationDuration = 0.0;  // seconds: the longest animation's last key
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     const Light* sun() const;  // the first directional light, or null
     const Camera* findCamera(const std::string& name) const;
 };
 
+struct LoadOptions {
+    // Pose every node that an animation targets (translation, rotation, scale) as its channels have it at
+    // this time, in seconds, before the scene is flattened; times outside an animation's keys clamp to its
+    // first or last. Unset: the nodes' own transforms (animations are still checked).
+    std::optional<double> time;
+};
+
 // Loads .gltf or .glb. Throws SceneError("<file>: <problem>") when the file cannot be used; recoverable
 // problems (a missing texture, an unsupported primitive mode) become warnings in Scene::warnings.
-Scene loadScene(const std::filesystem::path& file);
+Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = {});
 // The same from bytes in memory (GLB when they start with its magic, else glTF JSON); `name` is what errors
 // call the file, `baseDir` where its external URIs are looked for. The fuzzer's entry point.
 Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
-                          const std::filesystem::path& baseDir);
+                          const std::filesystem::path& baseDir, const LoadOptions& options = {});
 
 // A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
 Light defaultSun(const Bounds& bounds);

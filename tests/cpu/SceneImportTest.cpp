@@ -4,6 +4,8 @@
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <functional>
+#include <cmath>
 #include <fstream>
 #include <limits>
 
@@ -414,4 +416,91 @@ TEST(SceneImport, DeepHierarchyLoads) {
     const scene::Scene s = scene::loadScene(w.write(test::testOutputDir("import"), "deep"));
     ASSERT_FALSE(s.vertices.empty());
     EXPECT_NEAR(s.bounds.min.x, 7.0f, 0.01f);  // 7000 x 1 mm
+}
+
+// glTF animations posed at LoadOptions::time (the CPU reference of a pose): each interpolation against its
+// definition in the specification, clamping outside the keys, and the malformed cases as one-line errors.
+namespace {
+// A unit triangle on node 0; `channel` adds its animation.
+glm::vec3 posedCorner(const std::function<void(test::GltfWriter&)>& channel, double time, int corner = 1) {
+    test::GltfWriter w = triangleScene();
+    channel(w);
+    const auto file = w.write(test::testOutputDir("import"), "animated");
+    const scene::Scene s = scene::loadScene(file, {time});
+    return s.vertices[static_cast<size_t>(corner)].position;
+}
+}  // namespace
+
+TEST(SceneImport, AnimationsPoseTheNodesAtTheGivenTime) {
+    const auto linear = [](test::GltfWriter& w) {
+        w.addChannel(0, "translation", {1.0f, 3.0f}, {0, 0, 0, 4, 2, 0}, "LINEAR");
+    };
+    // Corner 1 is (1, 0, 0) in the node's frame.
+    EXPECT_NEAR(glm::distance(posedCorner(linear, 2.0), glm::vec3(3, 1, 0)), 0.0f, 1e-5f);  // halfway
+    EXPECT_NEAR(glm::distance(posedCorner(linear, 0.0), glm::vec3(1, 0, 0)), 0.0f,
+                1e-5f);  // before: first key
+    EXPECT_NEAR(glm::distance(posedCorner(linear, 9.0), glm::vec3(5, 2, 0)), 0.0f, 1e-5f);  // after: last key
+    const auto step = [](test::GltfWriter& w) {
+        w.addChannel(0, "translation", {0.0f, 1.0f, 2.0f}, {0, 0, 0, 1, 0, 0, 2, 0, 0}, "STEP");
+    };
+    EXPECT_NEAR(posedCorner(step, 1.9).x, 2.0f, 1e-6f);  // holds key 1
+    EXPECT_NEAR(posedCorner(step, 2.0).x, 3.0f, 1e-6f);
+    // From no rotation to -90 degrees about +Z, the second key written as the negated quaternion (0, 0, h,
+    // -h) (the same rotation, 270 degrees the long way round): the shorter arc makes halfway -45 degrees, not
+    // +135.
+    const float h = std::sqrt(0.5f);
+    const auto rotate = [h](test::GltfWriter& w) {
+        w.addChannel(0, "rotation", {0.0f, 1.0f}, {0, 0, 0, 1, 0, 0, h, -h}, "LINEAR");
+    };
+    const glm::vec3 r = posedCorner(rotate, 0.5);
+    EXPECT_NEAR(r.x, std::cos(glm::radians(-45.0f)), 1e-4f);
+    EXPECT_NEAR(r.y, std::sin(glm::radians(-45.0f)), 1e-4f);
+    // CUBICSPLINE: in-tangent, value, out-tangent per key; keys 1 s apart at 0 and 1 (x), out-tangent 3 at
+    // the first, in-tangent 0 at the second: p(s) = (2s^3 - 3s^2 + 1) 0 + (s^3 - 2s^2 + s) 3 + (-2s^3 +
+    // 3s^2) 1.
+    const auto cubic = [](test::GltfWriter& w) {
+        w.addChannel(0, "translation", {0.0f, 1.0f}, {0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0},
+                     "CUBICSPLINE");
+    };
+    const float s = 0.25f;
+    const float expected = (s * s * s - 2 * s * s + s) * 3 + (-2 * s * s * s + 3 * s * s);
+    EXPECT_NEAR(posedCorner(cubic, 0.25).x, 1.0f + expected, 1e-5f);
+    // Scale, and no time: the node's own transform.
+    const auto scale = [](test::GltfWriter& w) { w.addChannel(0, "scale", {0.0f}, {2, 2, 2}, "LINEAR"); };
+    EXPECT_NEAR(posedCorner(scale, 5.0).x, 2.0f, 1e-6f);
+    test::GltfWriter w = triangleScene();
+    scale(w);
+    const scene::Scene still = scene::loadScene(w.write(test::testOutputDir("import"), "still"));
+    EXPECT_NEAR(still.vertices[1].position.x, 1.0f, 1e-6f);
+    EXPECT_EQ(still.animationCount, 1u);
+}
+
+TEST(SceneImport, MalformedAnimationsAreOneLineErrors) {
+    const auto errorOf = [](const std::function<void(test::GltfWriter&)>& f) {
+        test::GltfWriter w = triangleScene();
+        f(w);
+        const std::string e = loadError(w.write(test::testOutputDir("import"), "bad-animation"));
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        return e;
+    };
+    EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(0, "translation", {1.0f, 1.0f}, {0, 0, 0, 1, 1, 1}, "LINEAR");
+              }).find("times do not increase"),
+              std::string::npos);
+    EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(0, "translation", {0.0f, 1.0f}, {0, 0, 0}, "LINEAR");
+              }).find("has 1 values, expected 2"),
+              std::string::npos);
+    EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(7, "translation", {0.0f}, {0, 0, 0}, "LINEAR");
+              }).find("target.node 7 does not exist"),
+              std::string::npos);
+    EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(0, "translation", {0.0f, 1.0f}, {0, 0, 0, 1, 1, 1}, "CUBICSPLINE");
+              }).find("x 3: in-tangent, value, out-tangent"),
+              std::string::npos);
+    EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(0, "translation", {0.0f}, {0, 0, 0}, "SMOOTH");
+              }).find("is not LINEAR, STEP or CUBICSPLINE"),
+              std::string::npos);
 }

@@ -6,6 +6,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -70,6 +71,30 @@ void GltfWriter::addTriangles(const std::vector<glm::vec3>& p, const std::vector
     gltf_["meshes"].push_back({{"primitives", {prim}}});
     gltf_["nodes"].push_back({{"mesh", mesh}});
     gltf_["scenes"][0]["nodes"].push_back(gltf_["nodes"].size() - 1);
+}
+
+int GltfWriter::addFloats(const std::vector<float>& values, const char* type) {
+    const size_t comps = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC3" ? 3 : 4;
+    const int acc = addAccessor(values.data(), values.size() * 4, values.size() / comps, 5126, type, 0);
+    gltf_["bufferViews"].back().erase("target");
+    if (comps == 1) {  // key times carry their range (the specification requires it)
+        gltf_["accessors"][acc]["min"] = {*std::min_element(values.begin(), values.end())};
+        gltf_["accessors"][acc]["max"] = {*std::max_element(values.begin(), values.end())};
+    }
+    return acc;
+}
+
+void GltfWriter::addChannel(int node, const char* path, const std::vector<float>& times,
+                            const std::vector<float>& values, const char* interpolation) {
+    const int in = addFloats(times, "SCALAR");
+    const int out = addFloats(values, std::string(path) == "rotation" ? "VEC4" : "VEC3");
+    if (!gltf_.contains("animations"))
+        gltf_["animations"] = {
+            {{"samplers", nlohmann::json::array()}, {"channels", nlohmann::json::array()}}};
+    auto& a = gltf_["animations"][0];
+    a["samplers"].push_back({{"input", in}, {"output", out}, {"interpolation", interpolation}});
+    a["channels"].push_back(
+        {{"sampler", a["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
 }
 
 void GltfWriter::addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,

@@ -35,6 +35,13 @@ class GltfWriter {
                       float outerCone);
     void addCamera(const std::string& name, const glm::vec3& eye, const glm::vec3& target, float yfov);
 
+    // A float accessor (no bufferView target: animation data) of `values` as SCALAR, VEC3 or VEC4.
+    int addFloats(const std::vector<float>& values, const char* type);
+    // An animation of one channel: `path` of node `node`, keys `times`, `values` (flattened), interpolation.
+    void addChannel(int node, const char* path, const std::vector<float>& times,
+                    const std::vector<float>& values, const char* interpolation);
+    int nodeCount() const { return static_cast<int>(gltf_["nodes"].size()); }
+
     nlohmann::json& json() { return gltf_; }
     std::vector<unsigned char>& bin() { return bin_; }
     // Writes <dir>/<name>.gltf and <name>.bin; returns the .gltf path.
