@@ -8,6 +8,10 @@ xvfb-run -a -s "-screen 0 800x600x24" "$svogi" view "$root/assets/scenes/cornell
     --frames 3 --screenshot "$out/window.png" --log-level info >"$out/window.log" 2>&1 ||
     { echo "FAIL svogi view exited with $?"; cat "$out/window.log"; exit 1; }
 [ -s "$out/window.png" ] || { echo "FAIL no screenshot"; exit 1; }
-# Xvfb's GL is llvmpipe: the window traces at half resolution unless told otherwise.
-grep -q "half resolution" "$out/window.log" || { echo "FAIL view did not pick the half-resolution trace"; exit 1; }
+# Xvfb's GL is llvmpipe: the window takes the software preset (half-resolution trace, 128^3, narrow
+# footprint, 4 cones) unless told otherwise, and says so.
+for choice in "half-resolution trace" "128^3 octree" "narrow footprint" "4 cones"; do
+    grep -q "software renderer:.*$choice" "$out/window.log" ||
+        { echo "FAIL view did not pick the $choice"; cat "$out/window.log"; exit 1; }
+done
 echo "window: ok ($out/window.png)"
