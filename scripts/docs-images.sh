@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${SVOGI_BUILD_DIR:-build}
-cmake --build "$build_dir" --target svogi svogi_gpu_tests
+cmake --build "$build_dir" --target svogi svogi_gpu_tests svogi_suite
+show="$build_dir/tests/svogi_suite show"  # linear HDR x exposure, gamma 2.2, side by side, 2x
 svogi="$build_dir/svogi"
 img=docs/images
 "$svogi" render --size 960x540 --gi off --out "$img/sponza-gi-off.png" --log-level warn
@@ -18,15 +19,14 @@ MESA_SHADER_CACHE_DIR="$PWD/$build_dir/mesa-shader-cache" SVOGI_TEST_OUTPUT="$ou
   "$build_dir/tests/svogi_gpu_tests" --gtest_filter='IndirectAccuracy.Cornell*' >/dev/null
 # GPU left, reference right; linear radiance times an exposure, gamma 2.2, each at 2x.
 side_by_side() {  # scene exposure
-    convert "$out/indirect/$1-gpu.hdr" "$out/indirect/$1-reference.hdr" -evaluate multiply "$2" -gamma 2.2 \
-        -scale 200% +append "$img/quality-$1-indirect.png"
+    $show "$img/quality-$1-indirect.png" "$2" "$out/indirect/$1-gpu.hdr" "$out/indirect/$1-reference.hdr"
 }
 side_by_side cornell-sun 30
 side_by_side cornell-emissive 4
 scenes=assets/scenes/sealed-room.gltf
 "$svogi" render "$scenes" --camera inside --size 128x128 --resolution 128 --view indirect-diffuse \
   --out "$out/inside.hdr" --log-level warn >/dev/null
-convert "$out/inside.hdr" -evaluate multiply 30 -gamma 2.2 -scale 200% "$img/quality-sealed-room-inside-indirect-x30.png"
+$show "$img/quality-sealed-room-inside-indirect-x30.png" 30 "$out/inside.hdr"
 "$svogi" render "$scenes" --camera outside --size 256x256 --resolution 128 --out "$img/quality-sealed-room-outside.png" \
   --log-level warn >/dev/null
 git status --short "$img"

@@ -4,6 +4,7 @@
 //   svogi_suite compare ROOM IMAGE.hdr    relative MAE and energy of an indirect-diffuse image against ROOM's
 //                                         reference (room-07, or a .hdr file)
 //   svogi_suite reference FILE CAMERA SAMPLES OUT.hdr   one indirect-diffuse reference of any scene, 128x128
+//   svogi_suite show OUT.png EXPOSURE IMAGE.hdr...   linear images x EXPOSURE, gamma 2.2, side by side at 2x
 //   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
@@ -166,6 +167,13 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        if (cmd == "show" && argc >= 5) {  // OUT.png EXPOSURE IMAGE.hdr...: side by side, gamma 2.2, 2x
+            std::vector<cpu::Image8> images;
+            for (int i = 4; i < argc; ++i)
+                images.push_back(cpu::toDisplay(cpu::readHdr(argv[i]), std::stof(argv[3])));
+            cpu::writePng(argv[2], cpu::sideBySide(images, 2));
+            return 0;
+        }
         if (cmd == "reference" && argc == 6) {  // any scene: FILE CAMERA SAMPLES OUT.hdr
             const scene::Scene s = scene::loadScene(argv[2]);
             const cpu::RayTracer rt(s);
@@ -197,7 +205,8 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr,
                      "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
-                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | reference FILE CAMERA SAMPLES OUT.hdr\n");
+                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | reference FILE CAMERA SAMPLES OUT.hdr | show "
+                     "OUT.png EXPOSURE IMAGE.hdr...\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());
