@@ -3,8 +3,8 @@
 //
 // The targets: a relative mean absolute error of at most 0.30 in both Cornell rooms and a sealed-room
 // leak of at most 2 %, at the default cone settings (docs/quality.md has the figures). cornell-emissive needs
-// both the wide footprint and the near-field probe to meet its target (0.310 and 0.366 without one or the
-// other).
+// both the wide footprint and the near-field probe to meet its target (with the clip and the sub-triangle
+// reference, 2026-12-15: 0.296; 0.328 without the probe, 0.398 with the narrow footprint).
 #include <gtest/gtest.h>
 
 #include <cmath>
