@@ -805,8 +805,10 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
             if (out.components != want)
                 ctx.fail(sp + ".output is not a " + (want == 4 ? "VEC4" : "VEC3") + " accessor (" +
                          ch.target_path + ")");
-            if (path != 1 && out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-                ctx.fail(sp + ".output of " + ch.target_path + " is not float");
+            // Rotations may also be normalized integers (3.11.2); everything else is float.
+            if (out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && (path != 1 || !out.normalized))
+                ctx.fail(sp + ".output of " + ch.target_path + " is not float" +
+                         (path == 1 ? " or a normalized integer" : ""));
             const bool cubic = interp == Interpolation::CubicSpline;
             const size_t expected = cubic ? 3 * in.count : in.count;
             if (out.count != expected)

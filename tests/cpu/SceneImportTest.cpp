@@ -500,6 +500,11 @@ TEST(SceneImport, MalformedAnimationsAreOneLineErrors) {
               }).find("x 3: in-tangent, value, out-tangent"),
               std::string::npos);
     EXPECT_NE(errorOf([](auto& w) {
+                  w.addChannel(0, "rotation", {0.0f}, {0, 0, 0, 1}, "LINEAR");
+                  w.json()["accessors"].back()["componentType"] = 5121;  // unsigned bytes, not normalized
+              }).find("is not float or a normalized integer"),
+              std::string::npos);
+    EXPECT_NE(errorOf([](auto& w) {
                   w.addChannel(0, "translation", {0.0f}, {0, 0, 0}, "SMOOTH");
               }).find("is not LINEAR, STEP or CUBICSPLINE"),
               std::string::npos);

@@ -36,9 +36,9 @@ class SuiteRng {
     std::uint64_t s_;
 };
 
-char buf[256];
 template <typename... A>
 std::string format(const char* f, A... a) {
+    char buf[256];
     std::snprintf(buf, sizeof buf, f, a...);
     return buf;
 }
