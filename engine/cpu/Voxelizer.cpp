@@ -79,21 +79,24 @@ bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
 }
 
 std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const octree::Grid& grid,
-                                              bool skipMasked) {
+                                              bool skipMasked, double halfSize) {
     std::unordered_set<std::uint64_t> out;
     const double res = grid.resolution();
     auto toGrid = [&](const glm::vec3& p) {
         return (glm::dvec3(p) - glm::dvec3(grid.origin)) / static_cast<double>(grid.side) * res;
     };
-    const glm::dvec3 h(0.5);
+    const glm::dvec3 h(halfSize);
+    const double reach = halfSize - 0.5;  // past the voxel's own bounds
     for (std::size_t t = 0; t < s.triangleCount(); ++t) {
         const auto& v0 = s.vertices[s.indices[3 * t]];
         if (skipMasked && s.materials[v0.material].alphaMode == scene::AlphaMode::Mask) continue;
         const glm::dvec3 a = toGrid(v0.position), b = toGrid(s.vertices[s.indices[3 * t + 1]].position),
                          c = toGrid(s.vertices[s.indices[3 * t + 2]].position);
         if (glm::length(glm::cross(b - a, c - a)) == 0.0) continue;  // degenerate: the GPU draws nothing
-        const glm::dvec3 lo = glm::max(glm::floor(glm::min(a, glm::min(b, c))), glm::dvec3(0.0));
-        const glm::dvec3 hi = glm::min(glm::floor(glm::max(a, glm::max(b, c))), glm::dvec3(res - 1));
+        const glm::dvec3 lo =
+            glm::max(glm::floor(glm::min(a, glm::min(b, c)) - std::max(reach, 0.0) - 1.0), glm::dvec3(0.0));
+        const glm::dvec3 hi =
+            glm::min(glm::floor(glm::max(a, glm::max(b, c)) + std::max(reach, 0.0)), glm::dvec3(res - 1));
         for (double z = lo.z; z <= hi.z; ++z)
             for (double y = lo.y; y <= hi.y; ++y)
                 for (double x = lo.x; x <= hi.x; ++x)
@@ -117,7 +120,7 @@ glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
 }
 
 octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
-                                      float maxEmission) {
+                                       float maxEmission) {
     octree::OctreeSnapshot s;
     s.levels = levels;
     s.nodes.resize(static_cast<std::size_t>(levels) + 1);

@@ -17,9 +17,10 @@ namespace svogi::cpu {
 bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                          const glm::dvec3& centre, const glm::dvec3& halfSize);
 
-// Keys as octree::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked.
+// Keys as octree::OctreeSnapshot::key. Alpha-masked triangles are included unless skipMasked. The voxel's
+// half-size is 0.5 leaf voxels; tests move it by a hair to tell a voxel a triangle only touches on its face.
 std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const octree::Grid& grid,
-                                              bool skipMasked = false);
+                                              bool skipMasked = false, double halfSize = 0.5);
 
 // A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, agreement
 // in w): shaders/voxel/octree.glsl leafAxisOpacity, bit for bit.
@@ -27,6 +28,6 @@ glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal);
 
 // The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
 octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
-                                      float maxEmission);
+                                       float maxEmission);
 
 }  // namespace svogi::cpu

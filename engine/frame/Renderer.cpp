@@ -62,7 +62,7 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       gbuffer_(programs_),
       lighting_(programs_),
       toneMap_(programs_),
-      octree_(programs_, scene),
+      octree_(programs_, scene, context.softwareRenderer),
       voxelDebug_(programs_),
       gi_(programs_) {
     // A scene that nothing lights (Sponza) gets a default sun; one lit by its own lamps or emitters keeps

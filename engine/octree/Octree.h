@@ -31,7 +31,10 @@ struct OctreeStats {
     std::vector<std::uint64_t> nodesPerLevel;  // allocated node slots per level (level 0: the root)
     std::uint64_t nodes = 0;
     std::uint64_t fragmentCapacity = 0, nodeCapacity = 0;
-    std::string lastEvent;  // human-readable note of the last grow/split, for the log and the UI
+    const char* voxelizer = "";       // the voxelizer that made the fragments (compute | raster)
+    std::uint64_t voxelizeTiles = 0;  // compute voxelizer: work tiles cut from large triangles
+    int workGrows = 0;                // compute voxelizer: work-list grows this build
+    std::string lastEvent;            // human-readable note of the last grow/split, for the log and the UI
 };
 
 // The seed's memory table (MB = 2^20 bytes), for any scene and level count.

@@ -189,9 +189,18 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
 }
 
+// The compute voxelizer reads vertices as words (shared/interop.h).
+static_assert(sizeof(scene::Vertex) == gpu::kVertexWords * 4 &&
+              offsetof(scene::Vertex, position) == gpu::kVertexPositionWord * 4 &&
+              offsetof(scene::Vertex, normal) == gpu::kVertexNormalWord * 4 &&
+              offsetof(scene::Vertex, uv) == gpu::kVertexUvWord * 4 &&
+              offsetof(scene::Vertex, material) == gpu::kVertexMaterialWord * 4);
+
 void SceneGpu::bind() const {
     glBindVertexArray(vao_.id());
     materials_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboMaterials);
+    vertices_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboSceneVertices);  // the compute voxelizer's input
+    indices_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboSceneIndices);
     lights_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLights);
     srgbArray_.bind(gpu::kTexBaseColorArray);
     linearArray_.bind(gpu::kTexLinearArray);

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "gl/Dispatch.h"
 #include "gl/State.h"
 #include "ui/SettingsUi.h"
 
@@ -26,11 +27,26 @@ gl::Program compute(const char* file) {
 
 }  // namespace
 
-OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene)
+const char* voxelizerName(Voxelizer v) {
+    switch (v) {
+        case Voxelizer::Auto:
+            return "auto";
+        case Voxelizer::Compute:
+            return "compute";
+        case Voxelizer::Raster:
+            return "raster";
+    }
+    return "?";
+}
+
+OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene, bool softwareRenderer)
     : registry_(programs),
       voxelize_({{GL_VERTEX_SHADER, "voxel/voxelize.vert"},
                  {GL_GEOMETRY_SHADER, "voxel/voxelize.geom"},
                  {GL_FRAGMENT_SHADER, "voxel/voxelize.frag"}}),
+      voxelizeTriangles_(compute("voxel/voxelize_triangles.comp")),
+      voxelizeTiles_(compute("voxel/voxelize_tiles.comp")),
+      voxelizeTileArgs_(compute("voxel/voxelize_tiles_args.comp")),
       reset_(compute("voxel/reset.comp")),
       prepare_(compute("voxel/prepare_fragments.comp")),
       record_(compute("voxel/record_range.comp")),
@@ -40,9 +56,11 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       leafAccumulate_(compute("voxel/leaf_accumulate.comp")),
       leafFinalize_(compute("voxel/leaf_finalize.comp")),
       mipmap_(compute("voxel/mipmap.comp")),
-      maxEmission_(octree::maxEmission(scene)) {
-    for (gl::Program* p : {&voxelize_, &reset_, &prepare_, &record_, &tag_, &allocate_, &initTiles_,
-                           &leafAccumulate_, &leafFinalize_, &mipmap_})
+      maxEmission_(octree::maxEmission(scene)),
+      softwareRenderer_(softwareRenderer) {
+    for (gl::Program* p :
+         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
+          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_})
         registry_.add(p);
     GLint64 block = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
@@ -60,8 +78,9 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p : {&voxelize_, &reset_, &prepare_, &record_, &tag_, &allocate_, &initTiles_,
-                           &leafAccumulate_, &leafFinalize_, &mipmap_})
+    for (gl::Program* p :
+         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
+          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_})
         registry_.remove(p);
 }
 
@@ -97,8 +116,21 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
 }
 
+void OctreeBuilder::ensureWorkCapacity(std::size_t tiles) {
+    if (tiles <= workCapacity_ && work_) return;
+    workCapacity_ = tiles;
+    work_ = gl::Buffer(tiles * sizeof(gpu::VoxelizeWork), nullptr, 0, "octree.voxelizeWork");
+}
+
+Voxelizer OctreeBuilder::voxelizerInUse() const {
+    if (settings.voxelizer != Voxelizer::Auto) return settings.voxelizer;
+    // Measured on llvmpipe (docs/performance.md): the compute path spreads over every core, the geometry
+    // shader runs on one. No hardware GPU has been measured yet, so there it stays the raster path.
+    return softwareRenderer_ ? Voxelizer::Compute : Voxelizer::Raster;
+}
+
 std::size_t OctreeBuilder::workingBytes() const {
-    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() +
+    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() + work_.size() +
                     dispatch_.size() + drawArgs_.size() + tilePos_.size() + albedo_.size() + normal_.size() +
                     emission_.size();
     for (const auto& a : accum_) b += a.size();
@@ -181,7 +213,8 @@ void OctreeBuilder::bindBuild() {
 
 void OctreeBuilder::update(const res::SceneGpu& scene, platform::Profiler& profiler) {
     const bool changed = !tree_.built || builtWith_.levels != settings.levels ||
-                         builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest;
+                         builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest ||
+                         builtWith_.voxelizer != settings.voxelizer;
     if (!settings.rebuildEveryFrame && !changed) return;
     try {
         build(scene, profiler);
@@ -217,6 +250,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
 
     stats_ = octree::OctreeStats{};
     stats_.levels = L;
+    stats_.voxelizer = voxelizerName(voxelizerInUse());
     paramValues_.origin = grid_.origin;
     paramValues_.side = grid_.side;
     paramValues_.resolution = static_cast<std::uint32_t>(grid_.resolution());
@@ -308,14 +342,68 @@ void OctreeBuilder::resetTree() {
     dispatch(initTiles_, gpu::slotNodes(0));
 }
 
-// One draw of the batch's triangles into the fragment list; returns the fragments it needed (more than the
-// list holds when it overflowed).
+// The batch's triangles into the fragment list; returns the fragments it needed (more than the list holds
+// when it overflowed).
 std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
-    const std::uint32_t zero = 0;
-    counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
-    const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
-    counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
-    setParams(batch, 0, 0);
+    const bool compute = voxelizerInUse() == Voxelizer::Compute;
+    if (compute) ensureWorkCapacity(std::max<std::size_t>(workCapacity_, settings.initialWorkCapacity));
+    for (;;) {
+        const std::uint32_t zero = 0;
+        counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
+        counters_.upload(offsetof(gpu::BuildCounters, workCount), sizeof(zero), &zero);
+        const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
+        counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
+        const std::uint32_t workCap = static_cast<std::uint32_t>(workCapacity_);
+        counters_.upload(offsetof(gpu::BuildCounters, workCapacity), sizeof(workCap), &workCap);
+        setParams(batch, 0, 0);
+        if (!compute) {
+            rasterizeBatch(scene, batch);
+            return readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+        }
+        computeVoxelizeBatch(scene, batch);
+        gpu::BuildCounters c{};
+        counters_.download(0, sizeof(c), &c);
+        // The work list overflowed: the fragments the tiles would have made are missing. Grow it (the count
+        // is exact) and voxelize the batch again.
+        if (c.workCount > workCapacity_) {
+            const std::size_t maxWork = maxBlockBytes_ / sizeof(gpu::VoxelizeWork);
+            if (workCapacity_ >= maxWork)
+                throw std::runtime_error(
+                    "octree: the compute voxelizer needs " + std::to_string(c.workCount) +
+                    " work tiles, more than one storage block holds; use --voxelizer raster");
+            const std::size_t grown = std::min(maxWork, nextPow2(c.workCount + c.workCount / 8));
+            stats_.lastEvent = "voxelizer work list grew from " + std::to_string(workCapacity_) + " to " +
+                               std::to_string(grown) + " tiles";
+            spdlog::info("octree: {}", stats_.lastEvent);
+            ++stats_.workGrows;
+            ensureWorkCapacity(grown);
+            continue;
+        }
+        stats_.voxelizeTiles += c.workCount;
+        return c.fragmentCount;
+    }
+}
+
+// A thread per triangle; the large ones cut into work tiles, voxelized by a thread each.
+void OctreeBuilder::computeVoxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
+    const res::DrawRange& r = batches_[batch];
+    const std::uint32_t triangles = r.indexCount / 3;
+    scene.bind();
+    bindBuild();
+    work_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboVoxelizeWork);
+    voxelizeTriangles_.use();
+    glProgramUniform1ui(voxelizeTriangles_.id(), gpu::kLocVoxelizeFirstTriangle, r.firstIndex / 3);
+    glProgramUniform1ui(voxelizeTriangles_.id(), gpu::kLocVoxelizeTriangleCount, triangles);
+    const GLuint groups = gl::groupCount(static_cast<int>(triangles), gpu::kGroupSize);
+    const GLuint x = std::min<GLuint>(std::max<GLuint>(groups, 1), maxGroupsX_);
+    glDispatchCompute(x, (groups + x - 1) / x, 1);
+    glMemoryBarrier(res::kOctreeBarriers);
+    dispatchOne(voxelizeTileArgs_);
+    dispatch(voxelizeTiles_, gpu::kSlotVoxelizeTiles);
+}
+
+// One draw of the batch's triangles through the conservative geometry shader.
+void OctreeBuilder::rasterizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
     gl::RasterState state;
     state.colorWrite = false;
     state.viewportWidth = state.viewportHeight = grid_.resolution();
@@ -326,7 +414,6 @@ std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint
     voxelize_.use();
     scene.draw(batches_[batch]);
     glMemoryBarrier(res::kOctreeBarriers);
-    return readCounter(offsetof(gpu::BuildCounters, fragmentCount));
 }
 
 // The batch overflowed the fragment list: grow the list, or, at the storage-block limit, split the batch.

@@ -28,10 +28,20 @@ enum class VoxelizationMode : std::uint32_t {
     Conservative = gpu::kVoxelizeConservative
 };
 
+// Which voxelizer makes the fragment list. Both give the same voxels (the triangle/box overlap test with the
+// same slack); auto picks the one measured faster on this kind of device (docs/performance.md).
+enum class Voxelizer : std::uint32_t {
+    Auto = 0,
+    Compute = gpu::kVoxelizerCompute,
+    Raster = gpu::kVoxelizerRaster
+};
+const char* voxelizerName(Voxelizer v);
+
 // Defaults here; range, unit and help in fields().
 struct OctreeSettings {
     int levels = 8;
     VoxelizationMode mode = VoxelizationMode::Conservative;
+    Voxelizer voxelizer = Voxelizer::Auto;
     bool alphaTest = true;
     bool rebuildEveryFrame = true;
     // Pool sizes, for tests of the overflow paths (not user settings): the list and the pool start at these
@@ -39,6 +49,7 @@ struct OctreeSettings {
     // batches split).
     std::size_t initialFragmentCapacity = 1u << 20;
     std::size_t initialNodeCapacity = 1u << 20;
+    std::size_t initialWorkCapacity = 1u << 16;  // the compute voxelizer's work tiles
     std::size_t maxFragmentCapacity = 0;
 
     static constexpr auto fields() {
@@ -58,6 +69,13 @@ struct OctreeSettings {
                  .help = "conservative: every voxel a triangle touches; thin: those its pixel centres hit",
                  .cli = "voxelization",
                  .choices = "thin|conservative"}),
+            field<&S::voxelizer>(
+                {.key = "voxelizer",
+                 .label = "voxelizer",
+                 .help = "compute: a thread per triangle or tile of a large one; raster: one draw through a "
+                         "geometry shader; auto: the faster on this device (compute on software renderers)",
+                 .cli = "voxelizer",
+                 .choices = "auto|compute|raster"}),
             field<&S::alphaTest>({.key = "alpha_test",
                                   .label = "alpha test",
                                   .help = "cut out alpha-masked materials while voxelizing"}),
@@ -74,11 +92,12 @@ inline constexpr const char* kStageBuild = "build";  // tag / allocate / init of
 inline constexpr const char* kStageLeaves = "leaves";
 inline constexpr const char* kStageMipmap = "mipmap";
 inline constexpr std::array<const char*, 4> kRebuildStages = {kStageVoxelize, kStageBuild, kStageLeaves,
-                                                               kStageMipmap};
+                                                              kStageMipmap};
 
 class OctreeBuilder {
   public:
-    OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene);
+    // `softwareRenderer` decides what the auto voxelizer means (platform::ContextInfo).
+    OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene, bool softwareRenderer = true);
     ~OctreeBuilder();
     OctreeBuilder(const OctreeBuilder&) = delete;
     OctreeBuilder& operator=(const OctreeBuilder&) = delete;
@@ -96,6 +115,7 @@ class OctreeBuilder {
     octree::MemoryReport memory() const;
     std::size_t workingBytes() const;
     bool built() const { return tree_.built; }
+    Voxelizer voxelizerInUse() const;  // the settings' voxelizer, auto resolved
     void drawUi();
 
     // For tests and tools (synchronous read-backs).
@@ -120,6 +140,9 @@ class OctreeBuilder {
     bool buildOnce(const res::SceneGpu& scene, platform::Profiler& profiler);
     void resetTree();
     std::uint32_t voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
+    void rasterizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
+    void computeVoxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
+    void ensureWorkCapacity(std::size_t tiles);
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
     void subdivideLevel(std::uint32_t batch, std::uint32_t level);
     void accumulateLeaves(std::uint32_t batch);
@@ -129,9 +152,10 @@ class OctreeBuilder {
     void collectStatistics();
 
     gl::ProgramRegistry& registry_;
-    gl::Program voxelize_, reset_, prepare_, record_, tag_, allocate_, initTiles_, leafAccumulate_,
-        leafFinalize_, mipmap_;
+    gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
+        tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_;
     float maxEmission_ = 1.0f;
+    bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;
     std::uint32_t maxGroupsX_ = 65535;
 
@@ -140,6 +164,8 @@ class OctreeBuilder {
     gl::Framebuffer voxelFbo_;
     int voxelFboSize_ = 0;
     gl::Buffer fragments_, fragNode_, counters_, ranges_, dispatch_, drawArgs_;
+    gl::Buffer work_;  // the compute voxelizer's work tiles
+    std::size_t workCapacity_ = 0;
     gl::Buffer child_, tilePos_, albedo_, normal_, emission_;
     gl::Buffer radiance_;  // resident with child_: leaf radiance from light injection
     gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile

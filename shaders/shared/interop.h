@@ -34,10 +34,12 @@ SVOGI_CONST(uint, kSsboFragments, 2u);
 SVOGI_CONST(uint, kSsboCounters, 3u);
 SVOGI_CONST(uint, kSsboNodeChild, 4u);
 SVOGI_CONST(uint, kSsboNodeRadiance, 5u);
+SVOGI_CONST(uint, kSsboSceneVertices, 6u);  // the scene's vertex buffer read as words (compute voxelizer)
 SVOGI_CONST(uint, kSsboLevelInfo, 7u);
 SVOGI_CONST(uint, kSsboIndirect, 8u);
 SVOGI_CONST(uint, kSsboNodeAlbedo, 10u);
 SVOGI_CONST(uint, kSsboNodeNormal, 11u);
+SVOGI_CONST(uint, kSsboSceneIndices, 9u);  // its index buffer (32-bit indices)
 
 SVOGI_CONST(uint, kTexBaseColorArray, 0u);  // sRGB layers: base colour, emissive
 SVOGI_CONST(uint, kTexLinearArray, 1u);     // linear layers: normal, metallic-roughness
@@ -70,6 +72,16 @@ SVOGI_CONST(uint, kDebugModePoints, 2u);  // the fragment list
 SVOGI_CONST(int, kLocRecordStep, 0);
 SVOGI_CONST(uint, kRecordBefore, 0u);  // note the first tile an allocation will hand out
 SVOGI_CONST(uint, kRecordAfter, 1u);   // note how many it handed out; write their dispatch and draw sizes
+// voxel/voxelize_triangles.comp: the batch's triangles
+SVOGI_CONST(int, kLocVoxelizeFirstTriangle, 0);
+SVOGI_CONST(int, kLocVoxelizeTriangleCount, 1);
+
+// ---- the scene's vertex buffer, as the compute voxelizer reads it (scene::Vertex, 13 words) ------------
+SVOGI_CONST(uint, kVertexWords, 13u);
+SVOGI_CONST(uint, kVertexPositionWord, 0u);  // xyz, world
+SVOGI_CONST(uint, kVertexNormalWord, 3u);    // xyz, world
+SVOGI_CONST(uint, kVertexUvWord, 10u);       // uv
+SVOGI_CONST(uint, kVertexMaterialWord, 12u); // uint material index
 
 // ---- materials -----------------------------------------------------------------------------------------
 SVOGI_CONST(uint, kAlphaOpaque, 0u);
@@ -195,10 +207,12 @@ SVOGI_CONST(uint, kInvalidNode, 0xFFFFFFFFu);
 // Level ranges: the tiles one batch added at one level, indexed batch-major.
 SVOGI_CONST(uint, kMaxRanges, kMaxBatches * kMaxLevels);
 SVOGI_FN uint rangeIndex(uint batch, uint level) { return batch * kMaxLevels + level; }
-// Indirect dispatch slots: slot 0 a thread per fragment, slot 1 + r a thread per node of range r.
+// Indirect dispatch slots: slot 0 a thread per fragment, slot 1 + r a thread per node of range r, the last a
+// thread per work tile of the compute voxelizer.
 SVOGI_CONST(uint, kSlotFragments, 0u);
 SVOGI_FN uint slotNodes(uint range) { return 1u + range; }
-SVOGI_CONST(uint, kDispatchSlots, 1u + kMaxRanges);
+SVOGI_CONST(uint, kSlotVoxelizeTiles, 1u + kMaxRanges);
+SVOGI_CONST(uint, kDispatchSlots, 2u + kMaxRanges);
 
 // A tile's position (its parent node's, level-local): 10 bits per axis, so levels up to 10 below the tile.
 SVOGI_CONST(uint, kPosBits, 10u);
@@ -229,6 +243,7 @@ SVOGI_CONST(uint, kSsboNodeEmission, 25u);
 SVOGI_CONST(uint, kSsboDrawArgs, 26u);
 SVOGI_CONST(uint, kSsboTileData, 27u);
 SVOGI_CONST(uint, kSsboTraceCounts, 28u);  // svogi bench --count: the trace's cost counters
+SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
@@ -252,8 +267,26 @@ struct BuildCounters {
     uint tileCount;         // tiles handed out (may exceed capacity: then the build is redone)
     uint tileCapacity;
     uint batch;             // current batch
-    uint pad0, pad1, pad2;
+    uint workCount;         // compute voxelizer: work tiles appended (may exceed capacity: the batch is redone)
+    uint workCapacity;
+    uint pad0;
 };
+
+// The compute voxelizer: a thread per triangle voxelizes the columns of its projected bounds when they fit in
+// one work tile (kVoxelizeTileSide^2 columns of the dominant axis' plane) and otherwise appends one work
+// tile per kVoxelizeTileSide^2 block of them, voxelized by a thread each, so that one floor triangle does not
+// serialize a thread (and stays far inside llvmpipe's loop budget).
+// A triangle that would need more than kVoxelizeMaxTiles tiles uses tiles twice as wide per step (the tile's
+// shift), so that neither the writing thread nor a tile's thread runs long.
+SVOGI_CONST(uint, kVoxelizeTileSide, 4u);
+SVOGI_CONST(uint, kVoxelizeMaxTiles, 16384u);
+struct VoxelizeWork {
+    uint triangle;  // index of the triangle (first index / 3)
+    uint tile;      // x | y << 12 | shift << 24: the tile's place among the triangle's tiles of side 4 << shift
+};
+
+SVOGI_CONST(uint, kVoxelizerCompute, 1u);  // voxel/voxelize_*.comp: exact, a thread per triangle or tile
+SVOGI_CONST(uint, kVoxelizerRaster, 2u);   // voxel/voxelize.{vert,geom,frag}: one draw, conservative rasterization
 
 struct LevelRange {
     uint firstTile;
@@ -347,6 +380,7 @@ struct ConeParams {
 
 #ifdef __cplusplus
 static_assert(sizeof(VoxelFragment) == 20);
+static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 32);
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);

@@ -1,6 +1,7 @@
-// The GPU octree against the CPU references: the conservative voxelization contains the exact
-// triangle/box set; the tree built from a fragment list equals the CPU tree from the same list; rebuilds are
-// identical; buffers forced far too small give the same tree; alpha-masked foliage is cut out.
+// The GPU octree against the CPU references: the compute voxelizer makes the exact triangle/box set (up to
+// voxels a triangle only touches on a face, within float rounding), the raster one contains it; the tree
+// built from a fragment list equals the CPU tree from the same list; rebuilds are identical; buffers forced
+// far too small give the same tree; alpha-masked foliage is cut out.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,8 +26,10 @@ struct OctreeRig {
     platform::Profiler profiler{false};
     res::SceneGpu gpu;
     voxel::OctreeBuilder builder;
-    explicit OctreeRig(const scene::Scene& s, int levels) : gpu(s, {256, 1.0f}), builder(programs, s) {
+    explicit OctreeRig(const scene::Scene& s, int levels, voxel::Voxelizer v = voxel::Voxelizer::Auto)
+        : gpu(s, {256, 1.0f}), builder(programs, s) {
         builder.settings.levels = levels;
+        builder.settings.voxelizer = v;
     }
     void build() {
         profiler.beginFrame();
@@ -53,9 +56,9 @@ bool touchesAny(std::uint64_t key, const std::unordered_set<std::uint64_t>& set)
     return false;
 }
 
-// Conservative GPU voxels contain the exact set; extra voxels each touch an exact one.
+// Raster voxels contain the exact set; extra voxels each touch an exact one.
 void expectConservative(const scene::Scene& s, int levels, const std::string& what) {
-    OctreeRig rig(s, levels);
+    OctreeRig rig(s, levels, voxel::Voxelizer::Raster);
     rig.builder.settings.alphaTest = false;  // the exact reference has no textures
     rig.build();
     ASSERT_EQ(rig.builder.stats().batches, 1);
@@ -73,6 +76,38 @@ void expectConservative(const scene::Scene& s, int levels, const std::string& wh
     EXPECT_GT(exact.size(), 0u);
     EXPECT_EQ(missed, 0u) << what;
     EXPECT_EQ(farExtra, 0u) << what;
+}
+
+// Compute voxels are the exact set: every voxel the triangle overlaps by more than a hair (kFace leaf voxels)
+// is there, and none it misses by more than a hair. Voxels within the hair, which a triangle only touches on
+// a face, are counted: float rounding of the vertices and the overlap test's slack decide those.
+constexpr double kFace = 3e-4;
+struct ExactCount {
+    std::size_t exact = 0, faceOnly = 0;
+};
+ExactCount expectExact(const scene::Scene& s, int levels, const std::string& what) {
+    OctreeRig rig(s, levels, voxel::Voxelizer::Compute);
+    rig.builder.settings.alphaTest = false;  // the exact reference has no textures
+    rig.build();
+    EXPECT_EQ(rig.builder.stats().batches, 1);
+    EXPECT_STREQ(rig.builder.stats().voxelizer, "compute");
+    const auto gpuSet = voxelSet(rig.builder.readFragments());
+    const auto exact = cpu::exactVoxels(s, rig.builder.grid());
+    const auto inner = cpu::exactVoxels(s, rig.builder.grid(), false, 0.5 - kFace);
+    const auto outer = cpu::exactVoxels(s, rig.builder.grid(), false, 0.5 + kFace);
+    std::size_t missed = 0, extra = 0, faceMissed = 0, faceExtra = 0;
+    for (auto k : exact)
+        if (!gpuSet.count(k)) (inner.count(k) ? missed : faceMissed) += 1;
+    for (auto k : gpuSet)
+        if (!exact.count(k)) (outer.count(k) ? faceExtra : extra) += 1;
+    std::printf(
+        "%s at %d^3 (compute): exact %zu voxels, gpu %zu; missed %zu, extra %zu; face-only: %zu "
+        "missed, %zu extra\n",
+        what.c_str(), 1 << levels, exact.size(), gpuSet.size(), missed, extra, faceMissed, faceExtra);
+    EXPECT_GT(exact.size(), 0u);
+    EXPECT_EQ(missed, 0u) << what;
+    EXPECT_EQ(extra, 0u) << what;
+    return {exact.size(), faceMissed + faceExtra};
 }
 
 scene::Scene singleTriangle(const std::string& name, glm::vec3 a, glm::vec3 b, glm::vec3 c,
@@ -160,6 +195,54 @@ TEST_F(Octree, ConservativeVoxelizationOfSpecialTriangles) {
     expectConservative(
         singleTriangle("huge", {-1.0f, -1.0f, 0.99f}, {1.0f, -1.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, lo, hi), 5,
         "very large triangle");
+}
+
+TEST_F(Octree, ComputeVoxelizationOfSpecialTriangles) {
+    const glm::vec3 lo(-1.0f), hi(1.0f);
+    expectExact(singleTriangle("axis-aligned", {-0.7f, 0.1f, -0.6f}, {0.6f, 0.1f, -0.6f}, {-0.7f, 0.1f, 0.5f},
+                               lo, hi),
+                6, "axis-aligned triangle");
+    // On a voxel face exactly (x = 0 is the middle of the 64^3 grid): both voxels of each column.
+    expectExact(
+        singleTriangle("on-a-face", {0.0f, -0.7f, -0.6f}, {0.0f, 0.6f, -0.6f}, {0.0f, -0.7f, 0.5f}, lo, hi),
+        6, "triangle on a voxel face");
+    expectExact(singleTriangle("sliver", {-0.9f, -0.8f, 0.1f}, {0.85f, 0.7f, 0.13f}, {0.851f, 0.702f, 0.125f},
+                               lo, hi),
+                6, "sliver");
+    expectExact(singleTriangle("sub-voxel", {0.101f, 0.202f, 0.303f}, {0.104f, 0.203f, 0.304f},
+                               {0.102f, 0.206f, 0.305f}, lo, hi),
+                6, "sub-voxel triangle");
+    expectExact(singleTriangle("diagonal", {-0.95f, -0.9f, -0.85f}, {0.9f, -0.7f, 0.95f},
+                               {-0.3f, 0.95f, 0.2f}, lo, hi),
+                6, "large diagonal triangle");
+    // More than kVoxelizeMaxTiles tiles of the smallest side at 1024^3: cut into wider tiles. (Nearly flat,
+    // so that the CPU reference's walk of its bounding box stays short.)
+    expectExact(
+        singleTriangle("huge", {-1.0f, -1.0f, 0.01f}, {1.0f, -1.0f, 0.02f}, {-1.0f, 1.0f, 0.0f}, lo, hi), 10,
+        "very large triangle");
+}
+
+TEST_F(Octree, ComputeVoxelizationOfTheScenes) {
+    for (const char* name : {"cornell-sun", "cornell-emissive", "sealed-room"})
+        expectExact(scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf")), 7, name);
+    const scene::Scene sponza = test::sponza();
+    for (int levels : {6, 7}) {
+        const ExactCount c = expectExact(sponza, levels, "sponza");
+        EXPECT_LT(c.faceOnly, c.exact / 1000) << "face-only voxels at " << (1 << levels) << "^3";
+    }
+}
+
+TEST_F(Octree, TheVoxelizersMakeTheSameTree) {
+    // Same voxels, and leaf values within rounding: the raster path interpolates in the rasterizer, the
+    // compute path in the shader, and the texture gradients come from dFdx there and from the plane here.
+    for (const char* name : {"cornell-sun", "cornell-emissive"}) {
+        const scene::Scene s = scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf"));
+        OctreeRig raster(s, 7, voxel::Voxelizer::Raster), compute(s, 7, voxel::Voxelizer::Compute);
+        raster.build();
+        compute.build();
+        EXPECT_EQ(raster.builder.stats().fragments, compute.builder.stats().fragments) << name;
+        expectSameTree(raster.builder.readBack(), compute.builder.readBack(), name, /*exactNormals=*/false);
+    }
 }
 
 TEST_F(Octree, ConservativeVoxelizationOfTheScenes) {
@@ -265,7 +348,8 @@ TEST_F(Octree, TinyBuffersGiveTheSameTree) {
     OctreeRig large(s, 6);
     large.build();
     const auto expected = large.builder.readBack();
-    OctreeRig tiny(s, 6);
+    OctreeRig tiny(s, 6, voxel::Voxelizer::Compute);
+    tiny.builder.settings.initialWorkCapacity = 4;  // the walls need hundreds of work tiles
     tiny.builder.settings.initialFragmentCapacity = 64;
     tiny.builder.settings.initialNodeCapacity = 64;
     tiny.builder.settings.maxFragmentCapacity = 8192;  // far below the scene's ~43k fragments: forces batches
@@ -276,6 +360,7 @@ TEST_F(Octree, TinyBuffersGiveTheSameTree) {
     EXPECT_GT(st.batches, 1);
     EXPECT_GT(st.nodeGrows, 0);
     EXPECT_GT(st.fragmentGrows, 0);
+    EXPECT_GT(st.workGrows, 0);
     EXPECT_EQ(st.fragments, large.builder.stats().fragments);
     expectSameTree(expected, tiny.builder.readBack(), "tiny buffers");
 }

@@ -1,0 +1,91 @@
+// One column of voxel fragments, shared by both voxelizers: the voxels along the dominant axis above one pixel
+// of the projected plane that a triangle touches (conservative), or the one at the pixel centre's depth
+// (thin), appended to the fragment list. The raster path calls it per fragment, the compute path per column of
+// a triangle's bounds. Needs the fragment and counter blocks and the materials declared before inclusion.
+#include "tribox.glsl"
+
+uvec3 unswizzle(uvec3 v, uint axis) { return axis == 0u ? v.zxy : (axis == 1u ? v.yzx : v); }
+
+void storeFragment(uint i, uvec3 voxel, uint albedo, uint normal, uint emission) {
+    if (i >= counters.fragmentCapacity) return;  // counted: the build grows the list and redoes the batch
+    fragments[i].posXY = voxel.x | (voxel.y << 16);
+    fragments[i].posZ = voxel.z;
+    fragments[i].albedo = albedo;
+    fragments[i].normal = normal;
+    fragments[i].emission = emission;
+}
+
+// The share of the pixel square [pixel, pixel + 1]^2 that the projected triangle covers: per edge, the part of
+// the square on the triangle's side of it (linear in the centre's distance to the edge, exact for axis-aligned
+// edges), multiplied over the three edges and capped by the triangle's own area. Clipping the triangle to the
+// pixel exactly doubled the voxelization time on llvmpipe.
+float pixelCoverage(vec3 t0, vec3 t1, vec3 t2, vec2 pixel) {
+    vec2 c = pixel + 0.5;
+    vec2 p[3] = vec2[3](t0.xy, t1.xy, t2.xy);
+    float area2 = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
+    float s = area2 > 0.0 ? 1.0 : -1.0;
+    float inside = 1.0;
+    for (int i = 0; i < 3; ++i) {
+        vec2 a = p[i], b = p[(i + 1) % 3];
+        vec2 n = s * vec2(b.y - a.y, a.x - b.x);  // outward normal
+        float l1 = abs(n.x) + abs(n.y);
+        if (l1 <= 0.0) continue;
+        inside *= clamp(0.5 - dot(n, c - a) / l1, 0.0, 1.0);
+    }
+    return min(inside, 0.5 * abs(area2));
+}
+
+// The column's fragments for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis),
+// with the material's values at the pixel centre (uv and its gradients per pixel of the projected plane).
+void voxelizeColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, uint materialIndex, vec3 interpolatedNormal,
+                    vec2 uv, vec2 uvDx, vec2 uvDy) {
+    float res = float(octree.resolution);
+    vec3 tn = cross(t1 - t0, t2 - t0);
+    vec2 slope = -tn.xy / tn.z;  // dz/dx, dz/dy of the triangle's plane (|slope| <= 1: z is dominant)
+    vec2 centre = pixel + 0.5;
+    float zc = t0.z + dot(slope, centre - t0.xy);
+    bool thin = octree.voxelization == kVoxelizeThin;
+    float reach = 0.5 * (abs(slope.x) + abs(slope.y));
+    int z0 = thin ? int(floor(zc)) : int(max(floor(zc - reach - 1e-3), 0.0));
+    int z1 = thin ? z0 : int(min(floor(zc + reach + 1e-3), res - 1.0));
+    if (z0 < 0 || z1 >= int(res) || z1 < z0) return;
+    // A hair of slack so that a triangle lying exactly on a voxel face counts for both voxels.
+    const vec3 halfSize = vec3(0.5 + 1e-4);
+    uint touched = 0u;  // bit k: voxel z0 + k (at most 3 candidates: |slope| <= 1)
+    if (thin)
+        touched = 1u;
+    else
+        for (int z = z0; z <= z1; ++z)
+            if (triangleOverlapsBox(t0, t1, t2, vec3(centre, float(z) + 0.5), halfSize)) touched |= 1u << (z - z0);
+    if (touched == 0u) return;
+
+    GpuMaterial m = materials[materialIndex];
+    vec4 base = materialBaseColor(m, uv, uvDx, uvDy);
+    if (octree.alphaTest != 0u && alphaMasked(m, base.a)) return;
+    float coverage = m.alphaMode == kAlphaBlend ? base.a : 1.0;
+    uint albedo = packUnorm4x8(vec4(clamp(base.rgb, 0.0, 1.0), coverage));
+    uint normal = packSnorm4x8(vec4(normalize(interpolatedNormal), 0.0));
+    vec3 e = clamp(materialEmission(m, uv, uvDx, uvDy) / octree.maxEmission, 0.0, 1.0);
+    uvec3 eq = uvec3(e * float(kEmissionQuant) + 0.5);
+    uint emission = eq.x | (eq.y << 10) | (eq.z << 20);
+    if (thin) {
+        storeFragment(atomicAdd(counters.fragmentCount, 1u), unswizzle(uvec3(uvec2(pixel), uint(z0)), axis), albedo,
+                      normal, emission);
+        return;
+    }
+    // Each voxel's coverage: the triangle's area in the pixel times the share of the triangle's depth range
+    // over the pixel that falls in the voxel (never 0: the voxel is touched). Without it, every voxel that
+    // conservative voxelization adds around a thin object would count as fully covered, and a 3 cm emitter
+    // panel at 1.7 cm voxels would glow from 5 cm of sides.
+    float area = pixelCoverage(t0, t1, t2, pixel) * coverage;
+    uint slot = atomicAdd(counters.fragmentCount, uint(bitCount(touched)));  // one atomic per column
+    for (int z = z0; z <= z1; ++z)
+        if ((touched & (1u << (z - z0))) != 0u) {
+            float share = reach > 1e-3
+                              ? clamp((min(zc + reach, float(z + 1)) - max(zc - reach, float(z))) / (2.0 * reach), 0.0, 1.0)
+                              : (z == int(floor(zc)) ? 1.0 : 0.0);
+            uint q = max(uint(area * share * 255.0 + 0.5), 1u);
+            storeFragment(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), axis), (albedo & 0xFFFFFFu) | (q << 24),
+                          normal, emission);
+        }
+}
