@@ -1,7 +1,8 @@
 #pragma once
 // CPU references for the octree: the exact set of voxels each triangle touches (triangle/box overlap, the
-// same separating-axis test as shaders/voxel/tribox.glsl, in double precision) and the octree that the GPU
-// build must produce from a given fragment list (the same integer rules for leaf means and mipmaps).
+// separating-axis test that shaders/voxel/tribox.glsl sets up per triangle, here in double precision) and the
+// octree that the GPU build must produce from a given fragment list (the same integer rules for leaf means and
+// mipmaps).
 #include <glm/glm.hpp>
 
 #include <cstdint>

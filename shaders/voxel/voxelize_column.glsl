@@ -35,28 +35,32 @@ float pixelCoverage(vec3 t0, vec3 t1, vec3 t2, vec2 pixel) {
     return min(inside, 0.5 * abs(area2));
 }
 
-// The column's fragments for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis),
-// with the material's values at the pixel centre (uv and its gradients per pixel of the projected plane).
-void voxelizeColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, uint materialIndex, vec3 interpolatedNormal,
-                    vec2 uv, vec2 uvDx, vec2 uvDy) {
+// A hair of slack so that a triangle lying exactly on a voxel face counts for both voxels.
+const float kVoxelSlack = 1e-4;
+
+// The column's fragments for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis; `box`
+// its overlap test, set up by setupTriangleBoxTest with kVoxelSlack), with the material's values at the
+// pixel centre (uv and its gradients per pixel of the projected plane).
+void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, uint materialIndex,
+                    vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
     float res = float(octree.resolution);
     vec3 tn = cross(t1 - t0, t2 - t0);
     vec2 slope = -tn.xy / tn.z;  // dz/dx, dz/dy of the triangle's plane (|slope| <= 1: z is dominant)
     vec2 centre = pixel + 0.5;
     float zc = t0.z + dot(slope, centre - t0.xy);
     bool thin = octree.voxelization == kVoxelizeThin;
+    if (!thin && !columnOverlaps(box, pixel - kVoxelSlack)) return;
     float reach = 0.5 * (abs(slope.x) + abs(slope.y));
     int z0 = thin ? int(floor(zc)) : int(max(floor(zc - reach - 1e-3), 0.0));
     int z1 = thin ? z0 : int(min(floor(zc + reach + 1e-3), res - 1.0));
     if (z0 < 0 || z1 >= int(res) || z1 < z0) return;
-    // A hair of slack so that a triangle lying exactly on a voxel face counts for both voxels.
-    const vec3 halfSize = vec3(0.5 + 1e-4);
     uint touched = 0u;  // bit k: voxel z0 + k (at most 3 candidates: |slope| <= 1)
     if (thin)
         touched = 1u;
     else
         for (int z = z0; z <= z1; ++z)
-            if (triangleOverlapsBox(t0, t1, t2, vec3(centre, float(z) + 0.5), halfSize)) touched |= 1u << (z - z0);
+            if (voxelOverlaps(box, vec3(pixel, float(z)) - kVoxelSlack))
+                touched |= 1u << (z - z0);
     if (touched == 0u) return;
 
     GpuMaterial m = materials[materialIndex];
