@@ -62,6 +62,10 @@ cmp -s "$out/cones6.hdr" "$out/cones1.hdr" && { echo "FAIL --cones 1 --aperture 
 cmp -s "$out/cones6.hdr" "$out/narrow.hdr" && { echo "FAIL --footprint narrow rendered the default (wide) image"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
+grep -q '"voxelizer": "compute"' "$out/bench.json" || { echo "FAIL bench json: llvmpipe's auto voxelizer is not compute"; fail=1; }
+grep -q '"leaf_sums"' "$out/bench.json" || { echo "FAIL bench json has no working-set parts"; fail=1; }
+"$svogi" bench "$scene" --size 32x32 --frames 1 --warmup 0 --voxelizer raster --json "$out/bench-raster.json" --log-level warn >/dev/null || { echo "FAIL bench --voxelizer raster"; fail=1; }
+grep -q '"voxelizer": "raster"' "$out/bench-raster.json" || { echo "FAIL --voxelizer raster did not reach the build"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }
 grep -q '"upsample"' "$out/bench-half.json" || { echo "FAIL bench --trace half has no upsample stage"; fail=1; }
 [ $fail -eq 0 ] && echo "cli: all passed"

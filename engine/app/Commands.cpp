@@ -313,6 +313,10 @@ int runBench(const BenchOptions& o) {
                       {"fragment_list", mem.fragmentList},
                       {"svo", mem.svo},
                       {"working", mem.working}};
+    for (const auto& part : renderer.octree().workingSet())
+        j["memory_mb"]["working_parts"][part.name] = static_cast<double>(part.bytes) / (1 << 20);
+    j["voxelizer"] = st.voxelizer;
+    j["voxelize_tiles"] = st.voxelizeTiles;
     j["settings"] = {{"octree", settingsJson(renderer.octree().settings)},
                      {"gi", settingsJson(renderer.gi().settings)},
                      {"shadow", settingsJson(renderer.shadow().settings)},
@@ -326,6 +330,7 @@ int runBench(const BenchOptions& o) {
                     static_cast<unsigned long long>(st.nodes));
         std::printf("memory MB: dense %.1f, full octree %.1f, fragment list %.1f, SVO %.1f, working %.1f\n",
                     mem.denseTexture, mem.fullOctree, mem.fragmentList, mem.svo, mem.working);
+        std::printf("voxelizer: %s\n", st.voxelizer);
         std::printf("%-16s %10s %10s %10s\n", "stage", "median ms", "min ms", "max ms");
     }
     auto row = [&](const std::string& name, const platform::TimingStats& stats) {

@@ -40,4 +40,11 @@ float maxEmission(const scene::Scene& scene) {
     return m > 0.0f ? m : 1.0f;
 }
 
+bool emits(const scene::Scene& scene) {
+    return std::any_of(scene.materials.begin(), scene.materials.end(), [](const scene::Material& m) {
+        const glm::vec3 e = m.emissiveFactor * m.emissiveStrength;
+        return std::max({e.x, e.y, e.z}) > 0.0f;
+    });
+}
+
 }  // namespace svogi::octree

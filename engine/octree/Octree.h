@@ -78,5 +78,6 @@ struct OctreeSnapshot {
 
 // Largest emitted radiance of any material (the fragment emission scale); 1 when nothing emits.
 float maxEmission(const scene::Scene& scene);
+bool emits(const scene::Scene& scene);  // some material has a non-zero emission
 
 }  // namespace svogi::octree

@@ -15,10 +15,12 @@ namespace svogi::voxel {
 
 namespace {
 
-std::size_t nextPow2(std::size_t v) {
-    std::size_t p = 1;
-    while (p < v) p <<= 1;
-    return p;
+// A grown buffer's capacity: what was needed and a quarter more (a scene that moves needs a little more in
+// later frames), in steps of 64 Ki elements. Powers of two left up to half of the list, the tree and the
+// leaf sums unused.
+std::size_t withRoom(std::size_t needed) {
+    constexpr std::size_t kStep = std::size_t(1) << 16;
+    return (needed + needed / 4 + kStep - 1) / kStep * kStep;
 }
 
 gl::Program compute(const char* file) {
@@ -57,6 +59,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       leafFinalize_(compute("voxel/leaf_finalize.comp")),
       mipmap_(compute("voxel/mipmap.comp")),
       maxEmission_(octree::maxEmission(scene)),
+      emissive_(octree::emits(scene)),
       softwareRenderer_(softwareRenderer) {
     for (gl::Program* p :
          {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
@@ -113,7 +116,13 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     tileData_ =
         gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
-    for (auto& a : accum_) a = gl::Buffer(bytes, nullptr, 0, "octree.accum");
+    // A scene that emits nothing has no emission sums (leaf_accumulate adds only non-zero emission, and
+    // leaf_finalize reads them only when OctreeParams::emissive says so).
+    for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i) {
+        const bool emission =
+            i == gpu::kAccumEmissionR || i == gpu::kAccumEmissionG || i == gpu::kAccumEmissionB;
+        accum_[i] = gl::Buffer(emission && !emissive_ ? 16 : bytes, nullptr, 0, "octree.accum");
+    }
 }
 
 void OctreeBuilder::ensureWorkCapacity(std::size_t tiles) {
@@ -129,11 +138,19 @@ Voxelizer OctreeBuilder::voxelizerInUse() const {
     return softwareRenderer_ ? Voxelizer::Compute : Voxelizer::Raster;
 }
 
+std::vector<WorkingPart> OctreeBuilder::workingSet() const {
+    std::size_t sums = 0;
+    for (const auto& a : accum_) sums += a.size();
+    return {{"fragment_list", fragments_.size() + fragNode_.size()},
+            {"leaf_sums", sums},
+            {"node_values", albedo_.size() + normal_.size() + emission_.size() + tilePos_.size()},
+            {"voxelizer_work", work_.size()},
+            {"bookkeeping", counters_.size() + ranges_.size() + dispatch_.size() + drawArgs_.size()}};
+}
+
 std::size_t OctreeBuilder::workingBytes() const {
-    std::size_t b = fragments_.size() + fragNode_.size() + counters_.size() + ranges_.size() + work_.size() +
-                    dispatch_.size() + drawArgs_.size() + tilePos_.size() + albedo_.size() + normal_.size() +
-                    emission_.size();
-    for (const auto& a : accum_) b += a.size();
+    std::size_t b = 0;
+    for (const auto& part : workingSet()) b += part.bytes;
     return b;
 }
 
@@ -258,6 +275,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.voxelization = static_cast<std::uint32_t>(settings.mode);
     paramValues_.alphaTest = settings.alphaTest ? 1u : 0u;
     paramValues_.maxEmission = maxEmission_;
+    paramValues_.emissive = emissive_ ? 1u : 0u;
 
     for (int attempt = 0; attempt < 16; ++attempt) {
         const bool atLimit = nodeCapacity_ >= maxNodes;
@@ -371,7 +389,7 @@ std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint
                 throw std::runtime_error(
                     "octree: the compute voxelizer needs " + std::to_string(c.workCount) +
                     " work tiles, more than one storage block holds; use --voxelizer raster");
-            const std::size_t grown = std::min(maxWork, nextPow2(c.workCount + c.workCount / 8));
+            const std::size_t grown = std::min(maxWork, withRoom(c.workCount));
             stats_.lastEvent = "voxelizer work list grew from " + std::to_string(workCapacity_) + " to " +
                                std::to_string(grown) + " tiles";
             spdlog::info("octree: {}", stats_.lastEvent);
@@ -420,7 +438,7 @@ void OctreeBuilder::rasterizeBatch(const res::SceneGpu& scene, std::uint32_t bat
 void OctreeBuilder::growOrSplitFragments(std::size_t b, std::uint32_t needed) {
     const std::size_t maxFragments = maxFragmentCapacity();
     if (fragmentCapacity_ < maxFragments) {
-        const std::size_t grown = std::min(maxFragments, nextPow2(needed + needed / 8));
+        const std::size_t grown = std::min(maxFragments, withRoom(needed));
         stats_.lastEvent = "fragment list grew from " + std::to_string(fragmentCapacity_) + " to " +
                            std::to_string(grown) + " (batch needed " + std::to_string(needed) + ")";
         ensureFragmentCapacity(grown);
@@ -502,8 +520,7 @@ bool OctreeBuilder::growNodePoolIfFull() {
                                  " nodes at " + std::to_string(grid_.resolution()) + "^3, over the " +
                                  std::to_string(maxNodeCapacity()) +
                                  " that one storage block of this device holds; use a lower --resolution");
-    const std::size_t grown =
-        std::min(maxNodeCapacity(), nextPow2(static_cast<std::size_t>(tiles) * 8 + tiles * 2));
+    const std::size_t grown = std::min(maxNodeCapacity(), withRoom(static_cast<std::size_t>(tiles) * 8));
     stats_.lastEvent = "node pool grew from " + std::to_string(nodeCapacity_) + " to " +
                        std::to_string(grown) + " nodes (build needed " +
                        std::to_string(static_cast<std::size_t>(tiles) * 8) + ")";
@@ -603,6 +620,9 @@ void OctreeBuilder::drawUi() {
     ui::drawSettings(settings);
     const auto& s = stats_;
     ImGui::Text("%d^3 leaves, cube side %.2f, voxel %.4f", grid_.resolution(), grid_.side, grid_.voxelSize());
+    ImGui::Text("voxelizer: %s%s; %llu work tiles", s.voxelizer,
+                settings.voxelizer == Voxelizer::Auto ? " (auto)" : "",
+                static_cast<unsigned long long>(s.voxelizeTiles));
     ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments),
                 s.batches, static_cast<unsigned long long>(s.fragmentCapacity));
     ImGui::Text(
@@ -634,6 +654,8 @@ void OctreeBuilder::drawUi() {
         row("voxel fragment list", m.fragmentList);
         row("SVO (resident)", m.svo);
         row("build working set", m.working);
+        for (const auto& part : workingSet())
+            row(("  " + std::string(part.name)).c_str(), static_cast<double>(part.bytes) / (1 << 20));
         ImGui::EndTable();
     }
 }

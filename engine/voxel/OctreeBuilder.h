@@ -94,6 +94,12 @@ inline constexpr const char* kStageMipmap = "mipmap";
 inline constexpr std::array<const char*, 4> kRebuildStages = {kStageVoxelize, kStageBuild, kStageLeaves,
                                                               kStageMipmap};
 
+// One part of the build's working set (bytes allocated, not used).
+struct WorkingPart {
+    const char* name;
+    std::size_t bytes;
+};
+
 class OctreeBuilder {
   public:
     // `softwareRenderer` decides what the auto voxelizer means (platform::ContextInfo).
@@ -114,6 +120,7 @@ class OctreeBuilder {
     const octree::OctreeStats& stats() const { return stats_; }
     octree::MemoryReport memory() const;
     std::size_t workingBytes() const;
+    std::vector<WorkingPart> workingSet() const;  // workingBytes() by part
     bool built() const { return tree_.built; }
     Voxelizer voxelizerInUse() const;  // the settings' voxelizer, auto resolved
     void drawUi();
@@ -155,6 +162,7 @@ class OctreeBuilder {
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
         tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_;
     float maxEmission_ = 1.0f;
+    bool emissive_ = false;
     bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;
     std::uint32_t maxGroupsX_ = 65535;

@@ -317,7 +317,8 @@ struct OctreeParams {
     uint level;          // the level this dispatch works on
     uint range;          // rangeIndex(batch, level) of the nodes it walks
     uint maxGroupsX;     // work groups per dimension (larger dispatches wrap into y)
-    uint _pad0, _pad1, _pad2;  // std140 rounds the struct to 16 bytes
+    uint emissive;       // 0/1: some material emits (else the emission sums are not allocated)
+    uint _pad0, _pad1;   // std140 rounds the struct to 16 bytes
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------
