@@ -40,6 +40,19 @@ float maxEmission(const scene::Scene& scene) {
     return m > 0.0f ? m : 1.0f;
 }
 
+double projectedArea(const scene::Scene& scene) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+        const auto& v0 = scene.vertices[scene.indices[3 * t]];
+        if (scene.materials[v0.material].alphaMode == scene::AlphaMode::Mask) continue;  // may be cut out
+        const glm::dvec3 a(v0.position), b(scene.vertices[scene.indices[3 * t + 1]].position),
+            c(scene.vertices[scene.indices[3 * t + 2]].position);
+        const glm::dvec3 n = glm::abs(glm::cross(b - a, c - a));
+        area += 0.5 * std::max({n.x, n.y, n.z});
+    }
+    return area;
+}
+
 bool emits(const scene::Scene& scene) {
     return std::any_of(scene.materials.begin(), scene.materials.end(), [](const scene::Material& m) {
         const glm::vec3 e = m.emissiveFactor * m.emissiveStrength;

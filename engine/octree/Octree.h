@@ -78,6 +78,11 @@ struct OctreeSnapshot {
 
 // Largest emitted radiance of any material (the fragment emission scale); 1 when nothing emits.
 float maxEmission(const scene::Scene& scene);
-bool emits(const scene::Scene& scene);  // some material has a non-zero emission
+bool emits(const scene::Scene& scene);
+// The area of the scene's opaque triangles, each projected along the dominant axis of its normal (world
+// units^2). Divided by a leaf voxel's face area it is a lower bound on the voxel fragments either voxelizer
+// makes: a triangle touches at least as many columns of its dominant axis as its projection covers, and at
+// least one voxel in each.
+double projectedArea(const scene::Scene& scene);  // some material has a non-zero emission
 
 }  // namespace svogi::octree

@@ -60,6 +60,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       mipmap_(compute("voxel/mipmap.comp")),
       maxEmission_(octree::maxEmission(scene)),
       emissive_(octree::emits(scene)),
+      projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
     for (gl::Program* p :
          {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
@@ -259,6 +260,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     }
     const std::size_t maxFragments = maxFragmentCapacity();
     const std::size_t maxNodes = maxNodeCapacity();
+    refuseIfFragmentsCannotFit(maxFragments);
     ensureFragmentCapacity(
         std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
     ensureNodeCapacity(std::max(nodeCapacity_, settings.initialNodeCapacity));
@@ -290,6 +292,26 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     throw std::runtime_error("octree: the scene needs more nodes than one storage block holds at " +
                              std::to_string(grid_.resolution()) + "^3 (" + std::to_string(maxNodes) +
                              " nodes)");
+}
+
+// Up front, before any work: the triangles' projected area bounds the fragments from below, and more than
+// kMaxBatches lists' worth of them cannot be built (the device's storage-block size sets a list's length).
+void OctreeBuilder::refuseIfFragmentsCannotFit(std::size_t maxFragments) const {
+    const auto atLeast = [&](int levels) {
+        const double voxel = static_cast<double>(grid_.side) / static_cast<double>(1 << levels);
+        return projectedArea_ / (voxel * voxel);
+    };
+    const double limit = static_cast<double>(maxFragments) * gpu::kMaxBatches;
+    if (atLeast(settings.levels) <= limit) return;
+    int fits = settings.levels;
+    while (fits > 1 && atLeast(fits) > limit) --fits;
+    throw std::runtime_error("octree: the scene makes at least " +
+                             std::to_string(static_cast<std::uint64_t>(atLeast(settings.levels))) +
+                             " voxel fragments at " + std::to_string(grid_.resolution()) +
+                             "^3 (its triangles' area), more than " + std::to_string(gpu::kMaxBatches) +
+                             " lists of " + std::to_string(maxFragments) +
+                             " (one storage block of this device each) hold; use --resolution " +
+                             std::to_string(1 << fits) + " or lower");
 }
 
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).

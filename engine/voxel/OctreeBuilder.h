@@ -150,6 +150,7 @@ class OctreeBuilder {
     void rasterizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
     void computeVoxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
     void ensureWorkCapacity(std::size_t tiles);
+    void refuseIfFragmentsCannotFit(std::size_t maxFragments) const;
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
     void subdivideLevel(std::uint32_t batch, std::uint32_t level);
     void accumulateLeaves(std::uint32_t batch);
@@ -163,6 +164,7 @@ class OctreeBuilder {
         tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_;
     float maxEmission_ = 1.0f;
     bool emissive_ = false;
+    double projectedArea_ = 0.0;  // octree::projectedArea of the scene
     bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;
     std::uint32_t maxGroupsX_ = 65535;

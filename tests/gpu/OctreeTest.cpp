@@ -413,6 +413,16 @@ TEST_F(Octree, ASettingTheDeviceCannotHoldFallsBackToTheLastGoodBuild) {
     OctreeRig fresh(s, 7);
     fresh.builder.settings.maxFragmentCapacity = 16;
     fresh.profiler.beginFrame();
-    EXPECT_THROW(fresh.builder.update(fresh.gpu, fresh.profiler), std::runtime_error);
+    try {
+        fresh.builder.update(fresh.gpu, fresh.profiler);
+        ADD_FAILURE() << "a build that cannot fit did not throw";
+    } catch (const std::runtime_error& e) {
+        // Refused up front, from the triangles' area, before voxelizing (nothing was timed).
+        EXPECT_NE(std::string(e.what()).find("triangles' area"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("use --resolution"), std::string::npos) << e.what();
+    }
     fresh.profiler.endFrame();
+    EXPECT_TRUE(fresh.profiler.lastFrame().empty() ||
+                std::none_of(fresh.profiler.lastFrame().begin(), fresh.profiler.lastFrame().end(),
+                             [](const auto& stage) { return stage.first == voxel::kStageVoxelize; }));
 }
