@@ -68,5 +68,12 @@ grep -q '"leaf_sums"' "$out/bench.json" || { echo "FAIL bench json has no workin
 grep -q '"voxelizer": "raster"' "$out/bench-raster.json" || { echo "FAIL --voxelizer raster did not reach the build"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }
 grep -q '"upsample"' "$out/bench-half.json" || { echo "FAIL bench --trace half has no upsample stage"; fail=1; }
+# The scene clock: render --frames steps an animated scene 1/30 s per frame; bench --animate times posing it.
+moving="$root/assets/scenes/cornell-moving.gltf"
+"$svogi" render "$moving" --size 32x32 --resolution 32 --time 0.5 --view direct-diffuse --out "$out/moving1.hdr" --log-level warn >/dev/null &&
+"$svogi" render "$moving" --size 32x32 --resolution 32 --time 0.5 --frames 4 --view direct-diffuse --out "$out/moving4.hdr" --log-level warn >/dev/null || { echo "FAIL render an animated scene"; fail=1; }
+cmp -s "$out/moving1.hdr" "$out/moving4.hdr" && { echo "FAIL --frames 4 did not move the animated scene"; fail=1; }
+"$svogi" bench "$moving" --size 32x32 --resolution 32 --frames 2 --warmup 1 --animate --json "$out/bench-animate.json" --log-level warn >/dev/null || { echo "FAIL bench --animate"; fail=1; }
+grep -q '"animated": true' "$out/bench-animate.json" && grep -q '"animate"' "$out/bench-animate.json" || { echo "FAIL bench --animate JSON has no animate stage"; fail=1; }
 [ $fail -eq 0 ] && echo "cli: all passed"
 exit $fail

@@ -14,4 +14,9 @@ for choice in "half-resolution trace" "128^3 octree" "narrow footprint" "4 cones
     grep -q "software renderer:.*$choice" "$out/window.log" ||
         { echo "FAIL view did not pick the $choice"; cat "$out/window.log"; exit 1; }
 done
-echo "window: ok ($out/window.png)"
+# An animated scene plays in the window (the clock advances every frame, the panel has its controls).
+xvfb-run -a -s "-screen 0 800x600x24" "$svogi" view "$root/assets/scenes/cornell-moving.gltf" --size 320x240 \
+    --resolution 32 --frames 3 --screenshot "$out/window-moving.png" --log-level info >"$out/window-moving.log" 2>&1 ||
+    { echo "FAIL svogi view of an animated scene exited with $?"; cat "$out/window-moving.log"; exit 1; }
+[ -s "$out/window-moving.png" ] || { echo "FAIL no screenshot of the animated scene"; exit 1; }
+echo "window: ok ($out/window.png, $out/window-moving.png)"

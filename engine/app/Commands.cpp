@@ -135,6 +135,17 @@ void writeOutput(const std::string& out, frame::Renderer& r) {
     }
 }
 
+// The scene clock of render --frames and bench --animate: 1/30 s per frame from --time.
+constexpr double kFrameStep = 1.0 / 30.0;
+
+// Poses the scene at `time` and hands what moved to the renderer; returns the milliseconds it took.
+double advanceScene(scene::Scene& s, frame::Renderer& renderer, double time) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene::poseScene(s, time);
+    renderer.sceneMoved();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void checkGlErrors(platform::DebugOutput& debug) {
     if (debug.errorCount() > 0)
         throw std::runtime_error("OpenGL reported " + std::to_string(debug.errorCount()) +
@@ -167,7 +178,14 @@ int runRender(const RenderOptions& o) {
     in.view = view;
     // With the panel, one more frame so that its timing table has a finished frame to show.
     const int frames = ui ? std::max(o.frames, 2) : o.frames;
+    // An animated scene steps 1/30 s per frame from --time; the image is the last frame's.
+    const double start = o.common.time.value_or(0.0);
     for (int f = 0; f < frames; ++f) {
+        if (f > 0 && !s.rig.empty()) {
+            advanceScene(s, renderer, start + f * kFrameStep);
+            if (!s.rig.cameras.empty())
+                in.camera = frame::makeCameraView(pickCamera(o.common, s), o.common.width, o.common.height);
+        }
         frame::Renderer::Overlay overlay;
         if (ui)
             overlay = [&](GLuint fbo, int w, int h) {
@@ -205,6 +223,7 @@ int runView(const ViewOptions& o) {
     for (size_t i = 0; i < s.cameras.size(); ++i)
         if (s.cameras[i].name == start.name && !o.common.eye) panel.cameraIndex = static_cast<int>(i);
 
+    panel.time = o.common.time.value_or(0.0);
     bool f5Down = false;
     auto last = std::chrono::steady_clock::now();
     for (int frame = 0; !window.shouldClose() && (o.frames == 0 || frame < o.frames); ++frame) {
@@ -213,6 +232,13 @@ int runView(const ViewOptions& o) {
         const float dt = std::chrono::duration<float>(now - last).count();
         last = now;
 
+        // The scene clock: every animation at once, looping over the longest.
+        if (!s.rig.empty() && (panel.playing || panel.timeChanged)) {
+            if (panel.playing && !panel.timeChanged) panel.time += dt * panel.speed;
+            if (s.animationDuration > 0.0) panel.time = std::fmod(panel.time, s.animationDuration);
+            advanceScene(s, renderer, panel.time);
+            panel.timeChanged = false;
+        }
         if (panel.cameraChanged && panel.cameraIndex < static_cast<int>(s.cameras.size()))
             fly.setFrom(s.cameras[static_cast<size_t>(panel.cameraIndex)]);
         panel.cameraChanged = false;
@@ -264,12 +290,24 @@ int runBench(const BenchOptions& o) {
     in.camera = frame::makeCameraView(cam, o.common.width, o.common.height);
     in.width = o.common.width;
     in.height = o.common.height;
-    for (int f = 0; f < o.warmup; ++f) renderer.render(in);
-    renderer.profiler().clearHistory();
-    std::vector<double> frameMs, rebuildMs;
-    for (int f = 0; f < o.frames; ++f) {
+    // --animate: the scene clock runs 1/30 s per frame (warm-up frames included), so that every timed
+    // frame rebuilds a moved scene; posing and uploading it is the `animate` stage.
+    const double start = o.common.time.value_or(0.0);
+    int clock = 0;
+    const auto animate = [&] {
+        return o.animate && !s.rig.empty() ? advanceScene(s, renderer, start + ++clock * kFrameStep) : 0.0;
+    };
+    for (int f = 0; f < o.warmup; ++f) {
+        animate();
         renderer.render(in);
-        double total = 0.0, rebuild = 0.0;
+    }
+    renderer.profiler().clearHistory();
+    std::vector<double> frameMs, rebuildMs, animateMs;
+    for (int f = 0; f < o.frames; ++f) {
+        const double posed = animate();
+        renderer.render(in);
+        if (o.animate) animateMs.push_back(posed);
+        double total = posed, rebuild = 0.0;
         for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
             total += ms;
             if (std::find(voxel::kRebuildStages.begin(), voxel::kRebuildStages.end(), n) !=
@@ -302,6 +340,7 @@ int runBench(const BenchOptions& o) {
     j["resolution"] = 1 << st.levels;
     j["levels"] = st.levels;
     j["frames"] = o.frames;
+    j["scene_time"] = {{"start_s", start}, {"end_s", start + clock * kFrameStep}};
     j["warmup"] = o.warmup;
     j["triangles"] = s.triangleCount();
     j["fragments"] = st.fragments;
@@ -347,8 +386,10 @@ int runBench(const BenchOptions& o) {
         t.median = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
         return t;
     };
+    if (!animateMs.empty()) row("animate", statsOf(animateMs));
     row("rebuild", statsOf(rebuildMs));
     row("frame", statsOf(frameMs));
+    j["animated"] = o.animate && !s.rig.empty();
     if (o.count && costs.pixels > 0) {
         auto kind = [](const gi::TraceCosts::Kind& k) {
             return nlohmann::json{{"steps", k.steps},

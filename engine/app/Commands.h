@@ -27,7 +27,7 @@ struct RenderOptions {
     CommonOptions common;
     std::string out;
     std::string view = "final";
-    int frames = 1;
+    int frames = 1;  // an animated scene steps 1/30 s per frame from --time
     bool ui = false;
 };
 
@@ -42,7 +42,8 @@ struct BenchOptions {
     int frames = 20;
     int warmup = 3;
     std::string json;
-    bool count = false;  // one more frame with the trace's cost counters (not timed)
+    bool count = false;    // one more frame with the trace's cost counters (not timed)
+    bool animate = false;  // the scene clock runs 1/30 s per frame
 };
 
 int runRender(const RenderOptions& o);

@@ -44,6 +44,21 @@ void drawPanel(frame::Renderer& r, PanelState& s) {
         const auto b = sc.bounds;
         ImGui::Text("bounds (%.2f %.2f %.2f)..(%.2f %.2f %.2f)", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y,
                     b.max.z);
+        if (sc.animationCount > 0) {
+            ImGui::Text(
+                "%zu animation(s), %.2f s, playing together; %zu moving meshes, %zu lights, %zu cameras",
+                sc.animationCount, sc.animationDuration, sc.rig.meshes.size(), sc.rig.lights.size(),
+                sc.rig.cameras.size());
+            ImGui::Checkbox("play", &s.playing);
+            ImGui::SameLine();
+            ImGui::SetNextItemWidth(120);
+            ImGui::SliderFloat("speed", &s.speed, 0.05f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+            float t = static_cast<float>(s.time);
+            if (ImGui::SliderFloat("time", &t, 0.0f, static_cast<float>(sc.animationDuration), "%.3f s")) {
+                s.time = t;
+                s.timeChanged = true;
+            }
+        }
     }
     if (ImGui::CollapsingHeader("Camera & view", ImGuiTreeNodeFlags_DefaultOpen)) {
         std::vector<const char*> names;

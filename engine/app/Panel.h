@@ -18,6 +18,11 @@ struct PanelState {
     std::string lastShaderMessage;
     bool reloadRequested = false;
     std::string chosen;  // what the software-renderer preset picked (frame::applyOptions), shown on top
+    // The scene clock (scenes with animations): every animation plays at once and loops over the longest.
+    bool playing = true;
+    float speed = 1.0f;
+    double time = 0.0;         // seconds
+    bool timeChanged = false;  // the slider moved it
 };
 
 void drawPanel(frame::Renderer& renderer, PanelState& state);

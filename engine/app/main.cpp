@@ -112,7 +112,10 @@ int main(int argc, char** argv) {
     for (const auto& v : frame::kViews)
         viewHelp += std::string("\n  ") + v.name + (v.takesLevel ? "[:K]" : "") + ": " + v.help;
     renderCmd->add_option("--view", render.view, viewHelp);
-    renderCmd->add_option("--frames", render.frames, "frames to render before writing the last")
+    renderCmd
+        ->add_option("--frames", render.frames,
+                     "frames to render before writing the last (an animated scene steps 1/30 s per frame "
+                     "from --time)")
         ->check(CLI::Range(1, 100000));
     renderCmd->add_flag("--ui", render.ui, "draw the ImGui panel into the image");
 
@@ -137,6 +140,10 @@ int main(int argc, char** argv) {
         "--count", bench.count,
         "after the timed frames, one frame with the trace's hardware-independent cost counters "
         "(per traced pixel: steps, descents, levels descended, octree words, texture fetches)");
+    benchCmd->add_flag(
+        "--animate", bench.animate,
+        "advance the scene clock 1/30 s per frame, so that every frame rebuilds a moving scene "
+        "(stage_ms.animate: posing it and uploading what moved)");
 
     try {
         cli.parse(argc, argv);

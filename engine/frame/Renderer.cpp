@@ -72,6 +72,17 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
     if (!s && !scene::needsDefaultSun(scene)) sun.enabled = false;
 }
 
+void Renderer::sceneMoved() {
+    sceneGpu_.updatePose(scene_);
+    const scene::Light* s = scene_.sun();
+    for (const auto& l : scene_.rig.lights)
+        if (s && &scene_.lights[l.first] == s) {
+            const SunSettings moved = SunSettings::fromLight(*s);
+            sun.azimuthDeg = moved.azimuthDeg;
+            sun.elevationDeg = moved.elevationDeg;
+        }
+}
+
 void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     profiler_.beginFrame();
     const ViewInfo& view = in.view.info();

@@ -99,6 +99,10 @@ class Renderer {
 
     void drawUi();  // the renderer's own sections (each pass draws its settings)
 
+    // The scene was posed at another time (scene::poseScene): moved vertices and lights go to the GPU, and a
+    // sun on an animated node turns the sun's direction with it. The octree follows at the next rebuild.
+    void sceneMoved();
+
     platform::Profiler& profiler() { return profiler_; }
     bool softwareRenderer() const { return software_; }
     gl::ProgramRegistry& programs() { return programs_; }

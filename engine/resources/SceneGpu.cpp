@@ -140,7 +140,9 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         indices.insert(indices.end(), grouped[c].begin(), grouped[c].end());
     }
     indexCount_ = static_cast<std::uint32_t>(indices.size());
-    vertices_ = gl::Buffer(s.vertices.size() * sizeof(scene::Vertex), s.vertices.data(), 0, "vertices");
+    // An animated scene's vertices and lights are written again every frame it moves (updatePose).
+    const GLbitfield moving = s.rig.empty() ? 0 : GL_DYNAMIC_STORAGE_BIT;
+    vertices_ = gl::Buffer(s.vertices.size() * sizeof(scene::Vertex), s.vertices.data(), moving, "vertices");
     indices_ = gl::Buffer(indices.size() * sizeof(std::uint32_t), indices.data(), 0, "indices");
 
     GLuint vao = 0;
@@ -161,6 +163,29 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
     glVertexArrayAttribIFormat(vao, 4, 1, GL_UNSIGNED_INT, offsetof(scene::Vertex, material));
     glVertexArrayAttribBinding(vao, 4, 0);
 
+    const std::vector<gpu::GpuLight> lights = punctualLights(s);
+    punctualLights_ = static_cast<std::uint32_t>(lights.size());
+    lights_ = gl::Buffer(std::max<size_t>(1, lights.size()) * sizeof(gpu::GpuLight),
+                         lights.empty() ? nullptr : lights.data(), moving, "lights");
+    spdlog::info(
+        "scene on GPU: {} triangles ({} culled, {} double-sided, {} alpha-masked), {} materials, "
+        "texture layers {}+{} at {}px",
+        triangleCount(), opaqueSingleSided.indexCount / 3, opaqueDoubleSided.indexCount / 3,
+        masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
+}
+
+void SceneGpu::updatePose(const scene::Scene& s) {
+    if (s.rig.empty()) return;
+    for (const auto& m : s.rig.meshes)
+        vertices_.upload(m.first * sizeof(scene::Vertex), m.count * sizeof(scene::Vertex),
+                         &s.vertices[m.first]);
+    if (!s.rig.lights.empty() && punctualLights_ > 0) {
+        const std::vector<gpu::GpuLight> lights = punctualLights(s);
+        lights_.upload(0, lights.size() * sizeof(gpu::GpuLight), lights.data());
+    }
+}
+
+std::vector<gpu::GpuLight> SceneGpu::punctualLights(const scene::Scene& s) {
     std::vector<gpu::GpuLight> lights;
     for (const auto& l : s.lights) {
         if (l.type == scene::LightType::Directional) continue;  // the sun travels in FrameUniforms
@@ -179,14 +204,7 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
         g.spotOffset = spot ? -cosOuter * scale : 1.0f;
         lights.push_back(g);
     }
-    punctualLights_ = static_cast<std::uint32_t>(lights.size());
-    lights_ = gl::Buffer(std::max<size_t>(1, lights.size()) * sizeof(gpu::GpuLight),
-                         lights.empty() ? nullptr : lights.data(), 0, "lights");
-    spdlog::info(
-        "scene on GPU: {} triangles ({} culled, {} double-sided, {} alpha-masked), {} materials, "
-        "texture layers {}+{} at {}px",
-        triangleCount(), opaqueSingleSided.indexCount / 3, opaqueDoubleSided.indexCount / 3,
-        masked.indexCount / 3, mats.size(), srgb.layerOfImage.size(), linear.layerOfImage.size(), layerSize);
+    return lights;
 }
 
 // The compute voxelizer reads vertices as words (shared/interop.h).

@@ -6,9 +6,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "gl/Objects.h"
 #include "scene/Scene.h"
+#include "shared/interop.h"
 
 namespace svogi::res {
 
@@ -32,6 +34,8 @@ class SceneGpu {
     // Binds vertex array, materials, lights and textures (the complete input set of a scene draw).
     void bind() const;
     void draw(const DrawRange& r) const;
+    // Writes the vertices and lights that the scene's animation moves (after scene::poseScene).
+    void updatePose(const scene::Scene& scene);
 
     // Triangle groups: opaque single-sided (back faces culled), opaque double-sided, alpha-masked.
     DrawRange opaqueSingleSided, opaqueDoubleSided, masked;
@@ -43,6 +47,8 @@ class SceneGpu {
     std::size_t textureBytes() const { return textureBytes_; }
 
   private:
+    static std::vector<gpu::GpuLight> punctualLights(const scene::Scene& scene);
+
     gl::VertexArray vao_;
     gl::Buffer vertices_, indices_, materials_, lights_;
     gl::Texture srgbArray_, linearArray_;

@@ -664,20 +664,40 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
         const std::string name = nodeName(m, p.node);
         const glm::mat4 world = p.parentWorld * localTransform(node);
         if (!finite(world)) ctx.fail(name + ": its transform (composed with its parents') is not finite");
+        AnimationRig& rig = ctx.scene.rig;
+        const bool animated = !rig.empty() && rig.nodes[p.node].animated;
+        if (!rig.empty()) rig.order.push_back(p.node);
         if (node.mesh >= 0) {
             if (static_cast<size_t>(node.mesh) >= m.meshes.size())
                 ctx.fail(name + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
             const auto& mesh = m.meshes[static_cast<size_t>(node.mesh)];
-            for (size_t i = 0; i < mesh.primitives.size(); ++i)
-                loadPrimitive(
-                    ctx, mesh.primitives[i], world,
-                    "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(i) + "]");
+            for (size_t i = 0; i < mesh.primitives.size(); ++i) {
+                const std::string what =
+                    "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(i) + "]";
+                const size_t first = ctx.scene.vertices.size();
+                loadPrimitive(ctx, mesh.primitives[i], world, what);
+                if (!animated) continue;
+                // The same primitive in the node's own space, which poseScene moves to the node's world.
+                Scene local;
+                const Context localCtx{ctx.model, ctx.file, local};
+                loadPrimitive(localCtx, mesh.primitives[i], glm::mat4(1.0f), what);
+                const size_t count = ctx.scene.vertices.size() - first;
+                if (local.vertices.size() != count)
+                    ctx.fail(what +
+                             ": its vertices differ between the node's space and the world (a mirroring "
+                             "transform on an animated mesh without normals)");
+                rig.meshes.push_back({p.node, first, count});
+                rig.localVertices.insert(rig.localVertices.end(), local.vertices.begin(),
+                                         local.vertices.end());
+            }
         }
         if (node.camera >= 0) {
             if (static_cast<size_t>(node.camera) >= m.cameras.size())
                 ctx.fail(name + " refers to camera " + std::to_string(node.camera) +
                          ", which does not exist");
+            const size_t before = ctx.scene.cameras.size();
             loadCamera(ctx, static_cast<size_t>(node.camera), world, node.name, name);
+            if (animated && ctx.scene.cameras.size() > before) rig.cameras.push_back({p.node, before, 1});
         }
         if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
             const auto& v = it->second.Get("light");
@@ -686,6 +706,7 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
             if (!light)
                 ctx.fail(name + ".extensions.KHR_lights_punctual.light is not the index of a light (" +
                          std::to_string(m.lights.size()) + " lights)");
+            if (animated) rig.lights.push_back({p.node, ctx.scene.lights.size(), 1});
             loadLight(ctx, *light, world, name);
         }
         for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
@@ -694,56 +715,12 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
 }
 
 // ---- animations (glTF 2.0, 3.11) -------------------------------------------------------------------------
-enum class Interpolation { Step, Linear, CubicSpline };
-
-// The value of one channel at time t: keys clamp at both ends; STEP holds the last key; LINEAR interpolates
-// (rotations by spherical interpolation along the shorter arc); CUBICSPLINE is the Hermite spline whose
-// tangents are scaled by the key interval (outputs per key: in-tangent, value, out-tangent). Rotations are
-// normalized.
-glm::vec4 sampleChannel(const AccessorView& in, const AccessorView& out, Interpolation interp, bool rotation,
-                        double t) {
-    const size_t n = in.count;
-    const bool cubic = interp == Interpolation::CubicSpline;
-    const auto value = [&](size_t k) { return out.vec(cubic ? 3 * k + 1 : k); };
-    const auto finish = [&](glm::vec4 v) {
-        if (!rotation) return v;
-        const float len = glm::length(v);
-        return len > 0.0f ? v / len : glm::vec4(0, 0, 0, 1);
-    };
-    if (n == 1 || t <= in.component(0, 0)) return finish(value(0));
-    if (t >= in.component(n - 1, 0)) return finish(value(n - 1));
-    size_t lo = 0, hi = n - 1;  // in[lo] <= t < in[hi]
-    while (hi - lo > 1) {
-        const size_t mid = (lo + hi) / 2;
-        (in.component(mid, 0) <= t ? lo : hi) = mid;
-    }
-    const double t0 = in.component(lo, 0), t1 = in.component(hi, 0);
-    const float dt = static_cast<float>(t1 - t0), s = static_cast<float>((t - t0) / (t1 - t0));
-    if (interp == Interpolation::Step) return finish(value(lo));
-    if (interp == Interpolation::Linear) {
-        const glm::vec4 a = value(lo), b = value(hi);
-        if (!rotation) return glm::mix(a, b, s);
-        const glm::quat qa(a.w, a.x, a.y, a.z);
-        glm::quat qb(b.w, b.x, b.y, b.z);
-        if (glm::dot(qa, qb) < 0.0f) qb = -qb;  // the shorter arc
-        const glm::quat q = glm::slerp(qa, qb, s);
-        return finish(glm::vec4(q.x, q.y, q.z, q.w));
-    }
-    const float s2 = s * s, s3 = s2 * s;
-    const glm::vec4 v0 = value(lo), b0 = out.vec(3 * lo + 2), v1 = value(hi), a1 = out.vec(3 * hi);
-    return finish((2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * dt * b0 + (-2 * s3 + 3 * s2) * v1 +
-                  (s3 - s2) * dt * a1);
-}
-
-// Checks every animation (a malformed one is an error at load, whatever the time) and, with a time, poses
-// the nodes they target by writing their translation, rotation and scale into the model.
+// Checks every animation (a malformed one is an error at load, whatever the time), keeps its channels in the
+// scene's rig and, with a time, poses the nodes they target by writing their translation, rotation and scale
+// into the model.
 void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optional<double>& time) {
-    struct Pose {
-        size_t node;
-        int path;  // 0 translation, 1 rotation, 2 scale
-        glm::vec4 value;
-    };
-    std::vector<Pose> poses;
+    using Interpolation = AnimationRig::Interpolation;
+    auto& channels = ctx.scene.rig.channels;
     bool warnedWeights = false;
     double duration = 0.0;
     for (size_t ai = 0; ai < model.animations.size(); ++ai) {
@@ -819,16 +796,73 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
                 for (int c = 0; c < want; ++c)
                     if (!std::isfinite(out.component(k, c)))
                         ctx.fail(sp + ".output value " + std::to_string(k) + " is not finite");
-            if (time) poses.push_back({node, path, sampleChannel(in, out, interp, path == 1, *time)});
+            AnimationRig::Channel c;
+            c.node = node;
+            c.path = static_cast<AnimationRig::Path>(path);
+            c.interpolation = interp;
+            for (size_t k = 0; k < in.count; ++k) c.times.push_back(static_cast<float>(in.component(k, 0)));
+            for (size_t k = 0; k < out.count; ++k) c.values.push_back(out.vec(k));
+            channels.push_back(std::move(c));
         }
     }
     ctx.scene.animationCount = model.animations.size();
     ctx.scene.animationDuration = duration;
-    for (const Pose& p : poses) {
-        auto& n = model.nodes[p.node];
-        if (p.path == 0) n.translation = {p.value.x, p.value.y, p.value.z};
-        if (p.path == 1) n.rotation = {p.value.x, p.value.y, p.value.z, p.value.w};
-        if (p.path == 2) n.scale = {p.value.x, p.value.y, p.value.z};
+    if (!time) return;
+    for (const auto& c : channels) {
+        const glm::vec4 v = sampleChannel(c, *time);
+        auto& n = model.nodes[c.node];
+        if (c.path == AnimationRig::Path::Translation) n.translation = {v.x, v.y, v.z};
+        if (c.path == AnimationRig::Path::Rotation) n.rotation = {v.x, v.y, v.z, v.w};
+        if (c.path == AnimationRig::Path::Scale) n.scale = {v.x, v.y, v.z};
+    }
+}
+
+// The rig's nodes: their own transforms (as posed at load), parents, and which of them move.
+void rigNodes(const Context& ctx, const std::vector<size_t>& parent) {
+    AnimationRig& rig = ctx.scene.rig;
+    if (rig.empty()) return;
+    const auto& nodes = ctx.model.nodes;
+    rig.nodes.resize(nodes.size());
+    std::vector<bool> target(nodes.size(), false);
+    for (const auto& c : rig.channels) target[c.node] = true;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        auto& r = rig.nodes[i];
+        const auto& n = nodes[i];
+        r.parent = parent[i] == std::numeric_limits<size_t>::max() ? -1 : static_cast<int>(parent[i]);
+        r.hasMatrix = n.matrix.size() == 16;
+        if (r.hasMatrix) r.matrix = localTransform(n);
+        if (n.translation.size() == 3)
+            r.translation = glm::vec3(n.translation[0], n.translation[1], n.translation[2]);
+        if (n.rotation.size() == 4)
+            r.rotation = glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
+                                   static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]));
+        if (n.scale.size() == 3) r.scale = glm::vec3(n.scale[0], n.scale[1], n.scale[2]);
+        // Animated when it or an ancestor is a channel's target (parent chains are finite: checked trees).
+        for (size_t a = i; a != std::numeric_limits<size_t>::max(); a = parent[a])
+            if (target[a]) {
+                r.animated = true;
+                break;
+            }
+    }
+}
+
+// With animations, the bounds cover every pose: sampled at each key time and at 64 even steps over the
+// longest animation, so that the octree's cube holds what moves.
+void extendBoundsOverAnimation(Scene& scene) {
+    const AnimationRig& rig = scene.rig;
+    if (rig.empty()) return;
+    std::vector<double> times;
+    for (const auto& c : rig.channels) times.insert(times.end(), c.times.begin(), c.times.end());
+    for (int k = 0; k <= 64; ++k) times.push_back(scene.animationDuration * k / 64.0);
+    for (double t : times) {
+        const std::vector<glm::mat4> world = nodeWorlds(rig, t);
+        size_t local = 0;
+        for (const auto& m : rig.meshes) {
+            for (size_t k = 0; k < m.count; ++k)
+                scene.bounds.extend(
+                    glm::vec3(world[m.node] * glm::vec4(rig.localVertices[local + k].position, 1.0f)));
+            local += m.count;
+        }
     }
 }
 
@@ -902,6 +936,7 @@ Scene buildScene(tinygltf::Model& model, const std::string& name, const std::str
     loadMaterials(ctx);
     const std::vector<size_t> parent = checkNodeTrees(ctx);
     poseAnimations(ctx, model, options.time);
+    rigNodes(ctx, parent);
     constexpr size_t kNone = std::numeric_limits<size_t>::max();
     std::vector<size_t> roots;
     if (!model.scenes.empty()) {
@@ -926,6 +961,7 @@ Scene buildScene(tinygltf::Model& model, const std::string& name, const std::str
     }
     loadNodes(ctx, roots);
     if (scene.indices.empty()) ctx.fail("contains no triangles");
+    extendBoundsOverAnimation(scene);
 
     // Primitives without a material get the glTF default material (appended last).
     const bool needsDefault = std::any_of(scene.vertices.begin(), scene.vertices.end(),

@@ -65,3 +65,125 @@ Camera defaultCamera(const Bounds& b) {
 }
 
 }  // namespace svogi::scene
+
+namespace svogi::scene {
+
+glm::vec4 sampleChannel(const AnimationRig::Channel& ch, double t) {
+    using Interp = AnimationRig::Interpolation;
+    const std::size_t n = ch.times.size();
+    const bool cubic = ch.interpolation == Interp::CubicSpline;
+    const bool rotation = ch.path == AnimationRig::Path::Rotation;
+    const auto value = [&](std::size_t k) { return ch.values[cubic ? 3 * k + 1 : k]; };
+    const auto finish = [&](glm::vec4 v) {
+        if (!rotation) return v;
+        const float len = glm::length(v);
+        return len > 0.0f ? v / len : glm::vec4(0, 0, 0, 1);
+    };
+    if (n == 1 || t <= ch.times.front()) return finish(value(0));
+    if (t >= ch.times.back()) return finish(value(n - 1));
+    const std::size_t hi = static_cast<std::size_t>(
+        std::upper_bound(ch.times.begin(), ch.times.end(), static_cast<float>(t)) - ch.times.begin());
+    const std::size_t lo = hi - 1;  // times[lo] <= t < times[hi]
+    const double t0 = ch.times[lo], t1 = ch.times[hi];
+    const float dt = static_cast<float>(t1 - t0), s = static_cast<float>((t - t0) / (t1 - t0));
+    if (ch.interpolation == Interp::Step) return finish(value(lo));
+    if (ch.interpolation == Interp::Linear) {
+        const glm::vec4 a = value(lo), b = value(hi);
+        if (!rotation) return glm::mix(a, b, s);
+        const glm::quat qa(a.w, a.x, a.y, a.z);
+        glm::quat qb(b.w, b.x, b.y, b.z);
+        if (glm::dot(qa, qb) < 0.0f) qb = -qb;  // the shorter arc
+        const glm::quat q = glm::slerp(qa, qb, s);
+        return finish(glm::vec4(q.x, q.y, q.z, q.w));
+    }
+    const float s2 = s * s, s3 = s2 * s;
+    const glm::vec4 v0 = value(lo), b0 = ch.values[3 * lo + 2], v1 = value(hi), a1 = ch.values[3 * hi];
+    return finish((2 * s3 - 3 * s2 + 1) * v0 + (s3 - 2 * s2 + s) * dt * b0 + (-2 * s3 + 3 * s2) * v1 +
+                  (s3 - s2) * dt * a1);
+}
+
+std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t) {
+    const std::size_t n = rig.nodes.size();
+    std::vector<glm::vec3> translation(n), scale(n);
+    std::vector<glm::quat> rotation(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        translation[i] = rig.nodes[i].translation;
+        rotation[i] = rig.nodes[i].rotation;
+        scale[i] = rig.nodes[i].scale;
+    }
+    for (const auto& ch : rig.channels) {
+        const glm::vec4 v = sampleChannel(ch, t);
+        switch (ch.path) {
+            case AnimationRig::Path::Translation:
+                translation[ch.node] = glm::vec3(v);
+                break;
+            case AnimationRig::Path::Rotation:
+                rotation[ch.node] = glm::quat(v.w, v.x, v.y, v.z);
+                break;
+            case AnimationRig::Path::Scale:
+                scale[ch.node] = glm::vec3(v);
+                break;
+        }
+    }
+    std::vector<glm::mat4> world(n, glm::mat4(1.0f));
+    for (std::size_t i : rig.order) {
+        const auto& node = rig.nodes[i];
+        const glm::mat4 local = node.hasMatrix
+                                    ? node.matrix
+                                    : glm::translate(glm::mat4(1.0f), translation[i]) *
+                                          glm::mat4_cast(rotation[i]) * glm::scale(glm::mat4(1.0f), scale[i]);
+        world[i] = node.parent >= 0 ? world[static_cast<std::size_t>(node.parent)] * local : local;
+    }
+    return world;
+}
+
+namespace {
+// Normals transform by the cofactor matrix (the inverse transpose times the determinant): defined for every
+// matrix, singular ones included.
+glm::mat3 cofactor(const glm::mat3& m) {
+    return glm::mat3(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+}
+}  // namespace
+
+void poseScene(Scene& scene, double time) {
+    const AnimationRig& rig = scene.rig;
+    if (rig.empty()) return;
+    const std::vector<glm::mat4> world = nodeWorlds(rig, time);
+    std::size_t local = 0;
+    for (const auto& m : rig.meshes) {
+        const glm::mat4& w = world[m.node];
+        const glm::mat3 linear(w);
+        const float det = glm::determinant(linear);
+        const glm::mat3 normals = cofactor(linear) * (det < 0.0f ? -1.0f : 1.0f);
+        for (std::size_t k = 0; k < m.count; ++k) {
+            const Vertex& src = rig.localVertices[local + k];
+            Vertex& v = scene.vertices[m.first + k];
+            v.position = glm::vec3(w * glm::vec4(src.position, 1.0f));
+            const glm::vec3 n = normals * src.normal;
+            v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : src.normal;
+            const glm::vec3 t = linear * glm::vec3(src.tangent);
+            v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(src.tangent),
+                                  src.tangent.w * (det < 0.0f ? -1.0f : 1.0f));
+        }
+        local += m.count;
+    }
+    for (const auto& l : rig.lights) {
+        Light& light = scene.lights[l.first];
+        light.position = glm::vec3(world[l.node][3]);
+        const glm::vec3 d = glm::vec3(world[l.node] * glm::vec4(0, 0, -1, 0));
+        if (glm::length(d) > 0.0f) light.direction = glm::normalize(d);  // a zero scale keeps the last one
+    }
+    for (const auto& c : rig.cameras) {
+        Camera& camera = scene.cameras[c.first];
+        camera.position = glm::vec3(world[c.node][3]);
+        glm::mat3 rot(world[c.node]);
+        bool ok = true;
+        for (int i = 0; i < 3; ++i) {
+            ok = ok && glm::length(rot[i]) > 0.0f;
+            if (ok) rot[i] = glm::normalize(rot[i]);
+        }
+        if (ok) camera.orientation = glm::quat_cast(rot);
+    }
+}
+
+}  // namespace svogi::scene

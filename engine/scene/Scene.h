@@ -97,6 +97,52 @@ struct Camera {
     glm::vec3 up() const { return orientation * glm::vec3(0, 1, 0); }
 };
 
+// What it takes to pose the scene again at any time (glTF node animation): the nodes' own transforms, the
+// channels that animate them, and the vertices, lights and cameras under animated nodes as loaded. Empty for
+// a scene without animations. Filled by the loader; used by poseScene.
+struct AnimationRig {
+    enum class Path { Translation, Rotation, Scale };
+    enum class Interpolation { Step, Linear, CubicSpline };
+    struct Node {
+        int parent = -1;
+        bool animated = false;   // this node or an ancestor is the target of a channel
+        glm::mat4 matrix{1.0f};  // a node given by a matrix (never animated)
+        bool hasMatrix = false;
+        glm::vec3 translation{0.0f};
+        glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+        glm::vec3 scale{1.0f};
+    };
+    struct Channel {
+        std::size_t node = 0;
+        Path path = Path::Translation;
+        Interpolation interpolation = Interpolation::Linear;
+        std::vector<float> times;
+        std::vector<glm::vec4>
+            values;  // per key (CUBICSPLINE: in-tangent, value, out-tangent); rotations xyzw
+    };
+    // Something under an animated node: vertices first .. first + count of Scene::vertices (a mesh), or
+    // Scene::lights / Scene::cameras[first].
+    struct Attached {
+        std::size_t node = 0;
+        std::size_t first = 0, count = 1;
+    };
+    std::vector<Node> nodes;
+    std::vector<std::size_t> order;  // every node reachable from the scene's roots, parents first
+    std::vector<Channel> channels;
+    std::vector<Attached> meshes, lights, cameras;
+    std::vector<Vertex>
+        localVertices;  // the animated meshes' vertices in their node's space, `meshes` in order
+
+    bool empty() const { return channels.empty(); }
+};
+
+// One channel's value at time t (glTF 2.0 3.11): keys clamp at both ends; STEP holds the last key; LINEAR
+// interpolates (rotations by spherical interpolation along the shorter arc); CUBICSPLINE is the Hermite
+// spline whose tangents are scaled by the key interval. Rotations are normalized.
+glm::vec4 sampleChannel(const AnimationRig::Channel& channel, double t);
+// Every node's world transform at time t (nodes that `order` does not reach: identity).
+std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t);
+
 struct Scene {
     std::filesystem::path path;
     std::vector<Vertex> vertices;
@@ -110,6 +156,9 @@ struct Scene {
     std::size_t primitiveCount = 0;
     std::size_t animationCount = 0;  // glTF animations (checked at load; posed when LoadOptions::time is set)
     double animationDuration = 0.0;  // seconds: the longest animation's last key
+    AnimationRig rig;                // what poseScene needs
+    // With animations, `bounds` holds everything the animation reaches (sampled over its duration), so that
+    // the octree's cube stays put while things move.
 
     std::size_t triangleCount() const { return indices.size() / 3; }
     const Light* sun() const;  // the first directional light, or null
@@ -130,6 +179,10 @@ Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = 
 // call the file, `baseDir` where its external URIs are looked for. The fuzzer's entry point.
 Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
                           const std::filesystem::path& baseDir, const LoadOptions& options = {});
+
+// Poses every animated node at `time` (seconds; all animations together, clamped to their keys) and rewrites
+// the vertices, lights and cameras under them from the rig. Nothing to do for a scene without animations.
+void poseScene(Scene& scene, double time);
 
 // A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
 Light defaultSun(const Bounds& bounds);

@@ -509,3 +509,61 @@ TEST(SceneImport, MalformedAnimationsAreOneLineErrors) {
               }).find("is not LINEAR, STEP or CUBICSPLINE"),
               std::string::npos);
 }
+
+// The scene clock: scene::poseScene at time t gives what loading the file posed at t gives (vertices,
+// normals, lights, cameras), for a file whose parent node moves a child mesh and for cornell-moving, whose
+// box and sun move; the bounds hold every pose.
+namespace {
+void expectSamePose(const scene::Scene& a, const scene::Scene& b, const std::string& what) {
+    ASSERT_EQ(a.vertices.size(), b.vertices.size()) << what;
+    float position = 0.0f, normal = 0.0f;
+    for (size_t i = 0; i < a.vertices.size(); ++i) {
+        position = std::max(position, glm::distance(a.vertices[i].position, b.vertices[i].position));
+        normal = std::max(normal, glm::distance(a.vertices[i].normal, b.vertices[i].normal));
+    }
+    EXPECT_LE(position, 1e-4f) << what;
+    EXPECT_LE(normal, 1e-4f) << what;
+    ASSERT_EQ(a.lights.size(), b.lights.size()) << what;
+    for (size_t i = 0; i < a.lights.size(); ++i) {
+        EXPECT_LE(glm::distance(a.lights[i].direction, b.lights[i].direction), 1e-5f) << what;
+        EXPECT_LE(glm::distance(a.lights[i].position, b.lights[i].position), 1e-5f) << what;
+    }
+    ASSERT_EQ(a.cameras.size(), b.cameras.size()) << what;
+    for (size_t i = 0; i < a.cameras.size(); ++i)
+        EXPECT_LE(glm::distance(a.cameras[i].position, b.cameras[i].position), 1e-5f) << what;
+}
+}  // namespace
+
+TEST(SceneImport, PosingAtATimeIsLoadingPosedAtIt) {
+    test::GltfWriter w = triangleScene();
+    auto& j = w.json();
+    j["nodes"].push_back({{"translation", {0, 10, 0}}, {"children", {0}}});
+    j["scenes"][0]["nodes"] = {j["nodes"].size() - 1};
+    const float h = std::sqrt(0.5f);
+    w.addChannel(1, "rotation", {0.0f, 2.0f}, {0, 0, 0, 1, 0, h, 0, h}, "LINEAR");  // the parent turns
+    w.addChannel(1, "scale", {0.0f, 2.0f}, {0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0, 0, 3, 3, 3, 0, 0, 0},
+                 "CUBICSPLINE");
+    const auto file = w.write(test::testOutputDir("import"), "clock");
+    scene::Scene clock = scene::loadScene(file);
+    ASSERT_FALSE(clock.rig.empty());
+    EXPECT_EQ(clock.rig.meshes.size(), 1u);
+    for (double t : {0.0, 0.7, 1.3, 2.0, 5.0}) {
+        scene::poseScene(clock, t);
+        expectSamePose(clock, scene::loadScene(file, {t}), "parent-moved triangle at " + std::to_string(t));
+    }
+
+    scene::Scene moving = scene::loadScene(kAssets / "scenes/cornell-moving.gltf");
+    EXPECT_EQ(moving.rig.meshes.size(), 1u);  // the box; the room stays
+    EXPECT_EQ(moving.rig.lights.size(), 1u);  // the sun
+    for (double t : {0.6, 1.5, 0.25}) {
+        scene::poseScene(moving, t);
+        const scene::Scene loaded = scene::loadScene(kAssets / "scenes/cornell-moving.gltf", {t});
+        expectSamePose(moving, loaded, "cornell-moving at " + std::to_string(t));
+        for (const auto& v : moving.vertices) {  // every pose lies inside the bounds
+            EXPECT_TRUE(glm::all(glm::greaterThanEqual(v.position, moving.bounds.min - 1e-5f)));
+            EXPECT_TRUE(glm::all(glm::lessThanEqual(v.position, moving.bounds.max + 1e-5f)));
+        }
+        EXPECT_EQ(loaded.bounds.min, moving.bounds.min);  // the same cube whatever the time
+        EXPECT_EQ(loaded.bounds.max, moving.bounds.max);
+    }
+}
