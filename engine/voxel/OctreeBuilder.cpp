@@ -302,6 +302,8 @@ void OctreeBuilder::refuseIfFragmentsCannotFit(std::size_t maxFragments) const {
         return projectedArea_ / (voxel * voxel);
     };
     const double limit = static_cast<double>(maxFragments) * gpu::kMaxBatches;
+    spdlog::debug("octree: at least {:.0f} fragments at {}^3 (the triangles' area), {:.0f} fit",
+                  atLeast(settings.levels), grid_.resolution(), limit);
     if (atLeast(settings.levels) <= limit) return;
     int fits = settings.levels;
     while (fits > 1 && atLeast(fits) > limit) --fits;

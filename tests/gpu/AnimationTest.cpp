@@ -3,7 +3,12 @@
 // against cornell-moving-at-0.6.gltf and -at-1.5.gltf, GPU views and the CPU reference.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
 #include "cpu/RayTracer.h"
+#include "support/GltfWriter.h"
 #include "support/GpuTest.h"
 
 using namespace svogi;
@@ -48,4 +53,138 @@ TEST_F(Animation, CornellMovingPosedAtATimeRendersAsItsStaticTwin) {
     EXPECT_GT(
         cpu::relativeMeanAbsoluteError(gpuView(still, "indirect-diffuse"), gpuView(twin, "indirect-diffuse")),
         0.05);
+}
+
+// The scene clock on the GPU: one renderer, the scene posed at 0.6 s and then 1.5 s (scene::poseScene and
+// Renderer::sceneMoved: moved vertices uploaded, the sun turned, the octree rebuilt) renders each static
+// twin.
+TEST_F(Animation, TheClockMovesTheSceneOnTheGpu) {
+    scene::Scene s = scene::loadScene(kScenes / "cornell-moving.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 7;
+    const scene::Camera cam = *s.findCamera("front");
+    test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");  // the unposed file first
+    for (const char* t : {"0.6", "1.5"}) {
+        SCOPED_TRACE(t);
+        scene::poseScene(s, std::stod(t));
+        r.sceneMoved();
+        const scene::Scene twin =
+            scene::loadScene(kScenes / (std::string("cornell-moving-at-") + t + ".gltf"));
+        for (const char* view : {"direct-diffuse", "indirect-diffuse"}) {
+            const double mae = cpu::relativeMeanAbsoluteError(
+                test::renderView(r, cam, kPixels, kPixels, view).hdr, gpuView(twin, view));
+            std::printf("cornell-moving played to %s s, %s: relative MAE %.4f against the static file\n", t,
+                        view, mae);
+            EXPECT_LE(mae, 0.01) << view;
+        }
+    }
+}
+
+// Stability under motion (issue #12): the camera still, cornell-moving's box and sun moving, frames 1/30 s
+// apart. For each frame t, over the pixels whose depth is the same at t - 1, t and t + 1 (the box is not on
+// them: their G-buffer does not change), the mean of |I(t) - (I(t-1) + I(t+1)) / 2| relative to their mean
+// indirect radiance. A light that changes smoothly in time leaves nothing; what is left is crawling and
+// popping as the box crosses voxel boundaries.
+namespace {
+struct Stability {
+    int levels = 0;
+    std::vector<double> perFrame;  // frames 1 .. n-2
+    double mean = 0.0, max = 0.0;
+};
+
+Stability measureStability(int levels, int frames, int pixels) {
+    scene::Scene s = scene::loadScene(kScenes / "cornell-moving.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = levels;
+    const scene::Camera cam = *s.findCamera("front");
+    std::vector<cpu::ImageF> indirect, depth;
+    for (int f = 0; f < frames; ++f) {
+        scene::poseScene(s, f / 30.0);
+        r.sceneMoved();
+        indirect.push_back(test::renderView(r, cam, pixels, pixels, "indirect-diffuse").hdr);
+        r.gi().settings.enabled = false;  // the depth needs no octree
+        depth.push_back(test::renderView(r, cam, pixels, pixels, "depth").hdr);
+        r.gi().settings.enabled = true;
+    }
+    Stability st;
+    st.levels = levels;
+    for (int f = 1; f + 1 < frames; ++f) {
+        double wobble = 0.0, light = 0.0;
+        for (int y = 0; y < pixels; ++y)
+            for (int x = 0; x < pixels; ++x) {
+                const float d = depth[f].at(x, y)[0];
+                if (depth[f - 1].at(x, y)[0] != d || depth[f + 1].at(x, y)[0] != d) continue;  // moved
+                for (int c = 0; c < 3; ++c) {
+                    const double i = indirect[f].at(x, y)[c];
+                    wobble += std::abs(i - 0.5 * (indirect[f - 1].at(x, y)[c] + indirect[f + 1].at(x, y)[c]));
+                    light += i;
+                }
+            }
+        st.perFrame.push_back(light > 0.0 ? wobble / light : 0.0);
+    }
+    for (double v : st.perFrame) {
+        st.mean += v / static_cast<double>(st.perFrame.size());
+        st.max = std::max(st.max, v);
+    }
+    return st;
+}
+
+// A line plot of each resolution's figure over the frames (white background, one colour per line).
+cpu::Image8 plotStability(const std::vector<Stability>& runs, double top) {
+    cpu::Image8 img;
+    img.width = 640;
+    img.height = 240;
+    img.rgba.assign(static_cast<size_t>(img.width) * img.height * 4, 255);
+    const auto put = [&](int x, int y, glm::u8vec3 c) {
+        if (x < 0 || y < 0 || x >= img.width || y >= img.height) return;
+        std::uint8_t* p = &img.rgba[(static_cast<size_t>(y) * img.width + x) * 4];
+        p[0] = c.x, p[1] = c.y, p[2] = c.z;
+    };
+    for (int x = 0; x < img.width; ++x) put(x, img.height - 11, {0, 0, 0});  // axes
+    for (int y = 0; y < img.height; ++y) put(10, y, {0, 0, 0});
+    for (int k = 1; k <= 4; ++k)  // grid lines at quarters of `top`
+        for (int x = 10; x < img.width; x += 4)
+            put(x, img.height - 11 - (img.height - 21) * k / 4, {160, 160, 160});
+    const glm::u8vec3 colours[] = {{200, 40, 40}, {40, 140, 40}, {40, 60, 200}};
+    for (size_t r = 0; r < runs.size(); ++r) {
+        const auto& v = runs[r].perFrame;
+        for (size_t i = 0; i + 1 < v.size(); ++i)
+            for (int s = 0; s <= 32; ++s) {
+                const double a = (static_cast<double>(i) + s / 32.0) / static_cast<double>(v.size() - 1);
+                const double value = v[i] + (v[i + 1] - v[i]) * s / 32.0;
+                const int x = 10 + static_cast<int>(a * (img.width - 20));
+                const int y =
+                    img.height - 11 - static_cast<int>(std::min(value / top, 1.0) * (img.height - 21));
+                for (int d = -1; d <= 1; ++d) put(x, y + d, colours[r % 3]);
+            }
+    }
+    return img;
+}
+}  // namespace
+
+TEST_F(Animation, IndirectLightIsStableUnderMotion) {
+    const Stability st = measureStability(6, 12, 64);
+    std::printf("cornell-moving 64^3, 64x64, 12 frames: temporal wobble mean %.4f, max %.4f\n", st.mean,
+                st.max);
+    EXPECT_GT(st.mean, 0.0);  // something is measured: the box and the sun move
+    EXPECT_LE(st.max, 0.06);  // twice today's 0.030 (docs/quality.md has the 60-frame sweep)
+}
+
+// The sweep for docs/quality.md: 60 frames at 64^3, 128^3 and 256^3 (128x128), JSON and a plot.
+TEST_F(Animation, DISABLED_StabilitySweep) {
+    std::vector<Stability> runs;
+    nlohmann::json j;
+    for (int levels : {6, 7, 8}) {
+        runs.push_back(measureStability(levels, 60, 128));
+        const auto& st = runs.back();
+        std::printf("cornell-moving %d^3, 128x128, 60 frames: temporal wobble mean %.4f, max %.4f\n",
+                    1 << levels, st.mean, st.max);
+        j[std::to_string(1 << levels)] = {{"mean", st.mean}, {"max", st.max}, {"per_frame", st.perFrame}};
+    }
+    double top = 0.0;
+    for (const auto& r : runs) top = std::max(top, r.max);
+    const auto dir = test::testOutputDir("stability");
+    std::ofstream(dir / "stability.json") << j.dump(2) << "\n";
+    cpu::writePng(dir / "stability.png", plotStability(runs, top * 1.1));
+    std::printf("wrote %s (plot top %.4f)\n", (dir / "stability.json").string().c_str(), top * 1.1);
 }
