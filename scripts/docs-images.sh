@@ -29,4 +29,23 @@ scenes=assets/scenes/sealed-room.gltf
 $show "$img/quality-sealed-room-inside-indirect-x30.png" 30 "$out/inside.hdr"
 "$svogi" render "$scenes" --camera outside --size 256x256 --resolution 128 --out "$img/quality-sealed-room-outside.png" \
   --log-level warn >/dev/null
+# cornell-moving played by the scene clock (render --frames steps 1/30 s): 0, 0.5, 1.0, 1.5 s, final image
+# and indirect light alone.
+frames=()
+indirect=()
+for f in 1 16 31 46; do
+  "$svogi" render assets/scenes/cornell-moving.gltf --camera front --size 160x160 --resolution 128 --frames $f \
+    --out "$out/moving-$f.hdr" --log-level warn >/dev/null
+  "$svogi" render assets/scenes/cornell-moving.gltf --camera front --size 160x160 --resolution 128 --frames $f \
+    --view indirect-diffuse --out "$out/moving-indirect-$f.hdr" --log-level warn >/dev/null
+  frames+=("$out/moving-$f.hdr")
+  indirect+=("$out/moving-indirect-$f.hdr")
+done
+$show "$img/cornell-moving-frames.png" 1 "${frames[@]}"
+$show "$img/cornell-moving-indirect-frames.png" 4 "${indirect[@]}"
+# The demo (scripts/demo.sh): Sponza with assets/demo/mover.gltf added, at 3.5, 4.5 and 5.5 s.
+for t in 3.5 4.5 5.5; do
+  "$svogi" render --add assets/demo/mover.gltf --time $t --eye 7,5,0 --target -3,0,0 --size 480x270 \
+    --out "$img/sponza-moving-$t.png" --log-level warn >/dev/null
+done
 git status --short "$img"

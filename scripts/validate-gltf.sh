@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every glTF the project writes or ships, through the Khronos glTF-Validator: assets/scenes, the generated room
+# Every glTF the project writes or ships, through the Khronos glTF-Validator: assets/scenes, the demo object
+# (assets/demo, written by scripts/make-demo-mover.py), the generated room
 # suite, Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
 # installed on first use into build/tools (a developer tool: the build itself downloads nothing). With
 # --optional (scripts/test.sh), a machine that cannot install it says so and the check is skipped.
@@ -20,4 +21,10 @@ fi
 rooms=$(mktemp -d)
 trap 'rm -rf "$rooms"' EXIT
 "$build_dir/tests/svogi_suite" write "$rooms" >/dev/null
-node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf
+# The demo object is written by a script: check that it is what the script writes, then validate it.
+if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
+    python3 scripts/make-demo-mover.py >/dev/null
+    git diff --quiet -- assets/demo/mover.gltf ||
+        { echo "validate-gltf: assets/demo/mover.gltf differs from what scripts/make-demo-mover.py writes" >&2; exit 1; }
+fi
+node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf

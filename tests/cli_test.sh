@@ -75,5 +75,10 @@ moving="$root/assets/scenes/cornell-moving.gltf"
 cmp -s "$out/moving1.hdr" "$out/moving4.hdr" && { echo "FAIL --frames 4 did not move the animated scene"; fail=1; }
 "$svogi" bench "$moving" --size 32x32 --resolution 32 --frames 2 --warmup 1 --animate --json "$out/bench-animate.json" --log-level warn >/dev/null || { echo "FAIL bench --animate"; fail=1; }
 grep -q '"animated": true' "$out/bench-animate.json" && grep -q '"animate"' "$out/bench-animate.json" || { echo "FAIL bench --animate JSON has no animate stage"; fail=1; }
+# Several files in one scene: --add FILE@X,Y,Z[,SCALE].
+"$svogi" render "$scene" --add "$moving@0.2,0,0,0.5" --size 32x32 --resolution 32 --out "$out/added.png" --log-level warn >/dev/null || { echo "FAIL render --add"; fail=1; }
+expect_error "--add a missing file" "nope.gltf" render "$scene" --add "$out/nope.gltf" --out "$out/x.png" --log-level warn
+expect_error "--add a bad placement" "is not X,Y,Z" render "$scene" --add "$moving@1,2" --out "$out/x.png"
+expect_error "--add a bad scale" "scale is not a finite number > 0" render "$scene" --add "$moving@1,2,3,-1" --out "$out/x.png"
 [ $fail -eq 0 ] && echo "cli: all passed"
 exit $fail

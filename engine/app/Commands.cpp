@@ -1,9 +1,11 @@
 #include "app/Commands.h"
 
 #include <GLFW/glfw3.h>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -65,6 +67,41 @@ scene::Scene loadReported(const std::string& file, const std::optional<double>& 
     if (s.animationCount > 0)
         spdlog::info("{}: {} animation(s), {:.2f} s; {}", file, s.animationCount, s.animationDuration,
                      time ? "posed at " + std::to_string(*time) + " s" : "not played (--time poses them)");
+    return s;
+}
+
+// "FILE@X,Y,Z[,SCALE]" -> the file and its placement (translation, uniform scale); "FILE" alone: identity.
+std::pair<std::string, glm::mat4> parsePlacement(const std::string& arg) {
+    const std::size_t at = arg.rfind('@');
+    if (at == std::string::npos) return {arg, glm::mat4(1.0f)};
+    const std::string file = arg.substr(0, at), where = arg.substr(at + 1);
+    float scale = 1.0f;
+    std::string xyz = where;
+    if (std::count(where.begin(), where.end(), ',') == 3) {
+        const std::size_t last = where.rfind(',');
+        xyz = where.substr(0, last);
+        std::istringstream in(where.substr(last + 1));
+        char extra = 0;
+        if (!(in >> scale) || (in >> extra) || !std::isfinite(scale) || !(scale > 0.0f))
+            throw std::invalid_argument("--add '" + arg + "': the scale is not a finite number > 0");
+    }
+    const glm::vec3 t = parseVec3(xyz, "--add placement");
+    return {file, glm::scale(glm::translate(glm::mat4(1.0f), t), glm::vec3(scale))};
+}
+
+// The scene argument and every --add file, merged into one scene on one clock.
+scene::Scene loadAll(const CommonOptions& o) {
+    std::vector<std::pair<std::string, glm::mat4>> added;  // every placement checked before any loading
+    for (const std::string& arg : o.add) added.push_back(parsePlacement(arg));
+    scene::Scene s = loadReported(o.scene, o.time);
+    // A scene that nothing lights gets the default sun; a lamp or a glowing object added to it should not
+    // put that sun out, so it becomes one of the scene's lights before the others join.
+    if (!o.add.empty() && scene::needsDefaultSun(s)) s.lights.push_back(scene::defaultSun(s.bounds));
+    for (const auto& [file, place] : added) scene::appendScene(s, loadReported(file, o.time), place);
+    if (!o.add.empty())
+        spdlog::info("{} file(s) in one scene: {} triangles, {} lights, {} cameras, {} animation(s)",
+                     1 + o.add.size(), s.triangleCount(), s.lights.size(), s.cameras.size(),
+                     s.animationCount);
     return s;
 }
 
@@ -160,7 +197,7 @@ int runRender(const RenderOptions& o) {
         throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
     cpu::checkWritable(o.out);  // before the render, not after it
     const frame::View view = *frame::parseView(o.view);
-    scene::Scene s = loadReported(o.common.scene, o.common.time);
+    scene::Scene s = loadAll(o.common);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);
@@ -203,7 +240,7 @@ int runRender(const RenderOptions& o) {
 
 int runView(const ViewOptions& o) {
     if (!o.screenshot.empty()) cpu::checkWritable(o.screenshot);
-    scene::Scene s = loadReported(o.common.scene, o.common.time);
+    scene::Scene s = loadAll(o.common);
     platform::Window window(o.common.width, o.common.height,
                             "svogi - " + std::filesystem::path(o.common.scene).filename().string());
     frame::Renderer renderer(window.info(), s);
@@ -281,7 +318,7 @@ int runView(const ViewOptions& o) {
 
 int runBench(const BenchOptions& o) {
     if (!o.json.empty()) cpu::checkWritable(o.json);
-    scene::Scene s = loadReported(o.common.scene, o.common.time);
+    scene::Scene s = loadAll(o.common);
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "frame/Options.h"
 #include "frame/View.h"
@@ -16,8 +17,9 @@ struct CommonOptions {
     int width = 1280, height = 720;
     std::string camera;  // glTF camera name; empty: the scene's first, else a default
     std::optional<glm::vec3> eye, target;
-    float fovDeg = 0.0f;         // 0: the camera's own
-    std::optional<double> time;  // seconds: the scene posed as its animations have it then
+    float fovDeg = 0.0f;           // 0: the camera's own
+    std::optional<double> time;    // seconds: the scene posed as its animations have it then
+    std::vector<std::string> add;  // more files in the scene, each FILE or FILE@X,Y,Z[,SCALE]
     std::string egl = "auto";
     frame::FrameOptions frame;  // every pass's settings, --trace and --sun
     bool quiet = false;         // print nothing on stdout

@@ -59,6 +59,10 @@ void addCommon(CLI::App* cmd, app::CommonOptions& o, CommonStrings& s) {
     cmd->add_option("--fov", o.fovDeg, "vertical field of view in degrees (default: the camera's)")
         ->check(CLI::Range(1.0f, 179.0f));
     cmd->add_option("--sun", s.sun, "sun as AZIMUTH,ELEVATION,LUX (degrees, degrees, lux)");
+    cmd->add_option(
+        "--add", o.add,
+        "another glTF file in the scene, FILE or FILE@X,Y,Z[,SCALE] (placed: moved by X,Y,Z, scaled "
+        "by SCALE); repeatable. Its lights, cameras and animations join the scene's");
     cmd->add_option("--time", o.time,
                     "scene time in seconds: every node an animation targets is posed as it is then (times "
                     "past an animation's keys hold its first or last)")

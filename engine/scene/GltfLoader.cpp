@@ -27,8 +27,7 @@ namespace {
 // Limits, stated in docs/platform.md and enforced before the work: an image's side and pixel count (decoding
 // a larger one is refused, the material falls back to its factors), and the triangles of a scene.
 constexpr int kMaxImageSide = 16384;
-constexpr std::size_t kMaxTriangles = std::size_t(1) << 26;  // 67 M: indices fit 32 bits with room
-constexpr std::size_t kMaxNodes = std::size_t(1) << 22;      // 4 M glTF nodes
+constexpr std::size_t kMaxNodes = std::size_t(1) << 22;  // 4 M glTF nodes
 
 constexpr std::array kSupportedExtensions = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
 
@@ -510,9 +509,9 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     if (!normals) generateFlatNormals(verts, idx);
     if (!tangents) generateTangents(verts, idx);
 
-    if ((scene.indices.size() + idx.size()) / 3 > kMaxTriangles ||
+    if ((scene.indices.size() + idx.size()) / 3 > kMaxSceneTriangles ||
         scene.vertices.size() + verts.size() > UINT32_MAX / 2)
-        ctx.fail(what + ": the scene has more than " + std::to_string(kMaxTriangles) +
+        ctx.fail(what + ": the scene has more than " + std::to_string(kMaxSceneTriangles) +
                  " triangles, the limit");
     const uint32_t base = static_cast<uint32_t>(scene.vertices.size());
     const uint32_t mat = material < 0 ? UINT32_MAX : static_cast<uint32_t>(material);

@@ -187,3 +187,89 @@ void poseScene(Scene& scene, double time) {
 }
 
 }  // namespace svogi::scene
+
+namespace svogi::scene {
+
+void appendScene(Scene& into, Scene other, const glm::mat4& place) {
+    if (into.indices.size() / 3 + other.indices.size() / 3 > kMaxSceneTriangles)
+        throw SceneError(other.path.string() + ": with " + into.path.string() + ", more than " +
+                         std::to_string(kMaxSceneTriangles) + " triangles, the limit");
+    const auto vertexBase = static_cast<std::uint32_t>(into.vertices.size());
+    const auto materialBase = static_cast<std::uint32_t>(into.materials.size());
+    const int imageBase = static_cast<int>(into.images.size());
+    const std::size_t nodeBase = into.rig.nodes.size(), lightBase = into.lights.size(),
+                      cameraBase = into.cameras.size();
+    // Everything static moves by `place` now; what is animated gets `place` as a new root node above it.
+    const glm::mat3 linear(place);
+    const glm::mat3 normals = glm::transpose(glm::inverse(linear));
+    const bool mirrored = glm::determinant(linear) < 0.0f;
+    for (Vertex v : other.vertices) {
+        v.position = glm::vec3(place * glm::vec4(v.position, 1.0f));
+        v.normal = glm::normalize(normals * v.normal);
+        v.tangent =
+            glm::vec4(glm::normalize(linear * glm::vec3(v.tangent)), v.tangent.w * (mirrored ? -1.0f : 1.0f));
+        v.material += materialBase;
+        into.vertices.push_back(v);
+        into.bounds.extend(into.vertices.back().position);
+    }
+    for (std::size_t i = 0; i < other.indices.size(); i += 3) {  // a mirroring placement flips the winding
+        into.indices.push_back(vertexBase + other.indices[i]);
+        into.indices.push_back(vertexBase + other.indices[i + (mirrored ? 2 : 1)]);
+        into.indices.push_back(vertexBase + other.indices[i + (mirrored ? 1 : 2)]);
+    }
+    for (Material m : other.materials) {
+        for (TextureRef* t : {&m.baseColor, &m.metallicRoughness, &m.normal, &m.emissive})
+            if (t->image >= 0) t->image += imageBase;
+        into.materials.push_back(std::move(m));
+    }
+    for (auto& img : other.images) into.images.push_back(std::move(img));
+    for (Light l : other.lights) {
+        l.position = glm::vec3(place * glm::vec4(l.position, 1.0f));
+        l.direction = glm::normalize(linear * l.direction);
+        into.lights.push_back(std::move(l));
+    }
+    for (Camera c : other.cameras) {
+        c.position = glm::vec3(place * glm::vec4(c.position, 1.0f));
+        glm::mat3 rot = linear * glm::mat3_cast(c.orientation);
+        for (int i = 0; i < 3; ++i) rot[i] = glm::normalize(rot[i]);
+        c.orientation = glm::quat_cast(rot);
+        into.cameras.push_back(std::move(c));
+    }
+    // Bounds: the other scene's (which hold its every pose), placed.
+    if (!other.rig.empty())
+        for (int k = 0; k < 8; ++k) {
+            const glm::vec3 corner((k & 1) ? other.bounds.max.x : other.bounds.min.x,
+                                   (k & 2) ? other.bounds.max.y : other.bounds.min.y,
+                                   (k & 4) ? other.bounds.max.z : other.bounds.min.z);
+            into.bounds.extend(glm::vec3(place * glm::vec4(corner, 1.0f)));
+        }
+    const AnimationRig& src = other.rig;
+    if (!src.empty()) {
+        AnimationRig& rig = into.rig;
+        const std::size_t placeNode = nodeBase + src.nodes.size();
+        for (AnimationRig::Node n : src.nodes) {
+            n.parent = n.parent >= 0 ? n.parent + static_cast<int>(nodeBase) : static_cast<int>(placeNode);
+            rig.nodes.push_back(n);
+        }
+        AnimationRig::Node root;
+        root.hasMatrix = true;
+        root.matrix = place;
+        rig.nodes.push_back(root);
+        rig.order.push_back(placeNode);
+        for (std::size_t i : src.order) rig.order.push_back(nodeBase + i);
+        for (AnimationRig::Channel c : src.channels) {
+            c.node += nodeBase;
+            rig.channels.push_back(std::move(c));
+        }
+        for (auto m : src.meshes) rig.meshes.push_back({m.node + nodeBase, m.first + vertexBase, m.count});
+        for (auto l : src.lights) rig.lights.push_back({l.node + nodeBase, l.first + lightBase, 1});
+        for (auto c : src.cameras) rig.cameras.push_back({c.node + nodeBase, c.first + cameraBase, 1});
+        rig.localVertices.insert(rig.localVertices.end(), src.localVertices.begin(), src.localVertices.end());
+    }
+    into.primitiveCount += other.primitiveCount;
+    into.animationCount += other.animationCount;
+    into.animationDuration = std::max(into.animationDuration, other.animationDuration);
+    for (auto& w : other.warnings) into.warnings.push_back(other.path.string() + ": " + w);
+}
+
+}  // namespace svogi::scene

@@ -20,6 +20,9 @@ class SceneError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+inline constexpr std::size_t kMaxSceneTriangles = std::size_t(1)
+                                                  << 26;  // 67 M: indices fit 32 bits with room
+
 struct Vertex {
     glm::vec3 position;  // world space
     glm::vec3 normal;    // world space, unit
@@ -179,6 +182,11 @@ Scene loadScene(const std::filesystem::path& file, const LoadOptions& options = 
 // call the file, `baseDir` where its external URIs are looked for. The fuzzer's entry point.
 Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, std::size_t size,
                           const std::filesystem::path& baseDir, const LoadOptions& options = {});
+
+// Adds another scene (another file) into `into`, placed by `place` (a world transform applied to all of it):
+// its triangles, materials, images, lights, cameras and animations join `into`'s, and its animations play on
+// the same clock. Throws SceneError when the two together pass the loader's triangle limit.
+void appendScene(Scene& into, Scene other, const glm::mat4& place);
 
 // Poses every animated node at `time` (seconds; all animations together, clamped to their keys) and rewrites
 // the vertices, lights and cameras under them from the rig. Nothing to do for a scene without animations.

@@ -1,6 +1,7 @@
 // glTF import: the shipped scenes, Sponza's known figures, and every error path (files broken on purpose).
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <tiny_gltf.h>
 
 #include <cstring>
@@ -565,5 +566,39 @@ TEST(SceneImport, PosingAtATimeIsLoadingPosedAtIt) {
         }
         EXPECT_EQ(loaded.bounds.min, moving.bounds.min);  // the same cube whatever the time
         EXPECT_EQ(loaded.bounds.max, moving.bounds.max);
+    }
+}
+
+// Several files in one scene (--add FILE@X,Y,Z[,SCALE]): the added file's triangles, materials, lights and
+// animations join, placed; its animation plays on the same clock, so posing the merged scene moves the added
+// meshes exactly as posing the file alone and placing it.
+TEST(SceneImport, AnAddedFileJoinsTheSceneAndItsClock) {
+    scene::Scene merged = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
+    const scene::Scene room = merged;
+    scene::Scene mover = scene::loadScene(kAssets / "scenes/cornell-moving.gltf");
+    const glm::mat4 place = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(5, 0, -2)), glm::vec3(0.5f));
+    scene::appendScene(merged, mover, place);
+    EXPECT_EQ(merged.triangleCount(), room.triangleCount() + mover.triangleCount());
+    EXPECT_EQ(merged.materials.size(), room.materials.size() + mover.materials.size());
+    EXPECT_EQ(merged.lights.size(), room.lights.size() + mover.lights.size());
+    EXPECT_EQ(merged.animationCount, 1u);
+    EXPECT_NEAR(merged.bounds.max.x, std::max(room.bounds.max.x, 5.0f + 0.5f * mover.bounds.max.x), 1e-4f);
+    const std::uint32_t base = static_cast<std::uint32_t>(room.vertices.size());
+    for (std::size_t i = 0; i < mover.indices.size(); ++i)
+        ASSERT_EQ(merged.indices[room.indices.size() + i], base + mover.indices[i]);
+    for (double t : {0.3, 1.5}) {
+        scene::poseScene(merged, t);
+        scene::poseScene(mover, t);
+        float worst = 0.0f;
+        for (std::size_t i = 0; i < mover.vertices.size(); ++i)
+            worst = std::max(worst,
+                             glm::distance(merged.vertices[base + i].position,
+                                           glm::vec3(place * glm::vec4(mover.vertices[i].position, 1.0f))));
+        EXPECT_LE(worst, 1e-4f) << "at " << t << " s";
+        for (std::size_t i = 0; i < room.vertices.size(); ++i)  // the room does not move
+            ASSERT_EQ(merged.vertices[i].position, room.vertices[i].position);
+        const auto& sun = merged.lights[room.lights.size()];  // the mover's sun turns, placed
+        EXPECT_LE(glm::distance(sun.direction, glm::normalize(glm::mat3(place) * mover.lights[0].direction)),
+                  1e-5f);
     }
 }

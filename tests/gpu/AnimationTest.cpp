@@ -148,15 +148,17 @@ cpu::Image8 plotStability(const std::vector<Stability>& runs, double top) {
     const glm::u8vec3 colours[] = {{200, 40, 40}, {40, 140, 40}, {40, 60, 200}};
     for (size_t r = 0; r < runs.size(); ++r) {
         const auto& v = runs[r].perFrame;
-        for (size_t i = 0; i + 1 < v.size(); ++i)
-            for (int s = 0; s <= 32; ++s) {
-                const double a = (static_cast<double>(i) + s / 32.0) / static_cast<double>(v.size() - 1);
-                const double value = v[i] + (v[i + 1] - v[i]) * s / 32.0;
-                const int x = 10 + static_cast<int>(a * (img.width - 20));
-                const int y =
-                    img.height - 11 - static_cast<int>(std::min(value / top, 1.0) * (img.height - 21));
-                for (int d = -1; d <= 1; ++d) put(x, y + d, colours[r % 3]);
-            }
+        int lastY = -1;
+        for (int x = 10; x < img.width - 10; ++x) {  // the polyline, steep segments filled column by column
+            const double a =
+                static_cast<double>(x - 10) / (img.width - 21) * static_cast<double>(v.size() - 1);
+            const size_t i = std::min(static_cast<size_t>(a), v.size() - 2);
+            const double value = v[i] + (v[i + 1] - v[i]) * (a - static_cast<double>(i));
+            const int y = img.height - 11 - static_cast<int>(std::min(value / top, 1.0) * (img.height - 21));
+            const int from = lastY < 0 ? y : std::min(lastY, y), to = lastY < 0 ? y : std::max(lastY, y);
+            for (int yy = from - 1; yy <= to + 1; ++yy) put(x, yy, colours[r % 3]);
+            lastY = y;
+        }
     }
     return img;
 }
