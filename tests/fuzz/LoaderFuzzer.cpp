@@ -25,10 +25,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return p;
     }();
     try {
-        const svogi::scene::Scene s = svogi::scene::loadSceneFromMemory("input", data, size, empty);
+        svogi::scene::Scene s = svogi::scene::loadSceneFromMemory("input", data, size, empty);
         if (s.indices.empty() || s.indices.size() % 3 != 0) std::abort();  // the loader promises triangles
         for (std::uint32_t i : s.indices)
             if (i >= s.vertices.size()) std::abort();
+        // The animation rig indexes the scene: every range inside it, then posed at a few times (the
+        // sanitizers watch poseScene's reads and writes).
+        std::size_t local = 0;
+        for (const auto& m : s.rig.meshes) {
+            if (m.first + m.count > s.vertices.size() || m.node >= s.rig.nodes.size()) std::abort();
+            local += m.count;
+        }
+        if (local != s.rig.localVertices.size()) std::abort();
+        for (const auto& l : s.rig.lights)
+            if (l.first >= s.lights.size() || l.node >= s.rig.nodes.size()) std::abort();
+        for (const auto& c : s.rig.cameras)
+            if (c.first >= s.cameras.size() || c.node >= s.rig.nodes.size()) std::abort();
+        for (double t : {0.0, 0.37 * s.animationDuration, s.animationDuration + 1.0})
+            svogi::scene::poseScene(s, t);
     } catch (const svogi::scene::SceneError&) {
     }
     return 0;
