@@ -49,6 +49,7 @@ void drawPanel(frame::Renderer& r, PanelState& s) {
                 "%zu animation(s), %.2f s, playing together; %zu moving meshes, %zu lights, %zu cameras",
                 sc.animationCount, sc.animationDuration, sc.rig.meshes.size(), sc.rig.lights.size(),
                 sc.rig.cameras.size());
+            for (const auto& a : sc.animations) ImGui::BulletText("%s: %.2f s", a.name.c_str(), a.duration);
             ImGui::Checkbox("play", &s.playing);
             ImGui::SameLine();
             ImGui::SetNextItemWidth(120);

@@ -725,6 +725,7 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
     for (size_t ai = 0; ai < model.animations.size(); ++ai) {
         const auto& anim = model.animations[ai];
         const std::string an = "animations[" + std::to_string(ai) + "]";
+        double animDuration = 0.0;
         for (size_t ci = 0; ci < anim.channels.size(); ++ci) {
             const auto& ch = anim.channels[ci];
             const std::string cp = an + ".channels[" + std::to_string(ci) + "]";
@@ -776,6 +777,7 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
                              number(tk) + " after " + number(in.component(k - 1, 0)) + ")");
             }
             duration = std::max(duration, in.component(in.count - 1, 0));
+            animDuration = std::max(animDuration, in.component(in.count - 1, 0));
             const AccessorView out = viewAccessor(ctx, smp.output, sp + ".output");
             const int want = path == 1 ? 4 : 3;
             if (out.components != want)
@@ -803,6 +805,7 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
             for (size_t k = 0; k < out.count; ++k) c.values.push_back(out.vec(k));
             channels.push_back(std::move(c));
         }
+        ctx.scene.animations.push_back({anim.name.empty() ? an : anim.name, animDuration});
     }
     ctx.scene.animationCount = model.animations.size();
     ctx.scene.animationDuration = duration;

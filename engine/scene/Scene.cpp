@@ -268,6 +268,7 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place) {
     }
     into.primitiveCount += other.primitiveCount;
     into.animationCount += other.animationCount;
+    for (auto& a : other.animations) into.animations.push_back(std::move(a));
     into.animationDuration = std::max(into.animationDuration, other.animationDuration);
     for (auto& w : other.warnings) into.warnings.push_back(other.path.string() + ": " + w);
 }

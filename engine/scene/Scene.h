@@ -159,7 +159,12 @@ struct Scene {
     std::size_t primitiveCount = 0;
     std::size_t animationCount = 0;  // glTF animations (checked at load; posed when LoadOptions::time is set)
     double animationDuration = 0.0;  // seconds: the longest animation's last key
-    AnimationRig rig;                // what poseScene needs
+    struct Animation {
+        std::string name;  // the glTF name, else "animations[i]"
+        double duration = 0.0;
+    };
+    std::vector<Animation> animations;  // every file's, in order
+    AnimationRig rig;                   // what poseScene needs
     // With animations, `bounds` holds everything the animation reaches (sampled over its duration), so that
     // the octree's cube stays put while things move.
 

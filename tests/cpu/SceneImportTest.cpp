@@ -582,6 +582,9 @@ TEST(SceneImport, AnAddedFileJoinsTheSceneAndItsClock) {
     EXPECT_EQ(merged.materials.size(), room.materials.size() + mover.materials.size());
     EXPECT_EQ(merged.lights.size(), room.lights.size() + mover.lights.size());
     EXPECT_EQ(merged.animationCount, 1u);
+    ASSERT_EQ(merged.animations.size(), 1u);
+    EXPECT_DOUBLE_EQ(merged.animations[0].duration, 2.0);  // cornell-moving's one animation, listed by name
+    EXPECT_FALSE(merged.animations[0].name.empty());
     EXPECT_NEAR(merged.bounds.max.x, std::max(room.bounds.max.x, 5.0f + 0.5f * mover.bounds.max.x), 1e-4f);
     const std::uint32_t base = static_cast<std::uint32_t>(room.vertices.size());
     for (std::size_t i = 0; i < mover.indices.size(); ++i)
