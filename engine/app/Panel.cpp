@@ -45,7 +45,7 @@ void drawPanel(frame::Renderer& r, PanelState& s) {
         ImGui::Text("bounds (%.2f %.2f %.2f)..(%.2f %.2f %.2f)", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y,
                     b.max.z);
         if (sc.animationCount > 0) {
-            ImGui::Text(
+            ImGui::TextWrapped(
                 "%zu animation(s), %.2f s, playing together; %zu moving meshes, %zu lights, %zu cameras",
                 sc.animationCount, sc.animationDuration, sc.rig.meshes.size(), sc.rig.lights.size(),
                 sc.rig.cameras.size());
