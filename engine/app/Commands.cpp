@@ -218,7 +218,9 @@ int runRender(const RenderOptions& o) {
     // An animated scene steps 1/30 s per frame from --time; the image is the last frame's.
     const double start = o.common.time.value_or(0.0);
     for (int f = 0; f < frames; ++f) {
-        if (f > 0 && !s.rig.empty()) {
+        // Several frames of an animated scene are all on the clock (the first at --time, or 0 s); one frame
+        // shows the file as --time posed it at load (without --time, its nodes' own transforms).
+        if (!s.rig.empty() && (f > 0 || frames > 1)) {
             advanceScene(s, renderer, start + f * kFrameStep);
             if (!s.rig.cameras.empty())
                 in.camera = frame::makeCameraView(pickCamera(o.common, s), o.common.width, o.common.height);
