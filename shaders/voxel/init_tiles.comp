@@ -16,5 +16,8 @@ void main() {
     nodeEmission[n] = 0u;
     accAlbedoR[n] = 0u; accAlbedoG[n] = 0u; accAlbedoB[n] = 0u; accCoverage[n] = 0u;
     accNormalX[n] = 0u; accNormalY[n] = 0u; accNormalZ[n] = 0u;
-    accEmissionR[n] = 0u; accEmissionG[n] = 0u; accEmissionB[n] = 0u; accCount[n] = 0u;
+    accCount[n] = 0u;
+    if (octree.emissive != 0u) {  // else the emission sums are not allocated (OctreeBuilder::ensureNodeCapacity)
+        accEmissionR[n] = 0u; accEmissionG[n] = 0u; accEmissionB[n] = 0u;
+    }
 }

@@ -25,7 +25,7 @@ void main() {
     atomicAdd(accNormalX[leaf], uint(n.x));
     atomicAdd(accNormalY[leaf], uint(n.y));
     atomicAdd(accNormalZ[leaf], uint(n.z));
-    if (e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
+    if (octree.emissive != 0u && e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
         atomicAdd(accEmissionR[leaf], e.x);
         atomicAdd(accEmissionG[leaf], e.y);
         atomicAdd(accEmissionB[leaf], e.z);
