@@ -401,8 +401,46 @@ void generateTangents(std::vector<Vertex>& verts, const std::vector<uint32_t>& i
     }
 }
 
+// A primitive's morph targets as deltas per vertex (POSITION and NORMAL; a missing one is zero): target j's
+// delta of vertex i at j * count + i. Returns the number of targets.
+size_t readMorphTargets(const Context& ctx, const tinygltf::Primitive& prim, size_t count,
+                        const std::string& what, std::vector<glm::vec3>& positions,
+                        std::vector<glm::vec3>& normals) {
+    for (size_t j = 0; j < prim.targets.size(); ++j) {
+        for (const auto& [name, out] : {std::pair{"POSITION", &positions}, std::pair{"NORMAL", &normals}}) {
+            const auto it = prim.targets[j].find(name);
+            if (it == prim.targets[j].end()) {
+                out->insert(out->end(), count, glm::vec3(0.0f));
+                continue;
+            }
+            const std::string w = what + " targets[" + std::to_string(j) + "]." + name;
+            const AccessorView v = viewAccessor(ctx, it->second, w);
+            if (v.components != 3 || v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                ctx.fail(w + " must be float VEC3");
+            if (v.count != count)
+                ctx.fail(w + " has " + std::to_string(v.count) + " elements, POSITION has " +
+                         std::to_string(count));
+            for (size_t i = 0; i < count; ++i) {
+                const glm::vec3 d(v.vec(i));
+                if (!std::isfinite(d.x) || !std::isfinite(d.y) || !std::isfinite(d.z))
+                    ctx.fail(w + " " + std::to_string(i) + " is not a finite number");
+                out->push_back(d);
+            }
+        }
+    }
+    return prim.targets.size();
+}
+
+// The morph weights a node's mesh is drawn with: the node's own, else the mesh's defaults.
+std::vector<double> morphWeights(const tinygltf::Model& m, const tinygltf::Node& node) {
+    if (!node.weights.empty()) return node.weights;
+    if (node.mesh >= 0 && static_cast<size_t>(node.mesh) < m.meshes.size())
+        return m.meshes[static_cast<size_t>(node.mesh)].weights;
+    return {};
+}
+
 void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const glm::mat4& world,
-                   const std::string& what) {
+                   const std::string& what, const std::vector<double>& weights = {}) {
     Scene& scene = ctx.scene;
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
@@ -449,6 +487,18 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
         v.normal = normals ? glm::vec3(normals->vec(i)) : glm::vec3(0, 1, 0);
         v.tangent = tangents ? tangents->vec(i) : glm::vec4(1, 0, 0, 1);
         v.uv = uvs ? glm::vec2(uvs->vec(i)) : glm::vec2(0.0f);
+    }
+    if (!prim.targets.empty()) {  // morph targets, weighted, before the node's transform
+        std::vector<glm::vec3> dp, dn;
+        const size_t targets = readMorphTargets(ctx, prim, n, what, dp, dn);
+        for (size_t j = 0; j < targets && j < weights.size(); ++j)
+            for (size_t i = 0; i < n; ++i) {
+                verts[i].position += static_cast<float>(weights[j]) * dp[j * n + i];
+                verts[i].normal += static_cast<float>(weights[j]) * dn[j * n + i];
+            }
+        if (normals)
+            for (Vertex& v : verts)
+                if (glm::length(v.normal) > 0.0f) v.normal = glm::normalize(v.normal);
     }
 
     std::vector<uint32_t> idx;
@@ -674,9 +724,10 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
                 const std::string what =
                     "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(i) + "]";
                 const size_t first = ctx.scene.vertices.size();
-                loadPrimitive(ctx, mesh.primitives[i], world, what);
+                loadPrimitive(ctx, mesh.primitives[i], world, what, morphWeights(m, node));
                 if (!animated) continue;
-                // The same primitive in the node's own space, which poseScene moves to the node's world.
+                // The same primitive in the node's own space, unmorphed, which poseScene morphs and moves to
+                // the node's world.
                 Scene local;
                 const Context localCtx{ctx.model, ctx.file, local};
                 loadPrimitive(localCtx, mesh.primitives[i], glm::mat4(1.0f), what);
@@ -685,7 +736,20 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
                     ctx.fail(what +
                              ": its vertices differ between the node's space and the world (a mirroring "
                              "transform on an animated mesh without normals)");
-                rig.meshes.push_back({p.node, first, count});
+                AnimationRig::Attached attached{p.node, first, count};
+                const auto& prim = mesh.primitives[i];
+                if (!prim.targets.empty()) {
+                    const size_t accessorCount =
+                        viewAccessor(ctx, prim.attributes.at("POSITION"), what).count;
+                    if (accessorCount != count) {
+                        ctx.warn(what + ": morph targets on a primitive without NORMAL do not animate");
+                    } else {
+                        attached.morphFirst = rig.morphPositions.size();
+                        attached.morphTargets =
+                            readMorphTargets(ctx, prim, count, what, rig.morphPositions, rig.morphNormals);
+                    }
+                }
+                rig.meshes.push_back(attached);
                 rig.localVertices.insert(rig.localVertices.end(), local.vertices.begin(),
                                          local.vertices.end());
             }
@@ -720,7 +784,6 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
 void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optional<double>& time) {
     using Interpolation = AnimationRig::Interpolation;
     auto& channels = ctx.scene.rig.channels;
-    bool warnedWeights = false;
     double duration = 0.0;
     for (size_t ai = 0; ai < model.animations.size(); ++ai) {
         const auto& anim = model.animations[ai];
@@ -741,12 +804,9 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
                 path = 1;
             else if (ch.target_path == "scale")
                 path = 2;
-            else if (ch.target_path == "weights") {
-                if (!warnedWeights)
-                    ctx.warn(an + " animates morph-target weights, which are not supported (ignored)");
-                warnedWeights = true;
-                continue;
-            } else {
+            else if (ch.target_path == "weights")
+                path = 3;
+            else {
                 ctx.fail(cp + ".target.path '" + ch.target_path +
                          "' is not translation, rotation, scale or weights");
             }
@@ -779,20 +839,37 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
             duration = std::max(duration, in.component(in.count - 1, 0));
             animDuration = std::max(animDuration, in.component(in.count - 1, 0));
             const AccessorView out = viewAccessor(ctx, smp.output, sp + ".output");
-            const int want = path == 1 ? 4 : 3;
+            const int want = path == 1 ? 4 : path == 3 ? 1 : 3;
             if (out.components != want)
-                ctx.fail(sp + ".output is not a " + (want == 4 ? "VEC4" : "VEC3") + " accessor (" +
-                         ch.target_path + ")");
-            // Rotations may also be normalized integers (3.11.2); everything else is float.
-            if (out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && (path != 1 || !out.normalized))
+                ctx.fail(sp + ".output is not a " +
+                         (want == 4   ? "VEC4"
+                          : want == 1 ? "SCALAR"
+                                      : "VEC3") +
+                         " accessor (" + ch.target_path + ")");
+            // Rotations and weights may also be normalized integers (3.11.2); everything else is float.
+            if (out.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT &&
+                (path == 0 || path == 2 || !out.normalized))
                 ctx.fail(sp + ".output of " + ch.target_path + " is not float" +
-                         (path == 1 ? " or a normalized integer" : ""));
+                         (path == 0 || path == 2 ? "" : " or a normalized integer"));
+            // Weights: one value per morph target of the node's mesh per key.
+            size_t width = 1;
+            if (path == 3) {
+                const int mesh = model.nodes[node].mesh;
+                width = mesh >= 0 && static_cast<size_t>(mesh) < model.meshes.size() &&
+                                !model.meshes[static_cast<size_t>(mesh)].primitives.empty()
+                            ? model.meshes[static_cast<size_t>(mesh)].primitives[0].targets.size()
+                            : 0;
+                if (width == 0)
+                    ctx.fail(cp + " animates the morph weights of " + nodeName(model, node) +
+                             ", whose mesh has no morph targets");
+            }
             const bool cubic = interp == Interpolation::CubicSpline;
-            const size_t expected = cubic ? 3 * in.count : in.count;
+            const size_t expected = (cubic ? 3 * in.count : in.count) * width;
             if (out.count != expected)
                 ctx.fail(sp + ".output has " + std::to_string(out.count) + " values, expected " +
                          std::to_string(expected) + " (" + std::to_string(in.count) + " keys" +
-                         (cubic ? " x 3: in-tangent, value, out-tangent" : "") + ")");
+                         (cubic ? " x 3: in-tangent, value, out-tangent" : "") +
+                         (path == 3 ? " x " + std::to_string(width) + " morph targets" : "") + ")");
             for (size_t k = 0; k < out.count; ++k)
                 for (int c = 0; c < want; ++c)
                     if (!std::isfinite(out.component(k, c)))
@@ -802,7 +879,13 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
             c.path = static_cast<AnimationRig::Path>(path);
             c.interpolation = interp;
             for (size_t k = 0; k < in.count; ++k) c.times.push_back(static_cast<float>(in.component(k, 0)));
-            for (size_t k = 0; k < out.count; ++k) c.values.push_back(out.vec(k));
+            if (path == 3) {
+                c.width = width;
+                for (size_t k = 0; k < out.count; ++k)
+                    c.scalars.push_back(static_cast<float>(out.component(k, 0)));
+            } else {
+                for (size_t k = 0; k < out.count; ++k) c.values.push_back(out.vec(k));
+            }
             channels.push_back(std::move(c));
         }
         ctx.scene.animations.push_back({anim.name.empty() ? an : anim.name, animDuration});
@@ -811,6 +894,11 @@ void poseAnimations(const Context& ctx, tinygltf::Model& model, const std::optio
     ctx.scene.animationDuration = duration;
     if (!time) return;
     for (const auto& c : channels) {
+        if (c.path == AnimationRig::Path::Weights) {
+            const std::vector<float> w = sampleWeights(c, *time);
+            model.nodes[c.node].weights.assign(w.begin(), w.end());
+            continue;
+        }
         const glm::vec4 v = sampleChannel(c, *time);
         auto& n = model.nodes[c.node];
         if (c.path == AnimationRig::Path::Translation) n.translation = {v.x, v.y, v.z};
@@ -839,6 +927,7 @@ void rigNodes(const Context& ctx, const std::vector<size_t>& parent) {
             r.rotation = glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
                                    static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]));
         if (n.scale.size() == 3) r.scale = glm::vec3(n.scale[0], n.scale[1], n.scale[2]);
+        for (double w : morphWeights(ctx.model, n)) r.weights.push_back(static_cast<float>(w));
         // Animated when it or an ancestor is a channel's target (parent chains are finite: checked trees).
         for (size_t a = i; a != std::numeric_limits<size_t>::max(); a = parent[a])
             if (target[a]) {

@@ -102,6 +102,37 @@ glm::vec4 sampleChannel(const AnimationRig::Channel& ch, double t) {
                   (s3 - s2) * dt * a1);
 }
 
+std::vector<float> sampleWeights(const AnimationRig::Channel& ch, double t) {
+    using Interp = AnimationRig::Interpolation;
+    const std::size_t n = ch.times.size(), w = ch.width;
+    const bool cubic = ch.interpolation == Interp::CubicSpline;
+    const auto value = [&](std::size_t k, std::size_t j) {
+        return ch.scalars[(cubic ? 3 * k + 1 : k) * w + j];
+    };
+    std::vector<float> out(w);
+    if (n == 1 || t <= ch.times.front() || t >= ch.times.back()) {
+        const std::size_t k = n == 1 || t <= ch.times.front() ? 0 : n - 1;
+        for (std::size_t j = 0; j < w; ++j) out[j] = value(k, j);
+        return out;
+    }
+    const std::size_t hi = static_cast<std::size_t>(
+        std::upper_bound(ch.times.begin(), ch.times.end(), static_cast<float>(t)) - ch.times.begin());
+    const std::size_t lo = hi - 1;
+    const float dt = ch.times[hi] - ch.times[lo], s = static_cast<float>((t - ch.times[lo]) / dt);
+    const float s2 = s * s, s3 = s2 * s;
+    for (std::size_t j = 0; j < w; ++j) {
+        if (ch.interpolation == Interp::Step)
+            out[j] = value(lo, j);
+        else if (ch.interpolation == Interp::Linear)
+            out[j] = value(lo, j) + (value(hi, j) - value(lo, j)) * s;
+        else
+            out[j] = (2 * s3 - 3 * s2 + 1) * value(lo, j) +
+                     (s3 - 2 * s2 + s) * dt * ch.scalars[(3 * lo + 2) * w + j] +
+                     (-2 * s3 + 3 * s2) * value(hi, j) + (s3 - s2) * dt * ch.scalars[3 * hi * w + j];
+    }
+    return out;
+}
+
 std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t) {
     const std::size_t n = rig.nodes.size();
     std::vector<glm::vec3> translation(n), scale(n);
@@ -112,6 +143,7 @@ std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t) {
         scale[i] = rig.nodes[i].scale;
     }
     for (const auto& ch : rig.channels) {
+        if (ch.path == AnimationRig::Path::Weights) continue;  // poseScene
         const glm::vec4 v = sampleChannel(ch, t);
         switch (ch.path) {
             case AnimationRig::Path::Translation:
@@ -122,6 +154,8 @@ std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t) {
                 break;
             case AnimationRig::Path::Scale:
                 scale[ch.node] = glm::vec3(v);
+                break;
+            case AnimationRig::Path::Weights:
                 break;
         }
     }
@@ -149,17 +183,27 @@ void poseScene(Scene& scene, double time) {
     const AnimationRig& rig = scene.rig;
     if (rig.empty()) return;
     const std::vector<glm::mat4> world = nodeWorlds(rig, time);
+    std::vector<std::vector<float>> weights(rig.nodes.size());
+    for (std::size_t i = 0; i < rig.nodes.size(); ++i) weights[i] = rig.nodes[i].weights;
+    for (const auto& ch : rig.channels)
+        if (ch.path == AnimationRig::Path::Weights) weights[ch.node] = sampleWeights(ch, time);
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
         const glm::mat4& w = world[m.node];
+        const std::vector<float>& mw = weights[m.node];
         const glm::mat3 linear(w);
         const float det = glm::determinant(linear);
         const glm::mat3 normals = cofactor(linear) * (det < 0.0f ? -1.0f : 1.0f);
         for (std::size_t k = 0; k < m.count; ++k) {
             const Vertex& src = rig.localVertices[local + k];
             Vertex& v = scene.vertices[m.first + k];
-            v.position = glm::vec3(w * glm::vec4(src.position, 1.0f));
-            const glm::vec3 n = normals * src.normal;
+            glm::vec3 p = src.position, nl = src.normal;
+            for (std::size_t j = 0; j < m.morphTargets && j < mw.size(); ++j) {  // morph targets first
+                p += mw[j] * rig.morphPositions[m.morphFirst + j * m.count + k];
+                nl += mw[j] * rig.morphNormals[m.morphFirst + j * m.count + k];
+            }
+            v.position = glm::vec3(w * glm::vec4(p, 1.0f));
+            const glm::vec3 n = normals * nl;
             v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : src.normal;
             const glm::vec3 t = linear * glm::vec3(src.tangent);
             v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(src.tangent),

@@ -104,7 +104,7 @@ struct Camera {
 // channels that animate them, and the vertices, lights and cameras under animated nodes as loaded. Empty for
 // a scene without animations. Filled by the loader; used by poseScene.
 struct AnimationRig {
-    enum class Path { Translation, Rotation, Scale };
+    enum class Path { Translation, Rotation, Scale, Weights };
     enum class Interpolation { Step, Linear, CubicSpline };
     struct Node {
         int parent = -1;
@@ -114,27 +114,31 @@ struct AnimationRig {
         glm::vec3 translation{0.0f};
         glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
         glm::vec3 scale{1.0f};
+        std::vector<float> weights;  // morph-target weights (node.weights, else its mesh's)
     };
     struct Channel {
         std::size_t node = 0;
         Path path = Path::Translation;
         Interpolation interpolation = Interpolation::Linear;
         std::vector<float> times;
-        std::vector<glm::vec4>
-            values;  // per key (CUBICSPLINE: in-tangent, value, out-tangent); rotations xyzw
+        // Per key (CUBICSPLINE: in-tangent, value, out-tangent); rotations xyzw.
+        std::vector<glm::vec4> values;
+        std::size_t width = 0;  // Weights: values per key (one per morph target), in `scalars`
+        std::vector<float> scalars;
     };
     // Something under an animated node: vertices first .. first + count of Scene::vertices (a mesh), or
     // Scene::lights / Scene::cameras[first].
     struct Attached {
         std::size_t node = 0;
         std::size_t first = 0, count = 1;
+        std::size_t morphFirst = 0, morphTargets = 0;  // meshes: target j's deltas at morphFirst + j * count
     };
     std::vector<Node> nodes;
     std::vector<std::size_t> order;  // every node reachable from the scene's roots, parents first
     std::vector<Channel> channels;
     std::vector<Attached> meshes, lights, cameras;
-    std::vector<Vertex>
-        localVertices;  // the animated meshes' vertices in their node's space, `meshes` in order
+    std::vector<Vertex> localVertices;  // the animated meshes' vertices in their nodes' space, in order
+    std::vector<glm::vec3> morphPositions, morphNormals;  // morph-target deltas (Attached::morphFirst)
 
     bool empty() const { return channels.empty(); }
 };
@@ -143,6 +147,8 @@ struct AnimationRig {
 // interpolates (rotations by spherical interpolation along the shorter arc); CUBICSPLINE is the Hermite
 // spline whose tangents are scaled by the key interval. Rotations are normalized.
 glm::vec4 sampleChannel(const AnimationRig::Channel& channel, double t);
+// A weights channel's values at time t (one per morph target), interpolated as sampleChannel does.
+std::vector<float> sampleWeights(const AnimationRig::Channel& channel, double t);
 // Every node's world transform at time t (nodes that `order` does not reach: identity).
 std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t);
 

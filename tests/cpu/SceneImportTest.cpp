@@ -605,3 +605,36 @@ TEST(SceneImport, AnAddedFileJoinsTheSceneAndItsClock) {
                   1e-5f);
     }
 }
+
+// Morph targets (glTF 2.0 3.7.2.2): POSITION and NORMAL deltas weighted by the node's (else the mesh's)
+// weights, animated through a weights channel; loading posed at a time, and poseScene at that time, give the
+// vertex the formula gives.
+TEST(SceneImport, MorphTargetsFollowTheirWeights) {
+    test::GltfWriter w = triangleScene();
+    auto& j = w.json();
+    auto& prim = j["meshes"][0]["primitives"][0];
+    // Two targets: corner 1 moves +1 in y, and +2 in z.
+    const int t0 = w.addFloats({0, 0, 0, 0, 1, 0, 0, 0, 0}, "VEC3");
+    const int t1 = w.addFloats({0, 0, 0, 0, 0, 2, 0, 0, 0}, "VEC3");
+    prim["targets"] = {{{"POSITION", t0}}, {{"POSITION", t1}}};
+    j["meshes"][0]["weights"] = {0.5, 0.0};
+    // Weights from (0, 0) at 0 s to (1, 1) at 2 s, LINEAR: one value per target per key.
+    w.addChannel(0, "weights", {0.0f, 2.0f}, {0, 0, 1, 1}, "LINEAR");
+    const auto file = w.write(test::testOutputDir("import"), "morph");
+    const scene::Scene still = scene::loadScene(file);  // the mesh's default weights (0.5, 0)
+    EXPECT_NEAR(glm::distance(still.vertices[1].position, glm::vec3(1, 0.5f, 0)), 0.0f, 1e-5f);
+    scene::Scene clock = scene::loadScene(file);
+    for (double t : {0.5, 1.0, 3.0}) {
+        const float s = static_cast<float>(std::min(t, 2.0) / 2.0);
+        const glm::vec3 expected(1, s, 2 * s);
+        EXPECT_NEAR(glm::distance(scene::loadScene(file, {t}).vertices[1].position, expected), 0.0f, 1e-5f)
+            << t;
+        scene::poseScene(clock, t);
+        EXPECT_NEAR(glm::distance(clock.vertices[1].position, expected), 0.0f, 1e-5f) << t;
+    }
+    // A weights channel on a node whose mesh has no targets is a one-line error.
+    test::GltfWriter bad = triangleScene();
+    bad.addChannel(0, "weights", {0.0f}, {1}, "LINEAR");
+    const std::string e = loadError(bad.write(test::testOutputDir("import"), "bad-morph"));
+    EXPECT_NE(e.find("has no morph targets"), std::string::npos) << e;
+}

@@ -87,7 +87,8 @@ int GltfWriter::addFloats(const std::vector<float>& values, const char* type) {
 void GltfWriter::addChannel(int node, const char* path, const std::vector<float>& times,
                             const std::vector<float>& values, const char* interpolation) {
     const int in = addFloats(times, "SCALAR");
-    const int out = addFloats(values, std::string(path) == "rotation" ? "VEC4" : "VEC3");
+    const std::string p = path;
+    const int out = addFloats(values, p == "rotation" ? "VEC4" : p == "weights" ? "SCALAR" : "VEC3");
     if (!gltf_.contains("animations"))
         gltf_["animations"] = {
             {{"samplers", nlohmann::json::array()}, {"channels", nlohmann::json::array()}}};
