@@ -73,7 +73,8 @@ scene::Scene loadReported(const std::string& file, const std::optional<double>& 
 // "FILE@X,Y,Z[,SCALE]" -> the file and its placement (translation, uniform scale); "FILE" alone: identity.
 std::pair<std::string, glm::mat4> parsePlacement(const std::string& arg) {
     const std::size_t at = arg.rfind('@');
-    if (at == std::string::npos) return {arg, glm::mat4(1.0f)};
+    // A placement has commas; "sprite@2x.gltf" is a file name.
+    if (at == std::string::npos || arg.find(',', at) == std::string::npos) return {arg, glm::mat4(1.0f)};
     const std::string file = arg.substr(0, at), where = arg.substr(at + 1);
     float scale = 1.0f;
     std::string xyz = where;

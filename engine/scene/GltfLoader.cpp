@@ -937,26 +937,6 @@ void rigNodes(const Context& ctx, const std::vector<size_t>& parent) {
     }
 }
 
-// With animations, the bounds cover every pose: sampled at each key time and at 64 even steps over the
-// longest animation, so that the octree's cube holds what moves.
-void extendBoundsOverAnimation(Scene& scene) {
-    const AnimationRig& rig = scene.rig;
-    if (rig.empty()) return;
-    std::vector<double> times;
-    for (const auto& c : rig.channels) times.insert(times.end(), c.times.begin(), c.times.end());
-    for (int k = 0; k <= 64; ++k) times.push_back(scene.animationDuration * k / 64.0);
-    for (double t : times) {
-        const std::vector<glm::mat4> world = nodeWorlds(rig, t);
-        size_t local = 0;
-        for (const auto& m : rig.meshes) {
-            for (size_t k = 0; k < m.count; ++k)
-                scene.bounds.extend(
-                    glm::vec3(world[m.node] * glm::vec4(rig.localVertices[local + k].position, 1.0f)));
-            local += m.count;
-        }
-    }
-}
-
 }  // namespace
 
 namespace {

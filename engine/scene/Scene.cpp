@@ -179,31 +179,65 @@ glm::mat3 cofactor(const glm::mat3& m) {
 }
 }  // namespace
 
+namespace {
+// Every node's morph weights at time t.
+std::vector<std::vector<float>> nodeWeights(const AnimationRig& rig, double t) {
+    std::vector<std::vector<float>> weights(rig.nodes.size());
+    for (std::size_t i = 0; i < rig.nodes.size(); ++i) weights[i] = rig.nodes[i].weights;
+    for (const auto& ch : rig.channels)
+        if (ch.path == AnimationRig::Path::Weights) weights[ch.node] = sampleWeights(ch, t);
+    return weights;
+}
+
+// Vertex k of an animated mesh (its first local vertex at `local`) in its node's space, morphed by `w`.
+Vertex morphed(const AnimationRig& rig, const AnimationRig::Attached& m, std::size_t local, std::size_t k,
+               const std::vector<float>& w) {
+    Vertex v = rig.localVertices[local + k];
+    for (std::size_t j = 0; j < m.morphTargets && j < w.size(); ++j) {
+        v.position += w[j] * rig.morphPositions[m.morphFirst + j * m.count + k];
+        v.normal += w[j] * rig.morphNormals[m.morphFirst + j * m.count + k];
+    }
+    return v;
+}
+}  // namespace
+
+void extendBoundsOverAnimation(Scene& scene) {
+    const AnimationRig& rig = scene.rig;
+    if (rig.empty()) return;
+    std::vector<double> times;
+    for (const auto& c : rig.channels) times.insert(times.end(), c.times.begin(), c.times.end());
+    for (int k = 0; k <= 64; ++k) times.push_back(scene.animationDuration * k / 64.0);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());  // channels often share their keys
+    for (double t : times) {
+        const std::vector<glm::mat4> world = nodeWorlds(rig, t);
+        const std::vector<std::vector<float>> weights = nodeWeights(rig, t);
+        std::size_t local = 0;
+        for (const auto& m : rig.meshes) {
+            for (std::size_t k = 0; k < m.count; ++k)
+                scene.bounds.extend(glm::vec3(
+                    world[m.node] * glm::vec4(morphed(rig, m, local, k, weights[m.node]).position, 1.0f)));
+            local += m.count;
+        }
+    }
+}
+
 void poseScene(Scene& scene, double time) {
     const AnimationRig& rig = scene.rig;
     if (rig.empty()) return;
     const std::vector<glm::mat4> world = nodeWorlds(rig, time);
-    std::vector<std::vector<float>> weights(rig.nodes.size());
-    for (std::size_t i = 0; i < rig.nodes.size(); ++i) weights[i] = rig.nodes[i].weights;
-    for (const auto& ch : rig.channels)
-        if (ch.path == AnimationRig::Path::Weights) weights[ch.node] = sampleWeights(ch, time);
+    const std::vector<std::vector<float>> weights = nodeWeights(rig, time);
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
         const glm::mat4& w = world[m.node];
-        const std::vector<float>& mw = weights[m.node];
         const glm::mat3 linear(w);
         const float det = glm::determinant(linear);
         const glm::mat3 normals = cofactor(linear) * (det < 0.0f ? -1.0f : 1.0f);
         for (std::size_t k = 0; k < m.count; ++k) {
-            const Vertex& src = rig.localVertices[local + k];
+            const Vertex src = morphed(rig, m, local, k, weights[m.node]);  // morph targets first
             Vertex& v = scene.vertices[m.first + k];
-            glm::vec3 p = src.position, nl = src.normal;
-            for (std::size_t j = 0; j < m.morphTargets && j < mw.size(); ++j) {  // morph targets first
-                p += mw[j] * rig.morphPositions[m.morphFirst + j * m.count + k];
-                nl += mw[j] * rig.morphNormals[m.morphFirst + j * m.count + k];
-            }
-            v.position = glm::vec3(w * glm::vec4(p, 1.0f));
-            const glm::vec3 n = normals * nl;
+            v.position = glm::vec3(w * glm::vec4(src.position, 1.0f));
+            const glm::vec3 n = normals * src.normal;
             v.normal = glm::length(n) > 0.0f ? glm::normalize(n) : src.normal;
             const glm::vec3 t = linear * glm::vec3(src.tangent);
             v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(src.tangent),

@@ -202,6 +202,9 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place);
 // Poses every animated node at `time` (seconds; all animations together, clamped to their keys) and rewrites
 // the vertices, lights and cameras under them from the rig. Nothing to do for a scene without animations.
 void poseScene(Scene& scene, double time);
+// Extends the scene's bounds over every pose of its animation (sampled at each key time and 64 even steps;
+// the loader calls it, so that the octree's cube holds what moves).
+void extendBoundsOverAnimation(Scene& scene);
 
 // A sun for scenes that have no light, so that every scene renders lit (Sponza has none).
 Light defaultSun(const Bounds& bounds);

@@ -623,6 +623,7 @@ TEST(SceneImport, MorphTargetsFollowTheirWeights) {
     const auto file = w.write(test::testOutputDir("import"), "morph");
     const scene::Scene still = scene::loadScene(file);  // the mesh's default weights (0.5, 0)
     EXPECT_NEAR(glm::distance(still.vertices[1].position, glm::vec3(1, 0.5f, 0)), 0.0f, 1e-5f);
+    EXPECT_NEAR(still.bounds.max.z, 2.0f, 1e-5f);  // the bounds hold the morphed poses too (weights 1 at 2 s)
     scene::Scene clock = scene::loadScene(file);
     for (double t : {0.5, 1.0, 3.0}) {
         const float s = static_cast<float>(std::min(t, 2.0) / 2.0);
