@@ -266,11 +266,13 @@ int runView(const ViewOptions& o) {
     panel.time = o.common.time.value_or(0.0);
     bool f5Down = false;
     auto last = std::chrono::steady_clock::now();
+    std::vector<float> intervals;  // seconds between frames, for the closing line
     for (int frame = 0; !window.shouldClose() && (o.frames == 0 || frame < o.frames); ++frame) {
         window.pollEvents();
         const auto now = std::chrono::steady_clock::now();
         const float dt = std::chrono::duration<float>(now - last).count();
         last = now;
+        if (frame > 1) intervals.push_back(dt);  // the first two include start-up
 
         // The scene clock: every animation at once, looping over the longest.
         if (!s.rig.empty() && (panel.playing || panel.timeChanged)) {
@@ -314,6 +316,12 @@ int runView(const ViewOptions& o) {
         if (!o.screenshot.empty() && o.frames > 0 && frame + 1 == o.frames)
             cpu::writePng(o.screenshot, gl::readRgba8(renderer.output()));
         window.swapBuffers();
+    }
+    if (!intervals.empty()) {
+        std::nth_element(intervals.begin(), intervals.begin() + intervals.size() / 2, intervals.end());
+        const float median = intervals[intervals.size() / 2];
+        spdlog::info("view: {} frames, median {:.0f} ms a frame ({:.2f} frames a second)", intervals.size(),
+                     1000.0f * median, median > 0.0f ? 1.0f / median : 0.0f);
     }
     checkGlErrors(window.debug());
     return 0;

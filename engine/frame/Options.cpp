@@ -57,6 +57,11 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
         r.gi().settings.coneCount = kSoftwarePreset.cones;
         chose.push_back(std::to_string(kSoftwarePreset.cones) + " cones (--cones)");
     }
+    if (preset && !o.given.count("spread") && r.gi().settings.spreadFrames < kSoftwarePreset.spreadFrames) {
+        r.gi().settings.spreadFrames = kSoftwarePreset.spreadFrames;
+        chose.push_back("trace spread over " + std::to_string(kSoftwarePreset.spreadFrames) +
+                        " frames (--spread)");
+    }
     if (chose.empty()) return "";
     std::string line = "software renderer: ";
     for (size_t i = 0; i < chose.size(); ++i) line += (i ? ", " : "") + chose[i];

@@ -115,7 +115,7 @@ void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     render::IndirectInput indirect;
     if (gi_.settings.enabled) {
         gi_.inject(octree_.tree(), shadowMap, profiler_);
-        gi_.trace(octree_.tree(), gbuffer, profiler_);
+        gi_.trace(octree_.tree(), gbuffer, f.viewProj, profiler_);
         indirect = {&gi_.diffuse(), &gi_.specular(), gi_.settings.diffuseStrength,
                     gi_.settings.specularStrength, gi_.settings.aoStrength};
     }

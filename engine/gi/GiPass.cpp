@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "gl/Dispatch.h"
 #include "gl/State.h"
@@ -26,12 +27,13 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
       inject_({{GL_COMPUTE_SHADER, "gi/inject.comp"}}),
       radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
       trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}),
-      upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}) {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_}) registry_.add(p);
+      upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}),
+      reproject_({{GL_COMPUTE_SHADER, "gi/reproject.comp"}}) {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_}) registry_.add(p);
 }
 
 GiPass::~GiPass() {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_}) registry_.remove(p);
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_}) registry_.remove(p);
     if (traceCounting_) registry_.remove(traceCounting_.get());
 }
 
@@ -113,7 +115,64 @@ void GiPass::readCosts() {
     costs_.specular = kind(gpu::kCountSlotSpecular);
 }
 
-void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer,
+void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th,
+                              const gpu::ConeParams& cone, const glm::mat4& viewProj,
+                              platform::Profiler& profiler) {
+    platform::Profiler::Scope scope(profiler, "reproject");
+    const int spread = std::clamp(settings.spreadFrames, 2, static_cast<int>(gpu::kMaxSpreadFrames));
+    if (!spread_[0].diffuse || spread_[0].diffuse.desc().width != tw ||
+        spread_[0].diffuse.desc().height != th) {
+        for (Traced& t : spread_) {
+            t.diffuse = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.spread.diffuse");
+            t.specular = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.spread.specular");
+            t.surface = gl::Texture({GL_TEXTURE_2D, GL_RGBA32UI, tw, th, 1, 1}, "gi.spread.surface");
+        }
+        traceList_ =
+            gl::Buffer(sizeof(gpu::TraceList) + sizeof(std::uint32_t) * static_cast<std::size_t>(tw) *
+                                                    static_cast<std::size_t>(th),
+                       nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.traceList");
+        historyValid_ = false;
+    }
+    // Light traced with other cone settings is not this light: trace every pixel once more.
+    if (std::memcmp(&cone, &previousCone_, sizeof cone) != 0) historyValid_ = false;
+    previousCone_ = cone;
+    current_ = 1 - current_;
+    const Traced& now = spread_[current_];
+    const Traced& last = spread_[1 - current_];
+    gpu::ReprojectParams p{};
+    p.previousViewProj = previousViewProj_;
+    p.spreadFrames = static_cast<std::uint32_t>(spread);
+    p.phase = spreadFrame_ % p.spreadFrames;
+    p.historyValid = historyValid_ ? 1u : 0u;
+    p.pixelScale = cone.pixelScale;
+    reprojectParams_.update(p);
+    reprojectParams_.bind(gpu::kUboPassExtra);
+    const gpu::TraceList empty{0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u};
+    traceList_.upload(0, sizeof empty, &empty);
+    traceList_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceList);
+    glBindImageTexture(gpu::kImageDiffuseOut, now.diffuse.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSpecularOut, now.specular.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageDiffuseIn, last.diffuse.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSpecularIn, last.specular.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSurfaceOut, now.surface.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32UI);
+    glBindImageTexture(gpu::kImageSurfaceIn, last.surface.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA32UI);
+    gbuffer.bindForReading();
+    reproject_.use();
+    glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize), gl::groupCount(th, gpu::kTraceGroupSize), 1);
+    glMemoryBarrier(kBarriers);
+    previousViewProj_ = viewProj;
+    ++spreadFrame_;
+    historyValid_ = true;
+}
+
+double GiPass::lastTracedFraction() const {
+    if (settings.spreadFrames <= 1 || !traceList_) return 1.0;
+    gpu::TraceList header{};
+    traceList_.download(0, sizeof header, &header);
+    return header.surfaces > 0 ? static_cast<double>(header.count) / header.surfaces : 1.0;
+}
+
+void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer, const glm::mat4& viewProj,
                    platform::Profiler& profiler) {
     const int w = gbuffer.width, h = gbuffer.height;
     if (!diffuse_ || diffuse_.desc().width != w || diffuse_.desc().height != h) {
@@ -122,34 +181,45 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     }
     const int scale = settings.halfResolution ? 2 : 1;
     const int tw = (w + scale - 1) / scale, th = (h + scale - 1) / scale;
-    if (scale > 1 && (!halfDiffuse_ || halfDiffuse_.desc().width != tw || halfDiffuse_.desc().height != th)) {
+    const bool spread = settings.spreadFrames > 1;
+    if (scale > 1 && !spread &&
+        (!halfDiffuse_ || halfDiffuse_.desc().width != tw || halfDiffuse_.desc().height != th)) {
         halfDiffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.diffuse.half");
         halfSpecular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.specular.half");
     }
-    const gl::Texture& diffuseTarget = scale > 1 ? halfDiffuse_ : diffuse_;
-    const gl::Texture& specularTarget = scale > 1 ? halfSpecular_ : specular_;
+    const float side = tree.grid.side;
+    gpu::ConeParams c{};
+    const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
+    const float aperture = glm::radians(settings.apertureDeg);
+    c.coneCount = static_cast<std::uint32_t>(count);
+    c.aperture = aperture;
+    c.maxDistance = settings.maxDistance > 0.0f ? settings.maxDistance : side;
+    c.stepFactor = settings.stepFactor;
+    c.startOffset = settings.startOffset;
+    c.aoDistance = settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f;
+    c.minSpecularAperture = glm::radians(settings.minSpecularApertureDeg);
+    c.specular = settings.specular ? 1u : 0u;
+    c.stopAtWall = settings.stopAtWall ? 1u : 0u;
+    c.wallTransmittance = settings.wallTransmittance;
+    c.wallMargin = settings.wallMargin;
+    c.pixelScale = static_cast<std::uint32_t>(scale);
+    c.footprint = static_cast<std::uint32_t>(settings.footprint);
+    c.nearField = settings.nearField ? 1u : 0u;
+    c.clipBehind = settings.clipBehind ? 1u : 0u;
+    c.pixelList = spread ? 1u : 0u;
+    coneSet(count, aperture, c.cones);
+    if (spread)
+        reprojectHistory(gbuffer, tw, th, c, viewProj, profiler);
+    else
+        historyValid_ = false;  // a frame traced whole leaves no surfaces to reproject from
+    const gl::Texture& diffuseTarget = spread      ? spread_[current_].diffuse
+                                       : scale > 1 ? halfDiffuse_
+                                                   : diffuse_;
+    const gl::Texture& specularTarget = spread      ? spread_[current_].specular
+                                        : scale > 1 ? halfSpecular_
+                                                    : specular_;
     {
         platform::Profiler::Scope scope(profiler, "trace");
-        const float side = tree.grid.side;
-        gpu::ConeParams c{};
-        const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
-        const float aperture = glm::radians(settings.apertureDeg);
-        c.coneCount = static_cast<std::uint32_t>(count);
-        c.aperture = aperture;
-        c.maxDistance = settings.maxDistance > 0.0f ? settings.maxDistance : side;
-        c.stepFactor = settings.stepFactor;
-        c.startOffset = settings.startOffset;
-        c.aoDistance = settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f;
-        c.minSpecularAperture = glm::radians(settings.minSpecularApertureDeg);
-        c.specular = settings.specular ? 1u : 0u;
-        c.stopAtWall = settings.stopAtWall ? 1u : 0u;
-        c.wallTransmittance = settings.wallTransmittance;
-        c.wallMargin = settings.wallMargin;
-        c.pixelScale = static_cast<std::uint32_t>(scale);
-        c.footprint = static_cast<std::uint32_t>(settings.footprint);
-        c.nearField = settings.nearField ? 1u : 0u;
-        c.clipBehind = settings.clipBehind ? 1u : 0u;
-        coneSet(count, aperture, c.cones);
         coneParams_.update(c);
         coneParams_.bind(gpu::kUboPassExtra);
         tree.bindForReading();
@@ -173,8 +243,15 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         glBindImageTexture(gpu::kImageSpecularOut, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
         program->use();
-        glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize), gl::groupCount(th, gpu::kTraceGroupSize),
-                          1);
+        if (spread) {
+            // The list's header is the dispatch: groups counted as the reprojection appended pixels.
+            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, traceList_.id());
+            glDispatchComputeIndirect(0);
+            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+        } else {
+            glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize),
+                              gl::groupCount(th, gpu::kTraceGroupSize), 1);
+        }
         glMemoryBarrier(kBarriers);
         if (counting_) readCosts();
     }
@@ -183,6 +260,8 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         for (GLuint unit = 0; unit < gpu::kImageUnits; ++unit)
             glBindImageTexture(unit, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     };
+    diffuseOut_ = scale == 1 ? &diffuseTarget : &diffuse_;
+    specularOut_ = scale == 1 ? &specularTarget : &specular_;
     if (scale == 1) {
         unbindImages();
         return;
@@ -190,8 +269,8 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     platform::Profiler::Scope scope(profiler, "upsample");
     glBindImageTexture(gpu::kImageDiffuseOut, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(gpu::kImageSpecularOut, specular_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(gpu::kImageDiffuseIn, halfDiffuse_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
-    glBindImageTexture(gpu::kImageSpecularIn, halfSpecular_.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageDiffuseIn, diffuseTarget.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(gpu::kImageSpecularIn, specularTarget.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     upsample_.use();
     glDispatchCompute(gl::groupCount(w, gpu::kTraceGroupSize), gl::groupCount(h, gpu::kTraceGroupSize), 1);
     glMemoryBarrier(kBarriers);

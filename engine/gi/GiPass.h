@@ -29,6 +29,7 @@ struct GiSettings {
     float aoDistance = 0.0f;
     bool specular = true;
     bool halfResolution = false;
+    int spreadFrames = 1;
     Footprint footprint = Footprint::Wide;
     bool nearField = true;
     bool clipBehind = true;
@@ -101,6 +102,17 @@ struct GiSettings {
                                        .label = "half resolution",
                                        .help = "trace at half width and height, upsampled by depth and "
                                                "normal (the command line's --trace)"}),
+            field<&S::spreadFrames>(
+                {.key = "spread_frames",
+                 .label = "spread over frames",
+                 .help =
+                     "trace a part of the pixels each frame, in turn, and reproject the last frames' light "
+                     "for the rest (disocclusions are traced at once); a still camera has the full trace "
+                     "after this many frames",
+                 .unit = "frames",
+                 .min = 1,
+                 .max = gpu::kMaxSpreadFrames,
+                 .cli = "spread"}),
             field<&S::footprint>({.key = "footprint",
                                   .label = "cone footprint",
                                   .help = "samples per step: narrow 1, wide 4 across the cone once it is "
@@ -191,16 +203,20 @@ class GiPass {
 
     // Light injection and radiance mipmap into the tree's nodes (needs the frame UBO bound).
     void inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, platform::Profiler& profiler);
-    // Cone tracing for every G-buffer pixel.
-    void trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer, platform::Profiler& profiler);
+    // Cone tracing for every G-buffer pixel (spread over frames: for the pixels due this frame and those the
+    // last frame's light cannot be reprojected to, from its camera to `viewProj`, this frame's).
+    void trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuffer, const glm::mat4& viewProj,
+               platform::Profiler& profiler);
 
     // With counting on, traces run a variant compiled with SVOGI_COUNT (same images, slower) and record their
     // costs in lastCosts().
     void setCounting(bool on) { counting_ = on; }
     const TraceCosts& lastCosts() const { return costs_; }
 
-    const gl::Texture& diffuse() const { return diffuse_; }    // rgb indirect diffuse, a AO
-    const gl::Texture& specular() const { return specular_; }  // rgb indirect specular
+    const gl::Texture& diffuse() const { return *diffuseOut_; }    // rgb indirect diffuse, a AO
+    const gl::Texture& specular() const { return *specularOut_; }  // rgb indirect specular
+    // Spread over frames: the fraction of the surface pixels the last frame traced (downloads: a stall).
+    double lastTracedFraction() const;
     void drawUi();
 
     // The cosine-weighted cone set: directions in the normal's frame (z = normal), weights summing to pi.
@@ -208,14 +224,32 @@ class GiPass {
 
   private:
     void readCosts();
+    // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
+    // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
+    void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
+                          const glm::mat4& viewProj, platform::Profiler& profiler);
 
     gl::ProgramRegistry& registry_;
-    gl::Program inject_, radianceMipmap_, trace_, upsample_;
+    gl::Program inject_, radianceMipmap_, trace_, upsample_, reproject_;
     gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;
     gl::Texture diffuse_, specular_;
     gl::Texture halfDiffuse_, halfSpecular_;  // the trace's own targets at half resolution
+    const gl::Texture* diffuseOut_ = &diffuse_;
+    const gl::Texture* specularOut_ = &specular_;
+    // Spread over frames: light and surfaces (gi/reproject.comp) of this frame and the last.
+    struct Traced {
+        gl::Texture diffuse, specular, surface;
+    };
+    Traced spread_[2];
+    int current_ = 0;
+    gl::Buffer traceList_;  // gpu::TraceList + a pixel per traced pixel
+    gl::UniformBlock<gpu::ReprojectParams> reprojectParams_;
+    gpu::ConeParams previousCone_{};  // what traced the history: other settings make it stale
+    glm::mat4 previousViewProj_{1.0f};
+    std::uint32_t spreadFrame_ = 0;
+    bool historyValid_ = false;
     bool counting_ = false;
     std::unique_ptr<gl::Program> traceCounting_;  // made on first use
     gl::Buffer counts_;

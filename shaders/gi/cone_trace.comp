@@ -13,6 +13,11 @@ layout(binding = kTexGbufDepth) uniform sampler2D uDepth;
 layout(rgba16f, binding = kImageDiffuseOut) writeonly uniform image2D uDiffuseOut;
 layout(rgba16f, binding = kImageSpecularOut) writeonly uniform image2D uSpecularOut;
 
+layout(std430, binding = kSsboTraceList) readonly buffer TraceListBlock {
+    TraceList traceList;
+    uint tracePixels[];
+};
+
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
 #ifdef SVOGI_COUNT
@@ -33,7 +38,15 @@ void flushCounts(uint firstSlot) {
 
 void main() {
     ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) return;
+    if (cone.pixelList != 0u) {
+        // Spread over frames: the pixels gi/reproject.comp listed, dispatched indirectly, one group per
+        // kTraceGroupSize^2 entries (contiguous, so that no SIMD lane idles on a pixel not due).
+        uint i = gl_WorkGroupID.x * (kTraceGroupSize * kTraceGroupSize) + gl_LocalInvocationIndex;
+        if (i >= traceList.count) return;
+        pix = ivec2(tracePixels[i] & 0xFFFFu, tracePixels[i] >> 16);
+    } else if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) {
+        return;
+    }
     // At half resolution a traced pixel takes the G-buffer texel at its top-left (gi/upsample.comp knows).
     ivec2 size = textureSize(uDepth, 0);
     ivec2 texel = min(pix * int(cone.pixelScale), size - 1);

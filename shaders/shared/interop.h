@@ -78,10 +78,10 @@ SVOGI_CONST(int, kLocVoxelizeTriangleCount, 1);
 
 // ---- the scene's vertex buffer, as the compute voxelizer reads it (scene::Vertex, 13 words) ------------
 SVOGI_CONST(uint, kVertexWords, 13u);
-SVOGI_CONST(uint, kVertexPositionWord, 0u);  // xyz, world
-SVOGI_CONST(uint, kVertexNormalWord, 3u);    // xyz, world
-SVOGI_CONST(uint, kVertexUvWord, 10u);       // uv
-SVOGI_CONST(uint, kVertexMaterialWord, 12u); // uint material index
+SVOGI_CONST(uint, kVertexPositionWord, 0u);   // xyz, world
+SVOGI_CONST(uint, kVertexNormalWord, 3u);     // xyz, world
+SVOGI_CONST(uint, kVertexUvWord, 10u);        // uv
+SVOGI_CONST(uint, kVertexMaterialWord, 12u);  // uint material index
 
 // ---- materials -----------------------------------------------------------------------------------------
 SVOGI_CONST(uint, kAlphaOpaque, 0u);
@@ -118,13 +118,13 @@ SVOGI_CONST(uint, kLightPoint, 1u);
 SVOGI_CONST(uint, kLightSpot, 2u);
 
 struct GpuLight {
-    vec3 position;   // world position
-    float range;     // 0 = infinite
-    vec3 direction;  // the way the light travels
-    uint type;       // kLight*
-    vec3 radiant;    // colour * intensity (lux for directional, candela for point and spot)
-    float spotScale;   // KHR_lights_punctual's light-angle scale
-    float spotOffset;  // and offset
+    vec3 position;             // world position
+    float range;               // 0 = infinite
+    vec3 direction;            // the way the light travels
+    uint type;                 // kLight*
+    vec3 radiant;              // colour * intensity (lux for directional, candela for point and spot)
+    float spotScale;           // KHR_lights_punctual's light-angle scale
+    float spotOffset;          // and offset
     uint _pad0, _pad1, _pad2;  // std430 rounds the struct to 16 bytes
 };
 
@@ -148,27 +148,27 @@ struct FrameUniforms {
     mat4 proj;
     mat4 viewProj;
     mat4 invViewProj;
-    mat4 sunShadow;           // world -> shadow map clip space
-    vec3 cameraPos;           // the eye, world
-    uint punctualLightCount;  // point + spot lights in kSsboLights
-    vec3 sunDirection;        // the way sunlight travels (unit)
-    uint sunEnabled;          // 0/1
-    vec3 sunIlluminance;      // illuminance E * colour (lux)
-    float shadowTexelWorld;   // one shadow-map texel in world units
-    float shadowPcfRadius;    // PCF kernel radius, texels
-    float shadowNormalOffset; // receiver offset along the normal, texels
-    float shadowDepthBias;    // shadow-map depth units
-    uint _pad0;               // std140 rounds the struct to 16 bytes
+    mat4 sunShadow;            // world -> shadow map clip space
+    vec3 cameraPos;            // the eye, world
+    uint punctualLightCount;   // point + spot lights in kSsboLights
+    vec3 sunDirection;         // the way sunlight travels (unit)
+    uint sunEnabled;           // 0/1
+    vec3 sunIlluminance;       // illuminance E * colour (lux)
+    float shadowTexelWorld;    // one shadow-map texel in world units
+    float shadowPcfRadius;     // PCF kernel radius, texels
+    float shadowNormalOffset;  // receiver offset along the normal, texels
+    float shadowDepthBias;     // shadow-map depth units
+    uint _pad0;                // std140 rounds the struct to 16 bytes
 };
 
 // ---- per-pass parameters (UBO kUboPass; a pass that also reads the octree has its own at kUboPassExtra) -
 struct LightingParams {
-    vec3 skyRadiance;       // background radiance (final view)
-    uint indirectEnabled;   // 0/1: the indirect textures hold the GI pass's light
-    float diffuseStrength;  // indirect diffuse multiplier
-    float specularStrength; // indirect specular multiplier
-    float aoStrength;       // how much AO darkens the indirect terms, 0..1
-    uint _pad0;             // std140 rounds the struct to 16 bytes
+    vec3 skyRadiance;        // background radiance (final view)
+    uint indirectEnabled;    // 0/1: the indirect textures hold the GI pass's light
+    float diffuseStrength;   // indirect diffuse multiplier
+    float specularStrength;  // indirect specular multiplier
+    float aoStrength;        // how much AO darkens the indirect terms, 0..1
+    uint _pad0;              // std140 rounds the struct to 16 bytes
 };
 
 SVOGI_CONST(uint, kToneNone, 0u);
@@ -186,10 +186,10 @@ struct ToneMapParams {
 // Nodes live in tiles of 8 siblings (octant i at node 8 * tile + i). Tile 0 holds the root at node 0 (its
 // other 7 slots stay empty), so tile index 0 also means "no children".
 // Child word of a node: bits 0..23 child tile; during the build bit 31 flags "subdivide"; once built,
-// bits 24..31 hold the node's opacity (0..255): a leaf's coverage, an interior node's mean directional opacity.
-// Leaves have no children, so their bits 0..23 hold the surface's facing instead: its normal (octahedral,
-// 8 + 8 bits) and how strongly the leaf's fragments agree on it (8 bits). A leaf is seen lit from the front
-// and dark from behind in proportion to that agreement.
+// bits 24..31 hold the node's opacity (0..255): a leaf's coverage, an interior node's mean directional
+// opacity. Leaves have no children, so their bits 0..23 hold the surface's facing instead: its normal
+// (octahedral, 8 + 8 bits) and how strongly the leaf's fragments agree on it (8 bits). A leaf is seen lit
+// from the front and dark from behind in proportion to that agreement.
 //
 // Interior nodes are anisotropic (Crassin et al. 2011): opacity along each axis and radiance along each of
 // the 6 axis directions are pre-integrated front to back through the node's children, so a wall stays opaque
@@ -201,23 +201,29 @@ SVOGI_CONST(uint, kMaxBatches, 16u);  // triangle batches per build when the fra
 SVOGI_CONST(uint, kTileMask, 0x00FFFFFFu);
 SVOGI_CONST(uint, kNodeFlag, 0x80000000u);
 SVOGI_CONST(uint, kOpacityShift, 24u);
-SVOGI_CONST(uint, kGroupSize, 64u);   // compute work-group width of every octree pass
+SVOGI_CONST(uint, kGroupSize, 64u);  // compute work-group width of every octree pass
 SVOGI_CONST(uint, kInvalidNode, 0xFFFFFFFFu);
 
 // Level ranges: the tiles one batch added at one level, indexed batch-major.
-SVOGI_CONST(uint, kMaxRanges, kMaxBatches * kMaxLevels);
-SVOGI_FN uint rangeIndex(uint batch, uint level) { return batch * kMaxLevels + level; }
+SVOGI_CONST(uint, kMaxRanges, kMaxBatches* kMaxLevels);
+SVOGI_FN uint rangeIndex(uint batch, uint level) {
+    return batch * kMaxLevels + level;
+}
 // Indirect dispatch slots: slot 0 a thread per fragment, slot 1 + r a thread per node of range r, the last a
 // thread per work tile of the compute voxelizer.
 SVOGI_CONST(uint, kSlotFragments, 0u);
-SVOGI_FN uint slotNodes(uint range) { return 1u + range; }
+SVOGI_FN uint slotNodes(uint range) {
+    return 1u + range;
+}
 SVOGI_CONST(uint, kSlotVoxelizeTiles, 1u + kMaxRanges);
 SVOGI_CONST(uint, kDispatchSlots, 2u + kMaxRanges);
 
 // A tile's position (its parent node's, level-local): 10 bits per axis, so levels up to 10 below the tile.
 SVOGI_CONST(uint, kPosBits, 10u);
 SVOGI_CONST(uint, kPosMask, 1023u);
-SVOGI_FN uint packPos(uvec3 p) { return p.x | (p.y << kPosBits) | (p.z << (2u * kPosBits)); }
+SVOGI_FN uint packPos(uvec3 p) {
+    return p.x | (p.y << kPosBits) | (p.z << (2u * kPosBits));
+}
 SVOGI_FN uvec3 unpackPos(uint p) {
     return uvec3(p & kPosMask, (p >> kPosBits) & kPosMask, p >> (2u * kPosBits));
 }
@@ -228,7 +234,7 @@ SVOGI_CONST(uint, kAccumAlbedoR, 0u);
 SVOGI_CONST(uint, kAccumAlbedoG, 1u);
 SVOGI_CONST(uint, kAccumAlbedoB, 2u);
 SVOGI_CONST(uint, kAccumCoverage, 3u);
-SVOGI_CONST(uint, kAccumNormalX, 4u);   // signed, two's complement
+SVOGI_CONST(uint, kAccumNormalX, 4u);  // signed, two's complement
 SVOGI_CONST(uint, kAccumNormalY, 5u);
 SVOGI_CONST(uint, kAccumNormalZ, 6u);
 SVOGI_CONST(uint, kAccumEmissionR, 7u);
@@ -242,8 +248,9 @@ SVOGI_CONST(uint, kSsboFragNode, 24u);
 SVOGI_CONST(uint, kSsboNodeEmission, 25u);
 SVOGI_CONST(uint, kSsboDrawArgs, 26u);
 SVOGI_CONST(uint, kSsboTileData, 27u);
-SVOGI_CONST(uint, kSsboTraceCounts, 28u);  // svogi bench --count: the trace's cost counters
+SVOGI_CONST(uint, kSsboTraceCounts, 28u);   // svogi bench --count: the trace's cost counters
 SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
+SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread trace traces this frame (TraceList)
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
@@ -262,12 +269,12 @@ struct VoxelFragment {
 };
 
 struct BuildCounters {
-    uint fragmentCount;     // fragments appended (may exceed capacity: then the batch is redone)
+    uint fragmentCount;  // fragments appended (may exceed capacity: then the batch is redone)
     uint fragmentCapacity;
-    uint tileCount;         // tiles handed out (may exceed capacity: then the build is redone)
+    uint tileCount;  // tiles handed out (may exceed capacity: then the build is redone)
     uint tileCapacity;
-    uint batch;             // current batch
-    uint workCount;         // compute voxelizer: work tiles appended (may exceed capacity: the batch is redone)
+    uint batch;      // current batch
+    uint workCount;  // compute voxelizer: work tiles appended (may exceed capacity: the batch is redone)
     uint workCapacity;
     uint pad0;
 };
@@ -282,11 +289,12 @@ SVOGI_CONST(uint, kVoxelizeTileSide, 4u);
 SVOGI_CONST(uint, kVoxelizeMaxTiles, 16384u);
 struct VoxelizeWork {
     uint triangle;  // index of the triangle (first index / 3)
-    uint tile;      // x | y << 12 | shift << 24: the tile's place among the triangle's tiles of side 4 << shift
+    uint tile;  // x | y << 12 | shift << 24: the tile's place among the triangle's tiles of side 4 << shift
 };
 
 SVOGI_CONST(uint, kVoxelizerCompute, 1u);  // voxel/voxelize_*.comp: exact, a thread per triangle or tile
-SVOGI_CONST(uint, kVoxelizerRaster, 2u);   // voxel/voxelize.{vert,geom,frag}: one draw, conservative rasterization
+SVOGI_CONST(uint, kVoxelizerRaster,
+            2u);  // voxel/voxelize.{vert,geom,frag}: one draw, conservative rasterization
 
 struct LevelRange {
     uint firstTile;
@@ -306,19 +314,19 @@ SVOGI_CONST(uint, kVoxelizeThin, 0u);          // the voxels the rasterizer's pi
 SVOGI_CONST(uint, kVoxelizeConservative, 1u);  // every voxel a triangle touches
 
 struct OctreeParams {
-    vec3 origin;         // world position of the cube's min corner
-    float side;          // the cube's side, world units
-    uint resolution;     // leaves per side, 2^levels
-    uint levels;         // L: leaves at level L, the root at 0
-    uint voxelization;   // kVoxelize*
-    uint alphaTest;      // 0/1: cut out alpha-masked materials while voxelizing
-    float maxEmission;   // largest emitted radiance in the scene (the fragments' emission scale)
-    uint batch;          // the triangle batch of this dispatch
-    uint level;          // the level this dispatch works on
-    uint range;          // rangeIndex(batch, level) of the nodes it walks
-    uint maxGroupsX;     // work groups per dimension (larger dispatches wrap into y)
-    uint emissive;       // 0/1: some material emits (else the emission sums are not allocated)
-    uint _pad0, _pad1;   // std140 rounds the struct to 16 bytes
+    vec3 origin;        // world position of the cube's min corner
+    float side;         // the cube's side, world units
+    uint resolution;    // leaves per side, 2^levels
+    uint levels;        // L: leaves at level L, the root at 0
+    uint voxelization;  // kVoxelize*
+    uint alphaTest;     // 0/1: cut out alpha-masked materials while voxelizing
+    float maxEmission;  // largest emitted radiance in the scene (the fragments' emission scale)
+    uint batch;         // the triangle batch of this dispatch
+    uint level;         // the level this dispatch works on
+    uint range;         // rangeIndex(batch, level) of the nodes it walks
+    uint maxGroupsX;    // work groups per dimension (larger dispatches wrap into y)
+    uint emissive;      // 0/1: some material emits (else the emission sums are not allocated)
+    uint _pad0, _pad1;  // std140 rounds the struct to 16 bytes
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------
@@ -344,18 +352,42 @@ SVOGI_CONST(uint, kImageDiffuseOut, 0u);   // rgb indirect diffuse, a AO
 SVOGI_CONST(uint, kImageSpecularOut, 1u);  // rgb indirect specular
 SVOGI_CONST(uint, kImageDiffuseIn, 2u);    // the half-resolution trace, read by the upsample
 SVOGI_CONST(uint, kImageSpecularIn, 3u);
-SVOGI_CONST(uint, kImageUnits, 4u);
+SVOGI_CONST(uint, kImageSurfaceOut, 4u);  // spread trace: the surface each traced pixel holds light for
+SVOGI_CONST(uint, kImageSurfaceIn, 5u);   // the same of the previous frame (rgba32ui: position, normal)
+SVOGI_CONST(uint, kImageUnits, 6u);
+
+// The trace spread over frames (GiSettings::spreadFrames, `svogi view` on a software renderer): each frame
+// traces the traced pixels of one phase of a 2x2 pattern and those whose history does not hold their
+// surface; the others take the last frame's light at their surface's place in it (gi/reproject.comp).
+SVOGI_CONST(uint, kMaxSpreadFrames, 4u);
+// The list the reprojection writes and the trace reads, dispatched indirectly: groups of
+// kTraceGroupSize^2 list entries, each entry a pixel (x | y << 16).
+struct TraceList {
+    uint groupsX;   // ceil(count / kTraceGroupSize^2): counted as entries are appended
+    uint groupsY;   // 1
+    uint groupsZ;   // 1
+    uint count;     // entries in `pixels`, which follows the header in the buffer
+    uint surfaces;  // traced pixels that see a surface (not the sky): what a frame traced whole traces
+    uint _pad0, _pad1, _pad2;
+};
+struct ReprojectParams {
+    mat4 previousViewProj;  // the previous frame's camera
+    uint spreadFrames;      // 2..kMaxSpreadFrames
+    uint phase;             // which pixels of the pattern are due this frame: frame index % spreadFrames
+    uint historyValid;      // 0: the previous frame left nothing to reuse (every pixel is traced)
+    uint pixelScale;        // G-buffer pixels per traced pixel along each axis
+};
 
 // Hardware-independent cost of the trace (svogi bench --count; the trace compiled with SVOGI_COUNT): 64-bit
 // sums (lo, hi words) over the traced pixels, per slot.
-SVOGI_CONST(uint, kCountSlotPixels, 0u);     // pixels traced (surfaces; the sky traces nothing)
-SVOGI_CONST(uint, kCountSteps, 0u);      // march steps of the cones (and near-field probe samples)
-SVOGI_CONST(uint, kCountDescents, 1u);   // node look-ups, each a descent from the root
-SVOGI_CONST(uint, kCountLevels, 2u);     // levels those descents went down (dependent reads)
-SVOGI_CONST(uint, kCountWords, 3u);      // 32-bit words read from the octree's buffers
-SVOGI_CONST(uint, kCountFetches, 4u);    // texture fetches (the G-buffer; the octree is in buffers)
+SVOGI_CONST(uint, kCountSlotPixels, 0u);  // pixels traced (surfaces; the sky traces nothing)
+SVOGI_CONST(uint, kCountSteps, 0u);       // march steps of the cones (and near-field probe samples)
+SVOGI_CONST(uint, kCountDescents, 1u);    // node look-ups, each a descent from the root
+SVOGI_CONST(uint, kCountLevels, 2u);      // levels those descents went down (dependent reads)
+SVOGI_CONST(uint, kCountWords, 3u);       // 32-bit words read from the octree's buffers
+SVOGI_CONST(uint, kCountFetches, 4u);     // texture fetches (the G-buffer; the octree is in buffers)
 SVOGI_CONST(uint, kCountKinds, 5u);
-SVOGI_CONST(uint, kCountSlotDiffuse, 1u);    // slots 1 .. kCountKinds: the diffuse cones
+SVOGI_CONST(uint, kCountSlotDiffuse, 1u);                 // slots 1 .. kCountKinds: the diffuse cones
 SVOGI_CONST(uint, kCountSlotSpecular, 1u + kCountKinds);  // then the specular cone
 SVOGI_CONST(uint, kCountSlots, 1u + 2u * kCountKinds);
 
@@ -375,7 +407,7 @@ struct ConeParams {
     uint footprint;             // kFootprint*
     uint nearField;             // 0/1: probe the first voxel from the surface point itself
     uint clipBehind;            // 0/1: leave out nodes that reach behind the receiver's plane
-    uint _pad0;                 // the cone table starts on 16 bytes
+    uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread trace), not the whole grid
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
@@ -386,11 +418,13 @@ static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 32);
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);
 static_assert(sizeof(InjectParams) == 16);
+static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 80);
 static_assert(sizeof(LightingParams) == 32);
 static_assert(sizeof(ToneMapParams) == 16);
 static_assert(sizeof(GpuMaterial) == 80 && offsetof(GpuMaterial, emissive) == 16 &&
               offsetof(GpuMaterial, layers) == 48);
-static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, direction) == 16 && offsetof(GpuLight, radiant) == 32);
+static_assert(sizeof(GpuLight) == 64 && offsetof(GpuLight, direction) == 16 &&
+              offsetof(GpuLight, radiant) == 32);
 static_assert(sizeof(FrameUniforms) == 5 * 64 + 4 * 16 && offsetof(FrameUniforms, sunDirection) == 336 &&
               offsetof(FrameUniforms, sunIlluminance) == 352);
 }  // namespace svogi::gpu

@@ -144,19 +144,22 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.octree().settings.levels, frame::kSoftwarePreset.levels);
     EXPECT_EQ(r.gi().settings.footprint, frame::kSoftwarePreset.footprint);
     EXPECT_EQ(r.gi().settings.coneCount, frame::kSoftwarePreset.cones);
+    EXPECT_EQ(r.gi().settings.spreadFrames, frame::kSoftwarePreset.spreadFrames);
     EXPECT_TRUE(r.gi().settings.halfResolution);
-    for (const char* option : {"--trace", "--resolution", "--footprint", "--cones"})
+    for (const char* option : {"--trace", "--resolution", "--footprint", "--cones", "--spread"})
         EXPECT_NE(line.find(option), std::string::npos) << line;
 
     o.octree.levels = 8;
     o.gi.footprint = gi::Footprint::Wide;
     o.gi.coneCount = 6;
+    o.gi.spreadFrames = 1;
     o.trace = frame::TraceResolution::Full;
-    o.given = {"resolution", "footprint", "cones", "trace"};
+    o.given = {"resolution", "footprint", "cones", "trace", "spread"};
     line = frame::applyOptions(o, r, true);
     EXPECT_EQ(r.octree().settings.levels, 8);
     EXPECT_EQ(r.gi().settings.footprint, gi::Footprint::Wide);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
+    EXPECT_EQ(r.gi().settings.spreadFrames, 1);
     EXPECT_FALSE(r.gi().settings.halfResolution);
     EXPECT_EQ(line, "");
 
@@ -165,5 +168,6 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(frame::applyOptions(o, r, false), "");
     EXPECT_EQ(r.octree().settings.levels, 8);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
+    EXPECT_EQ(r.gi().settings.spreadFrames, 1);
     EXPECT_FALSE(r.gi().settings.halfResolution);
 }
