@@ -27,4 +27,9 @@ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     git diff --quiet -- assets/demo/mover.gltf ||
         { echo "validate-gltf: assets/demo/mover.gltf differs from what scripts/make-demo-mover.py writes" >&2; exit 1; }
 fi
-node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf
+# The animated files the tests write (a skinned and a morphed mesh), when the tests have run.
+written=()
+for f in skinned morph clock; do
+    if [ -f "$build_dir/test-output/import/$f.gltf" ]; then written+=("$build_dir/test-output/import/$f.gltf"); fi
+done
+node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf "${written[@]}"

@@ -354,10 +354,15 @@ void loadMaterials(const Context& ctx) {
 }
 
 // Flat normals for a triangle list without NORMAL (the glTF rule), after un-indexing.
-void generateFlatNormals(std::vector<Vertex>& verts, std::vector<uint32_t>& idx) {
+// `origin`: which accessor element each vertex came from, rewritten for the new vertices.
+void generateFlatNormals(std::vector<Vertex>& verts, std::vector<uint32_t>& idx,
+                         std::vector<uint32_t>& origin) {
     std::vector<Vertex> flat;
+    std::vector<uint32_t> flatOrigin;
     flat.reserve(idx.size());
+    flatOrigin.reserve(idx.size());
     for (size_t t = 0; t + 2 < idx.size(); t += 3) {
+        for (size_t c = 0; c < 3; ++c) flatOrigin.push_back(origin[idx[t + c]]);
         Vertex a = verts[idx[t]], b = verts[idx[t + 1]], c = verts[idx[t + 2]];
         glm::vec3 n = glm::cross(b.position - a.position, c.position - a.position);
         const float len = glm::length(n);
@@ -368,6 +373,7 @@ void generateFlatNormals(std::vector<Vertex>& verts, std::vector<uint32_t>& idx)
         flat.push_back(c);
     }
     verts = std::move(flat);
+    origin = std::move(flatOrigin);
     idx.resize(verts.size());
     for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<uint32_t>(i);
 }
@@ -439,8 +445,61 @@ std::vector<double> morphWeights(const tinygltf::Model& m, const tinygltf::Node&
     return {};
 }
 
+// A skinned primitive (glTF 2.0 3.7.3): JOINTS_0 and WEIGHTS_0 are read and checked against the skin's
+// joints; with `jointMatrices` each vertex is moved by its own skinning matrix instead of the node's `world`.
+struct Skinning {
+    size_t jointCount = 0;
+    const std::vector<glm::mat4>* jointMatrices = nullptr;  // world x inverse bind per joint; null: not moved
+    std::vector<glm::uvec4>* joints = nullptr;              // out, per vertex added to the scene
+    std::vector<glm::vec4>* weights = nullptr;
+};
+
+// Every vertex's 4 joints and weights (normalized: their sum is 1), checked.
+void readSkinAttributes(const Context& ctx, const tinygltf::Primitive& prim, size_t count, size_t jointCount,
+                        const std::string& what, std::vector<glm::uvec4>& joints,
+                        std::vector<glm::vec4>& weights) {
+    const auto j = prim.attributes.find("JOINTS_0"), w = prim.attributes.find("WEIGHTS_0");
+    if (j == prim.attributes.end() || w == prim.attributes.end())
+        ctx.fail(what + " is drawn with a skin but has no JOINTS_0 and WEIGHTS_0");
+    if (prim.attributes.count("JOINTS_1") || prim.attributes.count("WEIGHTS_1"))
+        ctx.warn(what + ": only the first 4 joint influences (JOINTS_0, WEIGHTS_0) are used");
+    AccessorView jv = viewAccessor(ctx, j->second, what + " JOINTS_0");
+    const AccessorView wv = viewAccessor(ctx, w->second, what + " WEIGHTS_0");
+    if (jv.components != 4 || (jv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                               jv.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT))
+        ctx.fail(what + ": JOINTS_0 must be unsigned byte or short VEC4");
+    if (wv.components != 4 || (wv.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !wv.normalized))
+        ctx.fail(what + ": WEIGHTS_0 must be float or normalized unsigned byte or short VEC4");
+    for (const AccessorView* v : {static_cast<const AccessorView*>(&jv), &wv})
+        if (v->count != count)
+            ctx.fail(what + ": " + (v == &jv ? "JOINTS_0" : "WEIGHTS_0") + " has " +
+                     std::to_string(v->count) + " elements, POSITION has " + std::to_string(count));
+    jv.normalized = false;
+    for (size_t i = 0; i < count; ++i) {
+        glm::uvec4 ji(0u);
+        glm::vec4 wi = wv.vec(i);
+        float sum = 0.0f;
+        for (int c = 0; c < 4; ++c) {
+            if (!(wi[c] >= 0.0f) || !std::isfinite(wi[c]))
+                ctx.fail(what + ": WEIGHTS_0 " + std::to_string(i) + " has " + number(wi[c]) +
+                         ", not a finite number >= 0");
+            const double index = jv.component(i, c);
+            if (wi[c] > 0.0f && index >= static_cast<double>(jointCount))
+                ctx.fail(what + ": JOINTS_0 " + std::to_string(i) + " names joint " +
+                         std::to_string(static_cast<uint64_t>(index)) + ", but the skin has " +
+                         std::to_string(jointCount));
+            ji[c] = wi[c] > 0.0f ? static_cast<uint32_t>(index) : 0u;
+            sum += wi[c];
+        }
+        if (!(sum > 0.0f)) ctx.fail(what + ": WEIGHTS_0 " + std::to_string(i) + " is all zero");
+        joints.push_back(ji);
+        weights.push_back(wi / sum);
+    }
+}
+
 void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const glm::mat4& world,
-                   const std::string& what, const std::vector<double>& weights = {}) {
+                   const std::string& what, const std::vector<double>& weights = {},
+                   const Skinning* skin = nullptr) {
     Scene& scene = ctx.scene;
     int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
@@ -522,6 +581,9 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
         idx.resize(n);
         for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);
     }
+    std::vector<glm::uvec4> vertexJoints;
+    std::vector<glm::vec4> vertexWeights;
+    if (skin) readSkinAttributes(ctx, prim, n, skin->jointCount, what, vertexJoints, vertexWeights);
     if (mode != TINYGLTF_MODE_TRIANGLES) {  // strips and fans to a list
         std::vector<uint32_t> list;
         for (size_t i = 2; i < idx.size(); ++i) {
@@ -539,24 +601,35 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
     idx.resize(idx.size() - idx.size() % 3);
     if (idx.empty()) return;
 
-    // To world space; a mirroring transform flips the winding so front faces stay front faces.
-    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(world));
-    const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
-    for (Vertex& v : verts) {
-        v.position = glm::vec3(world * glm::vec4(v.position, 1.0f));
+    // To world space (a skinned vertex by its own skinning matrix, the node's transform ignored, as the
+    // specification has it); a mirroring transform flips the winding so front faces stay front faces.
+    const bool skinned = skin && skin->jointMatrices;
+    const auto vertexWorld = [&](size_t i) {
+        return skinned ? skinMatrix(*skin->jointMatrices, vertexJoints[i], vertexWeights[i]) : world;
+    };
+    const bool mirrored = !verts.empty() && glm::determinant(glm::mat3(vertexWorld(0))) < 0.0f;
+    const glm::mat3 nodeNormals = glm::inverseTranspose(glm::mat3(world));
+    for (size_t i = 0; i < n; ++i) {
+        Vertex& v = verts[i];
+        const glm::mat4 m = vertexWorld(i);
+        v.position = glm::vec3(m * glm::vec4(v.position, 1.0f));
+        if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z))
+            ctx.fail(what + ": POSITION " + std::to_string(i) + " is not finite once transformed");
         if (normals) {
-            const glm::vec3 nn = normalMatrix * v.normal;
+            const glm::vec3 nn = (skinned ? glm::inverseTranspose(glm::mat3(m)) : nodeNormals) * v.normal;
             v.normal = glm::length(nn) > 0.0f ? glm::normalize(nn) : glm::vec3(0, 1, 0);
         }
         if (tangents) {
-            const glm::vec3 t = glm::mat3(world) * glm::vec3(v.tangent);
+            const glm::vec3 t = glm::mat3(m) * glm::vec3(v.tangent);
             v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(1, 0, 0),
                                   (v.tangent.w < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f));
         }
     }
     if (mirrored)
         for (size_t t = 0; t < idx.size(); t += 3) std::swap(idx[t + 1], idx[t + 2]);
-    if (!normals) generateFlatNormals(verts, idx);
+    std::vector<uint32_t> origin(n);
+    for (size_t i = 0; i < n; ++i) origin[i] = static_cast<uint32_t>(i);
+    if (!normals) generateFlatNormals(verts, idx, origin);
     if (!tangents) generateTangents(verts, idx);
 
     if ((scene.indices.size() + idx.size()) / 3 > kMaxSceneTriangles ||
@@ -571,6 +644,11 @@ void loadPrimitive(const Context& ctx, const tinygltf::Primitive& prim, const gl
         scene.vertices.push_back(v);
     }
     for (uint32_t i : idx) scene.indices.push_back(base + i);
+    if (skin && skin->joints)
+        for (uint32_t o : origin) {
+            skin->joints->push_back(vertexJoints[o]);
+            skin->weights->push_back(vertexWeights[o]);
+        }
     ++scene.primitiveCount;
 }
 
@@ -697,8 +775,69 @@ std::vector<size_t> checkNodeTrees(const Context& ctx) {
     return parent;
 }
 
+// Every node's world transform from the model's own (as posed at load) transforms, parents first, without
+// recursion.
+std::vector<glm::mat4> modelWorlds(const tinygltf::Model& m, const std::vector<size_t>& parent) {
+    constexpr size_t kNone = std::numeric_limits<size_t>::max();
+    std::vector<glm::mat4> world(m.nodes.size(), glm::mat4(1.0f));
+    std::vector<char> done(m.nodes.size(), 0);
+    std::vector<size_t> chain;
+    for (size_t i = 0; i < m.nodes.size(); ++i) {
+        for (size_t a = i; a != kNone && !done[a]; a = parent[a]) chain.push_back(a);
+        while (!chain.empty()) {  // the highest ancestor not done first
+            const size_t a = chain.back();
+            chain.pop_back();
+            world[a] = (parent[a] != kNone ? world[parent[a]] : glm::mat4(1.0f)) * localTransform(m.nodes[a]);
+            done[a] = 1;
+        }
+    }
+    return world;
+}
+
+// The file's skins (glTF 2.0 5.28), checked: joints that exist, each once; inverse bind matrices as float
+// MAT4, one per joint at least, finite (identity where there are none).
+std::vector<AnimationRig::Skin> loadSkins(const Context& ctx) {
+    const auto& m = ctx.model;
+    std::vector<AnimationRig::Skin> skins;
+    for (size_t s = 0; s < m.skins.size(); ++s) {
+        const auto& src = m.skins[s];
+        const std::string path = "skins[" + std::to_string(s) + "]";
+        AnimationRig::Skin skin;
+        if (src.joints.empty()) ctx.fail(path + " has no joints");
+        std::set<size_t> seen;
+        for (int j : src.joints) {
+            if (j < 0 || static_cast<size_t>(j) >= m.nodes.size())
+                ctx.fail(path + ".joints lists node " + std::to_string(j) + ", which does not exist");
+            if (!seen.insert(static_cast<size_t>(j)).second)
+                ctx.fail(path + ".joints lists " + nodeName(m, static_cast<size_t>(j)) + " twice");
+            skin.joints.push_back(static_cast<size_t>(j));
+        }
+        if (src.skeleton >= 0 && static_cast<size_t>(src.skeleton) >= m.nodes.size())
+            ctx.fail(path + ".skeleton is node " + std::to_string(src.skeleton) + ", which does not exist");
+        skin.inverseBind.assign(skin.joints.size(), glm::mat4(1.0f));
+        if (src.inverseBindMatrices >= 0) {
+            const std::string what = path + ".inverseBindMatrices";
+            const AccessorView v = viewAccessor(ctx, src.inverseBindMatrices, what);
+            if (v.components != 16 || v.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                ctx.fail(what + " must be float MAT4");
+            if (v.count < skin.joints.size())
+                ctx.fail(what + " has " + std::to_string(v.count) + " matrices for " +
+                         std::to_string(skin.joints.size()) + " joints");
+            for (size_t j = 0; j < skin.joints.size(); ++j) {
+                for (int c = 0; c < 16; ++c)
+                    skin.inverseBind[j][c / 4][c % 4] = static_cast<float>(v.component(j, c));
+                if (!finite(skin.inverseBind[j])) ctx.fail(what + " " + std::to_string(j) + " is not finite");
+            }
+        }
+        skins.push_back(std::move(skin));
+    }
+    return skins;
+}
+
 // Loads what the trees below `roots` hold, depth-first without recursion (any depth that fits in memory).
-void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
+// Skinned meshes are posed by `skins` from the nodes' `worlds`.
+void loadNodes(const Context& ctx, const std::vector<size_t>& roots,
+               const std::vector<AnimationRig::Skin>& skins, const std::vector<glm::mat4>& worlds) {
     const auto& m = ctx.model;
     struct Pending {
         size_t node;
@@ -720,23 +859,46 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots) {
             if (static_cast<size_t>(node.mesh) >= m.meshes.size())
                 ctx.fail(name + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
             const auto& mesh = m.meshes[static_cast<size_t>(node.mesh)];
+            // A skinned mesh moves with its joints, not its node.
+            if (node.skin >= 0 && static_cast<size_t>(node.skin) >= skins.size())
+                ctx.fail(name + " refers to skin " + std::to_string(node.skin) + ", which does not exist");
+            const AnimationRig::Skin* skin =
+                node.skin >= 0 ? &skins[static_cast<size_t>(node.skin)] : nullptr;
+            std::vector<glm::mat4> joints;
+            if (skin) {
+                joints = jointMatrices(*skin, worlds);
+                for (const auto& j : joints)
+                    if (!finite(j))
+                        ctx.fail(name + ": a joint of its skin has a transform that is not finite");
+            }
+            const bool moves =
+                skin ? !rig.empty() && std::any_of(skin->joints.begin(), skin->joints.end(),
+                                                   [&](size_t j) { return rig.nodes[j].animated; })
+                     : animated;
             for (size_t i = 0; i < mesh.primitives.size(); ++i) {
                 const std::string what =
                     "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(i) + "]";
                 const size_t first = ctx.scene.vertices.size();
-                loadPrimitive(ctx, mesh.primitives[i], world, what, morphWeights(m, node));
-                if (!animated) continue;
-                // The same primitive in the node's own space, unmorphed, which poseScene morphs and moves to
-                // the node's world.
+                const Skinning posed{skin ? skin->joints.size() : 0, &joints, nullptr, nullptr};
+                loadPrimitive(ctx, mesh.primitives[i], world, what, morphWeights(m, node),
+                              skin ? &posed : nullptr);
+                if (!moves) continue;
+                // The same primitive in the node's own space (a skinned one: its bind space), unmorphed,
+                // which poseScene morphs and moves to the node's world (or skins).
                 Scene local;
                 const Context localCtx{ctx.model, ctx.file, local};
-                loadPrimitive(localCtx, mesh.primitives[i], glm::mat4(1.0f), what);
+                const size_t skinFirst = rig.skinJoints.size();
+                const Skinning bind{posed.jointCount, nullptr, &rig.skinJoints, &rig.skinWeights};
+                loadPrimitive(localCtx, mesh.primitives[i], glm::mat4(1.0f), what, {},
+                              skin ? &bind : nullptr);
                 const size_t count = ctx.scene.vertices.size() - first;
                 if (local.vertices.size() != count)
                     ctx.fail(what +
                              ": its vertices differ between the node's space and the world (a mirroring "
                              "transform on an animated mesh without normals)");
                 AnimationRig::Attached attached{p.node, first, count};
+                attached.skin = skin ? node.skin : -1;
+                attached.skinFirst = skinFirst;
                 const auto& prim = mesh.primitives[i];
                 if (!prim.targets.empty()) {
                     const size_t accessorCount =
@@ -1030,7 +1192,9 @@ Scene buildScene(tinygltf::Model& model, const std::string& name, const std::str
         for (size_t i = 0; i < model.nodes.size(); ++i)
             if (parent[i] == kNone) roots.push_back(i);
     }
-    loadNodes(ctx, roots);
+    const std::vector<AnimationRig::Skin> skins = loadSkins(ctx);
+    if (!scene.rig.empty()) scene.rig.skins = skins;
+    loadNodes(ctx, roots, skins, modelWorlds(model, parent));
     if (scene.indices.empty()) ctx.fail("contains no triangles");
     extendBoundsOverAnimation(scene);
 

@@ -171,6 +171,20 @@ std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t) {
     return world;
 }
 
+glm::mat4 skinMatrix(const std::vector<glm::mat4>& jointMatrices, const glm::uvec4& joints,
+                     const glm::vec4& weights) {
+    glm::mat4 m(0.0f);
+    for (int k = 0; k < 4; ++k)
+        if (weights[k] != 0.0f) m += weights[k] * jointMatrices[joints[k]];
+    return m;
+}
+
+std::vector<glm::mat4> jointMatrices(const AnimationRig::Skin& skin, const std::vector<glm::mat4>& world) {
+    std::vector<glm::mat4> out(skin.joints.size());
+    for (std::size_t j = 0; j < skin.joints.size(); ++j) out[j] = world[skin.joints[j]] * skin.inverseBind[j];
+    return out;
+}
+
 namespace {
 // Normals transform by the cofactor matrix (the inverse transpose times the determinant): defined for every
 // matrix, singular ones included.
@@ -187,6 +201,23 @@ std::vector<std::vector<float>> nodeWeights(const AnimationRig& rig, double t) {
     for (const auto& ch : rig.channels)
         if (ch.path == AnimationRig::Path::Weights) weights[ch.node] = sampleWeights(ch, t);
     return weights;
+}
+
+// world x inverse bind of every skin's joints.
+std::vector<std::vector<glm::mat4>> skinJointMatrices(const AnimationRig& rig,
+                                                      const std::vector<glm::mat4>& world) {
+    std::vector<std::vector<glm::mat4>> out;
+    for (const auto& s : rig.skins) out.push_back(jointMatrices(s, world));
+    return out;
+}
+
+// What takes vertex k of an animated mesh to the world: its skinning matrix, else its node's transform.
+glm::mat4 vertexMatrix(const AnimationRig& rig, const AnimationRig::Attached& m, std::size_t k,
+                       const std::vector<glm::mat4>& world,
+                       const std::vector<std::vector<glm::mat4>>& joints) {
+    if (m.skin < 0) return world[m.node];
+    return skinMatrix(joints[static_cast<std::size_t>(m.skin)], rig.skinJoints[m.skinFirst + k],
+                      rig.skinWeights[m.skinFirst + k]);
 }
 
 // Vertex k of an animated mesh (its first local vertex at `local`) in its node's space, morphed by `w`.
@@ -212,11 +243,13 @@ void extendBoundsOverAnimation(Scene& scene) {
     for (double t : times) {
         const std::vector<glm::mat4> world = nodeWorlds(rig, t);
         const std::vector<std::vector<float>> weights = nodeWeights(rig, t);
+        const std::vector<std::vector<glm::mat4>> joints = skinJointMatrices(rig, world);
         std::size_t local = 0;
         for (const auto& m : rig.meshes) {
             for (std::size_t k = 0; k < m.count; ++k)
-                scene.bounds.extend(glm::vec3(
-                    world[m.node] * glm::vec4(morphed(rig, m, local, k, weights[m.node]).position, 1.0f)));
+                scene.bounds.extend(
+                    glm::vec3(vertexMatrix(rig, m, k, world, joints) *
+                              glm::vec4(morphed(rig, m, local, k, weights[m.node]).position, 1.0f)));
             local += m.count;
         }
     }
@@ -227,13 +260,14 @@ void poseScene(Scene& scene, double time) {
     if (rig.empty()) return;
     const std::vector<glm::mat4> world = nodeWorlds(rig, time);
     const std::vector<std::vector<float>> weights = nodeWeights(rig, time);
+    const std::vector<std::vector<glm::mat4>> joints = skinJointMatrices(rig, world);
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
-        const glm::mat4& w = world[m.node];
-        const glm::mat3 linear(w);
-        const float det = glm::determinant(linear);
-        const glm::mat3 normals = cofactor(linear) * (det < 0.0f ? -1.0f : 1.0f);
         for (std::size_t k = 0; k < m.count; ++k) {
+            const glm::mat4 w = vertexMatrix(rig, m, k, world, joints);  // a skinned vertex: its own
+            const glm::mat3 linear(w);
+            const float det = glm::determinant(linear);
+            const glm::mat3 normals = cofactor(linear) * (det < 0.0f ? -1.0f : 1.0f);
             const Vertex src = morphed(rig, m, local, k, weights[m.node]);  // morph targets first
             Vertex& v = scene.vertices[m.first + k];
             v.position = glm::vec3(w * glm::vec4(src.position, 1.0f));
@@ -339,7 +373,25 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place) {
             c.node += nodeBase;
             rig.channels.push_back(std::move(c));
         }
-        for (auto m : src.meshes) rig.meshes.push_back({m.node + nodeBase, m.first + vertexBase, m.count});
+        const std::size_t morphBase = rig.morphPositions.size(), skinBase = rig.skins.size(),
+                          skinVertexBase = rig.skinJoints.size();
+        for (auto m : src.meshes) {
+            m.node += nodeBase;
+            m.first += vertexBase;
+            m.morphFirst += morphBase;
+            if (m.skin >= 0) m.skin += static_cast<int>(skinBase);
+            m.skinFirst += skinVertexBase;
+            rig.meshes.push_back(m);
+        }
+        rig.morphPositions.insert(rig.morphPositions.end(), src.morphPositions.begin(),
+                                  src.morphPositions.end());
+        rig.morphNormals.insert(rig.morphNormals.end(), src.morphNormals.begin(), src.morphNormals.end());
+        for (AnimationRig::Skin skin : src.skins) {
+            for (std::size_t& j : skin.joints) j += nodeBase;
+            rig.skins.push_back(std::move(skin));
+        }
+        rig.skinJoints.insert(rig.skinJoints.end(), src.skinJoints.begin(), src.skinJoints.end());
+        rig.skinWeights.insert(rig.skinWeights.end(), src.skinWeights.begin(), src.skinWeights.end());
         for (auto l : src.lights) rig.lights.push_back({l.node + nodeBase, l.first + lightBase, 1});
         for (auto c : src.cameras) rig.cameras.push_back({c.node + nodeBase, c.first + cameraBase, 1});
         rig.localVertices.insert(rig.localVertices.end(), src.localVertices.begin(), src.localVertices.end());

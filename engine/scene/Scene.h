@@ -126,12 +126,19 @@ struct AnimationRig {
         std::size_t width = 0;  // Weights: values per key (one per morph target), in `scalars`
         std::vector<float> scalars;
     };
+    // A glTF skin: its joints (nodes) and their inverse bind matrices (identity where the file gives none).
+    struct Skin {
+        std::vector<std::size_t> joints;
+        std::vector<glm::mat4> inverseBind;
+    };
     // Something under an animated node: vertices first .. first + count of Scene::vertices (a mesh), or
-    // Scene::lights / Scene::cameras[first].
+    // Scene::lights / Scene::cameras[first]. A skinned mesh moves with its joints instead of its node.
     struct Attached {
         std::size_t node = 0;
         std::size_t first = 0, count = 1;
         std::size_t morphFirst = 0, morphTargets = 0;  // meshes: target j's deltas at morphFirst + j * count
+        int skin = -1;                                 // meshes: index into `skins`, or -1
+        std::size_t skinFirst = 0;                     // its vertices' joints and weights at skinFirst + k
     };
     std::vector<Node> nodes;
     std::vector<std::size_t> order;  // every node reachable from the scene's roots, parents first
@@ -139,6 +146,9 @@ struct AnimationRig {
     std::vector<Attached> meshes, lights, cameras;
     std::vector<Vertex> localVertices;  // the animated meshes' vertices in their nodes' space, in order
     std::vector<glm::vec3> morphPositions, morphNormals;  // morph-target deltas (Attached::morphFirst)
+    std::vector<Skin> skins;
+    std::vector<glm::uvec4> skinJoints;  // per skinned vertex: 4 indices into its skin's joints
+    std::vector<glm::vec4> skinWeights;  // and their weights (normalized at load)
 
     bool empty() const { return channels.empty(); }
 };
@@ -151,6 +161,13 @@ glm::vec4 sampleChannel(const AnimationRig::Channel& channel, double t);
 std::vector<float> sampleWeights(const AnimationRig::Channel& channel, double t);
 // Every node's world transform at time t (nodes that `order` does not reach: identity).
 std::vector<glm::mat4> nodeWorlds(const AnimationRig& rig, double t);
+// The skinning matrix of one vertex (glTF 2.0 3.7.3): the sum over its 4 influences of weight x the joint's
+// world transform x its inverse bind matrix. `jointMatrices` holds world x inverse bind per joint of the
+// skin.
+glm::mat4 skinMatrix(const std::vector<glm::mat4>& jointMatrices, const glm::uvec4& joints,
+                     const glm::vec4& weights);
+// world x inverse bind for every joint of `skin`, from the nodes' world transforms.
+std::vector<glm::mat4> jointMatrices(const AnimationRig::Skin& skin, const std::vector<glm::mat4>& world);
 
 struct Scene {
     std::filesystem::path path;

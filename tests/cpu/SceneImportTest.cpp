@@ -617,6 +617,11 @@ TEST(SceneImport, MorphTargetsFollowTheirWeights) {
     const int t0 = w.addFloats({0, 0, 0, 0, 1, 0, 0, 0, 0}, "VEC3");
     const int t1 = w.addFloats({0, 0, 0, 0, 0, 2, 0, 0, 0}, "VEC3");
     prim["targets"] = {{{"POSITION", t0}}, {{"POSITION", t1}}};
+    // Target POSITION accessors carry their bounds (the specification requires them).
+    j["accessors"][t0]["min"] = {0, 0, 0};
+    j["accessors"][t0]["max"] = {0, 1, 0};
+    j["accessors"][t1]["min"] = {0, 0, 0};
+    j["accessors"][t1]["max"] = {0, 0, 2};
     j["meshes"][0]["weights"] = {0.5, 0.0};
     // Weights from (0, 0) at 0 s to (1, 1) at 2 s, LINEAR: one value per target per key.
     w.addChannel(0, "weights", {0.0f, 2.0f}, {0, 0, 1, 1}, "LINEAR");
@@ -638,4 +643,139 @@ TEST(SceneImport, MorphTargetsFollowTheirWeights) {
     bad.addChannel(0, "weights", {0.0f}, {1}, "LINEAR");
     const std::string e = loadError(bad.write(test::testOutputDir("import"), "bad-morph"));
     EXPECT_NE(e.find("has no morph targets"), std::string::npos) << e;
+}
+
+namespace {
+// A strip of two quads (rows y = 0, 1, 2) skinned to two joints: "hip" at the origin and its child "knee" at
+// y = 1. Row 0 follows the hip, row 2 the knee, row 1 both (0.5 each; `unnormalized`: 1 each). The knee
+// turns 90 degrees about x from 0 s to 1 s. The mesh's node sits at x = 5, which a skinned mesh ignores.
+struct SkinnedStrip {
+    test::GltfWriter w;
+    std::vector<glm::vec3> corners;
+    std::vector<glm::u8vec4> joints;
+    std::vector<glm::vec4> weights;
+    int knee = 0;
+};
+
+// `zeroWeights`: a corner whose weights are all zero (an error), or -1.
+SkinnedStrip skinnedStrip(int zeroWeights = -1, bool unnormalized = false) {
+    SkinnedStrip s;
+    const int m = s.w.addMaterial({});
+    const glm::vec3 q[6] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    for (float row : {0.0f, 1.0f})
+        for (const glm::vec3& c : q) s.corners.push_back(c + glm::vec3(0, row, 0));
+    std::vector<glm::vec2> uvs(s.corners.size(), glm::vec2(0.0f));
+    s.w.addTriangles(s.corners, uvs, m);
+    auto& j = s.w.json();
+    j["nodes"][0]["translation"] = {5.0, 0.0, 0.0};
+    const int hip = s.w.nodeCount();
+    s.knee = hip + 1;
+    j["nodes"].push_back({{"name", "hip"}, {"children", {s.knee}}});
+    j["nodes"].push_back({{"name", "knee"}, {"translation", {0.0, 1.0, 0.0}}});
+    j["scenes"][0]["nodes"].push_back(hip);
+    for (const glm::vec3& c : s.corners) {
+        if (c.y == 0.0f) {
+            s.joints.push_back({0, 0, 0, 0});
+            s.weights.push_back({1, 0, 0, 0});
+        } else if (c.y == 1.0f) {
+            s.joints.push_back({0, 1, 0, 0});
+            s.weights.push_back(unnormalized ? glm::vec4(1, 1, 0, 0) : glm::vec4(0.5f, 0.5f, 0, 0));
+        } else {
+            s.joints.push_back({1, 0, 0, 0});
+            s.weights.push_back({1, 0, 0, 0});
+        }
+    }
+    if (zeroWeights >= 0) s.weights[static_cast<size_t>(zeroWeights)] = glm::vec4(0.0f);
+    s.w.addSkin(0, {hip, s.knee}, {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0))},
+                s.joints, s.weights);
+    const float h = std::sqrt(0.5f);
+    s.w.addChannel(s.knee, "rotation", {0.0f, 1.0f}, {0, 0, 0, 1, h, 0, 0, h}, "LINEAR");
+    return s;
+}
+
+// The reference pose, written out from the specification (3.7.3): the sum over the influences of
+// weight / (sum of weights) x joint world x inverse bind, applied to the bind-space corner.
+glm::vec3 skinnedCorner(const SkinnedStrip& s, size_t k, double t) {
+    const float angle = glm::radians(90.0f) * static_cast<float>(std::clamp(t, 0.0, 1.0));
+    const glm::mat4 hip(1.0f);
+    const glm::mat4 knee = glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)) *
+                           glm::rotate(glm::mat4(1.0f), angle, glm::vec3(1, 0, 0));
+    const glm::mat4 joint[2] = {hip, knee * glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0))};
+    const float sum = s.weights[k].x + s.weights[k].y + s.weights[k].z + s.weights[k].w;
+    glm::vec3 p(0.0f);
+    for (int c = 0; c < 4; ++c)
+        if (s.weights[k][c] > 0.0f)
+            p += s.weights[k][c] / sum * glm::vec3(joint[s.joints[k][c]] * glm::vec4(s.corners[k], 1.0f));
+    return p;
+}
+}  // namespace
+
+TEST(SceneImport, SkinnedMeshesFollowTheirJoints) {
+    SkinnedStrip s = skinnedStrip();
+    const auto file = s.w.write(test::testOutputDir("import"), "skinned");
+    scene::Scene clock = scene::loadScene(file);
+    ASSERT_EQ(clock.vertices.size(), s.corners.size());
+    ASSERT_EQ(clock.rig.skins.size(), 1u);
+    for (double t : {0.0, 0.25, 0.5, 1.0, 2.0}) {
+        SCOPED_TRACE(t);
+        const scene::Scene atLoad = scene::loadScene(file, {t});
+        scene::poseScene(clock, t);
+        for (size_t k = 0; k < s.corners.size(); ++k) {
+            const glm::vec3 expected = skinnedCorner(s, k, t);
+            EXPECT_NEAR(glm::distance(atLoad.vertices[k].position, expected), 0.0f, 1e-5f) << k;
+            EXPECT_NEAR(glm::distance(clock.vertices[k].position, expected), 0.0f, 1e-5f) << k;
+        }
+    }
+    // Weights that do not sum to 1 are normalized (the specification requires the sum; files break it).
+    const scene::Scene loose = scene::loadScene(
+        skinnedStrip(-1, true).w.write(test::testOutputDir("import"), "skinned-unnormalized"), {0.5});
+    for (size_t k = 0; k < s.corners.size(); ++k)
+        EXPECT_NEAR(glm::distance(loose.vertices[k].position, skinnedCorner(s, k, 0.5)), 0.0f, 1e-5f) << k;
+    // At 1 s the top row has turned with the knee: its normal, +z in the bind pose, is now -y.
+    scene::poseScene(clock, 1.0);
+    for (size_t k = 0; k < s.corners.size(); ++k)
+        if (s.corners[k].y == 2.0f) {
+            EXPECT_NEAR(glm::distance(clock.vertices[k].normal, glm::vec3(0, -1, 0)), 0.0f, 1e-5f) << k;
+        }
+    // Unposed, the joints' own transforms: the bind pose here, and the mesh node's x = 5 plays no part.
+    const scene::Scene still = scene::loadScene(file);
+    for (size_t k = 0; k < s.corners.size(); ++k)
+        EXPECT_NEAR(glm::distance(still.vertices[k].position, s.corners[k]), 0.0f, 1e-5f) << k;
+    // The bounds hold every pose: the top row reaches z = 1 at 1 s.
+    EXPECT_NEAR(still.bounds.max.z, 1.0f, 1e-4f);
+
+    // Added to another scene and placed (--add FILE@10,0,0), it plays on that scene's clock where it was put.
+    scene::Scene merged = scene::loadScene(triangleScene().write(test::testOutputDir("import"), "skin-host"));
+    const size_t base = merged.vertices.size();
+    scene::appendScene(merged, scene::loadScene(file), glm::translate(glm::mat4(1.0f), glm::vec3(10, 0, 0)));
+    scene::poseScene(merged, 0.5);
+    for (size_t k = 0; k < s.corners.size(); ++k)
+        EXPECT_NEAR(
+            glm::distance(merged.vertices[base + k].position, skinnedCorner(s, k, 0.5) + glm::vec3(10, 0, 0)),
+            0.0f, 1e-5f)
+            << k;
+}
+
+TEST(SceneImport, BrokenSkinsAreOneLineErrors) {
+    const auto broken = [](const char* name, const std::function<void(nlohmann::json&)>& breakIt) {
+        SkinnedStrip s = skinnedStrip();
+        breakIt(s.w.json());
+        return loadError(s.w.write(test::testOutputDir("import"), name));
+    };
+    const std::pair<std::string, std::function<void(nlohmann::json&)>> cases[] = {
+        {"refers to skin 7", [](nlohmann::json& j) { j["nodes"][0]["skin"] = 7; }},
+        {"has no JOINTS_0 and WEIGHTS_0",
+         [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0"); }},
+        {"lists node 99, which does not exist", [](nlohmann::json& j) { j["skins"][0]["joints"][1] = 99; }},
+        {"twice", [](nlohmann::json& j) { j["skins"][0]["joints"][1] = j["skins"][0]["joints"][0]; }},
+        {"has 2 matrices for 3 joints", [](nlohmann::json& j) { j["skins"][0]["joints"].push_back(0); }},
+        {"names joint 1, but the skin has 1", [](nlohmann::json& j) { j["skins"][0]["joints"].erase(1); }},
+    };
+    for (const auto& [expected, breakIt] : cases) {
+        const std::string e = broken("broken-skin", breakIt);
+        EXPECT_NE(e.find(expected), std::string::npos) << expected << ": " << e;
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    }
+    const std::string e = loadError(skinnedStrip(3).w.write(test::testOutputDir("import"), "zero-weights"));
+    EXPECT_NE(e.find("WEIGHTS_0 3 is all zero"), std::string::npos) << e;
 }

@@ -34,6 +34,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::size_t local = 0;
         for (const auto& m : s.rig.meshes) {
             if (m.first + m.count > s.vertices.size() || m.node >= s.rig.nodes.size()) std::abort();
+            if (m.skin >= 0) {  // a skinned mesh: its skin, its vertices' joints inside the skin
+                if (static_cast<std::size_t>(m.skin) >= s.rig.skins.size() ||
+                    m.skinFirst + m.count > s.rig.skinJoints.size() ||
+                    s.rig.skinWeights.size() != s.rig.skinJoints.size())
+                    std::abort();
+                const auto& skin = s.rig.skins[static_cast<std::size_t>(m.skin)];
+                if (skin.inverseBind.size() != skin.joints.size()) std::abort();
+                for (std::size_t k = 0; k < m.count; ++k)
+                    for (int c = 0; c < 4; ++c)
+                        if (s.rig.skinJoints[m.skinFirst + k][c] >= skin.joints.size()) std::abort();
+                for (std::size_t j : skin.joints)
+                    if (j >= s.rig.nodes.size()) std::abort();
+            }
+            if (m.morphFirst + m.morphTargets * m.count > s.rig.morphPositions.size()) std::abort();
             local += m.count;
         }
         if (local != s.rig.localVertices.size()) std::abort();

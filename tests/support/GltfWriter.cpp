@@ -98,6 +98,25 @@ void GltfWriter::addChannel(int node, const char* path, const std::vector<float>
         {{"sampler", a["samplers"].size() - 1}, {"target", {{"node", node}, {"path", path}}}});
 }
 
+int GltfWriter::addSkin(int meshNode, const std::vector<int>& joints,
+                        const std::vector<glm::mat4>& inverseBind,
+                        const std::vector<glm::u8vec4>& vertexJoints,
+                        const std::vector<glm::vec4>& vertexWeights) {
+    auto& node = gltf_["nodes"][static_cast<size_t>(meshNode)];
+    auto& prim = gltf_["meshes"][node["mesh"].get<size_t>()]["primitives"][0];
+    prim["attributes"]["JOINTS_0"] =
+        addAccessor(vertexJoints.data(), vertexJoints.size() * 4, vertexJoints.size(), 5121, "VEC4", 34962);
+    prim["attributes"]["WEIGHTS_0"] = addAccessor(vertexWeights.data(), vertexWeights.size() * 16,
+                                                  vertexWeights.size(), 5126, "VEC4", 34962);
+    const int ibm =
+        addAccessor(inverseBind.data(), inverseBind.size() * 64, inverseBind.size(), 5126, "MAT4", 0);
+    gltf_["bufferViews"].back().erase("target");
+    if (!gltf_.contains("skins")) gltf_["skins"] = nlohmann::json::array();
+    gltf_["skins"].push_back({{"joints", joints}, {"inverseBindMatrices", ibm}});
+    node["skin"] = gltf_["skins"].size() - 1;
+    return static_cast<int>(gltf_["skins"].size() - 1);
+}
+
 void GltfWriter::addQuad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
                          int material) {
     addTriangles({a, b, c, a, c, d}, {{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}}, material);

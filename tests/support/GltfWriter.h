@@ -41,6 +41,11 @@ class GltfWriter {
     void addChannel(int node, const char* path, const std::vector<float>& times,
                     const std::vector<float>& values, const char* interpolation);
     int nodeCount() const { return static_cast<int>(gltf_["nodes"].size()); }
+    // Skins mesh node `meshNode` (its first primitive) with the joints `joints` (nodes) and their inverse
+    // bind matrices: per vertex of the primitive 4 joint indices (JOINTS_0, unsigned byte) and 4 weights
+    // (WEIGHTS_0, float, written as given). Returns the skin's index.
+    int addSkin(int meshNode, const std::vector<int>& joints, const std::vector<glm::mat4>& inverseBind,
+                const std::vector<glm::u8vec4>& vertexJoints, const std::vector<glm::vec4>& vertexWeights);
 
     nlohmann::json& json() { return gltf_; }
     std::vector<unsigned char>& bin() { return bin_; }
