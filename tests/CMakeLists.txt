@@ -17,6 +17,7 @@ add_executable(svogi_cpu_tests ${SVOGI_CPU_TEST_SOURCES} support/GltfWriter.cpp)
 target_include_directories(svogi_cpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(svogi_cpu_tests PRIVATE svogi_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 svogi_target_defaults(svogi_cpu_tests)
+target_compile_definitions(svogi_cpu_tests PRIVATE SVOGI_TEST_OUTPUT_DIR="${SVOGI_TEST_OUTPUT}")
 gtest_discover_tests(svogi_cpu_tests PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
 if(NOT SVOGI_SANITIZE)
@@ -25,7 +26,8 @@ if(NOT SVOGI_SANITIZE)
   add_executable(svogi_gpu_tests ${SVOGI_GPU_TEST_SOURCES} support/GltfWriter.cpp support/GpuTest.cpp
                                   support/RoomSuite.cpp)
   target_include_directories(svogi_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(svogi_gpu_tests PRIVATE SVOGI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens")
+  target_compile_definitions(svogi_gpu_tests PRIVATE SVOGI_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
+                                                     SVOGI_TEST_OUTPUT_DIR="${SVOGI_TEST_OUTPUT}")
   target_link_libraries(svogi_gpu_tests PRIVATE svogi_engine GTest::gtest nlohmann_json::nlohmann_json CLI11::CLI11)
   svogi_target_defaults(svogi_gpu_tests)
   gtest_discover_tests(svogi_gpu_tests PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}" DISCOVERY_TIMEOUT 120)

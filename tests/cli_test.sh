@@ -75,6 +75,11 @@ moving="$root/assets/scenes/cornell-moving.gltf"
 cmp -s "$out/moving1.hdr" "$out/moving4.hdr" && { echo "FAIL --frames 4 did not move the animated scene"; fail=1; }
 "$svogi" bench "$moving" --size 32x32 --resolution 32 --frames 2 --warmup 1 --animate --json "$out/bench-animate.json" --log-level warn >/dev/null || { echo "FAIL bench --animate"; fail=1; }
 grep -q '"animated": true' "$out/bench-animate.json" && grep -q '"animate"' "$out/bench-animate.json" || { echo "FAIL bench --animate JSON has no animate stage"; fail=1; }
+# Posed on the GPU (--pose gpu; auto is cpu on llvmpipe): the same frames as posed on the CPU, and a `pose` stage.
+"$svogi" render "$moving" --size 32x32 --resolution 32 --time 0.5 --frames 4 --pose gpu --view direct-diffuse --out "$out/moving4-gpu.hdr" --log-level warn >/dev/null || { echo "FAIL render --pose gpu"; fail=1; }
+cmp -s "$out/moving1.hdr" "$out/moving4-gpu.hdr" && { echo "FAIL --pose gpu did not move the animated scene"; fail=1; }
+"$svogi" bench "$moving" --size 32x32 --resolution 32 --frames 2 --warmup 1 --animate --pose gpu --json "$out/bench-pose.json" --log-level warn >/dev/null &&
+grep -q '"pose"' "$out/bench-pose.json" || { echo "FAIL bench --animate --pose gpu has no pose stage"; fail=1; }
 # Several files in one scene: --add FILE@X,Y,Z[,SCALE].
 "$svogi" render "$scene" --add "$moving@0.2,0,0,0.5" --size 32x32 --resolution 32 --out "$out/added.png" --log-level warn >/dev/null || { echo "FAIL render --add"; fail=1; }
 expect_error "--add a missing file" "nope.gltf" render "$scene" --add "$out/nope.gltf" --out "$out/x.png" --log-level warn

@@ -177,10 +177,17 @@ void writeOutput(const std::string& out, frame::Renderer& r) {
 constexpr double kFrameStep = 1.0 / 30.0;
 
 // Poses the scene at `time` and hands what moved to the renderer; returns the milliseconds it took.
-double advanceScene(scene::Scene& s, frame::Renderer& renderer, double time) {
+// Poses the scene at `time`: on the GPU (--pose gpu; auto on hardware) the CPU poses only lights and cameras
+// and the renderer's next frame the vertices (its `pose` stage); on the CPU (auto on a software renderer,
+// docs/performance.md) everything, then uploaded. Returns the milliseconds spent here (the bench's `animate`).
+double advanceScene(scene::Scene& s, frame::Renderer& renderer, double time, frame::PoseOn on) {
     const auto t0 = std::chrono::steady_clock::now();
-    scene::poseScene(s, time);
-    renderer.sceneMoved();
+    const bool gpu = on == frame::PoseOn::Gpu || (on == frame::PoseOn::Auto && !renderer.softwareRenderer());
+    scene::poseScene(s, time, !gpu);
+    if (gpu)
+        renderer.sceneMovedTo(time);
+    else
+        renderer.sceneMoved();
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -222,7 +229,7 @@ int runRender(const RenderOptions& o) {
         // Several frames of an animated scene are all on the clock (the first at --time, or 0 s); one frame
         // shows the file as --time posed it at load (without --time, its nodes' own transforms).
         if (!s.rig.empty() && (f > 0 || frames > 1)) {
-            advanceScene(s, renderer, start + f * kFrameStep);
+            advanceScene(s, renderer, start + f * kFrameStep, o.common.frame.pose);
             if (!s.rig.cameras.empty())
                 in.camera = frame::makeCameraView(pickCamera(o.common, s), o.common.width, o.common.height);
         }
@@ -278,7 +285,7 @@ int runView(const ViewOptions& o) {
         if (!s.rig.empty() && (panel.playing || panel.timeChanged)) {
             if (panel.playing && !panel.timeChanged) panel.time += dt * panel.speed;
             if (s.animationDuration > 0.0) panel.time = std::fmod(panel.time, s.animationDuration);
-            advanceScene(s, renderer, panel.time);
+            advanceScene(s, renderer, panel.time, o.common.frame.pose);
             panel.timeChanged = false;
         }
         if (panel.cameraChanged && panel.cameraIndex < static_cast<int>(s.cameras.size()))
@@ -343,7 +350,7 @@ int runBench(const BenchOptions& o) {
     const double start = o.common.time.value_or(0.0);
     int clock = 0;
     const auto animate = [&] {
-        return o.animate && !s.rig.empty() ? advanceScene(s, renderer, start + ++clock * kFrameStep) : 0.0;
+        return o.animate && !s.rig.empty() ? advanceScene(s, renderer, start + ++clock * kFrameStep, o.common.frame.pose) : 0.0;
     };
     for (int f = 0; f < o.warmup; ++f) {
         animate();

@@ -19,6 +19,7 @@
 namespace svogi::frame {
 
 enum class TraceResolution : std::uint32_t { Auto = 0, Full = 1, Half = 2 };
+enum class PoseOn : std::uint32_t { Auto = 0, Gpu = 1, Cpu = 2 };
 
 struct FrameOptions {
     voxel::OctreeSettings octree;
@@ -27,6 +28,7 @@ struct FrameOptions {
     render::ToneMapSettings toneMap;
     voxel::VoxelDebugSettings voxelDebug;  // the voxels view (its level comes from voxels:K)
     TraceResolution trace = TraceResolution::Auto;
+    PoseOn pose = PoseOn::Auto;
     std::optional<glm::vec3> sun;  // azimuth (deg), elevation (deg), illuminance (lux); else the scene's
     std::set<std::string> given;   // command-line option names the user set (without "--")
 
@@ -38,7 +40,15 @@ struct FrameOptions {
                  "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in an "
                  "interactive window on a software renderer, else full)",
              .cli = "trace",
-             .choices = "auto|full|half"})};
+             .choices = "auto|full|half"}),
+                          settings::field<&FrameOptions::pose>(
+                              {.key = "pose",
+                               .label = "animation posed on",
+                               .help = "where an animated scene's vertices are posed each frame: gpu (a compute "
+                                       "pass writes the vertex buffer), cpu (scene::poseScene, then uploaded), "
+                                       "or auto (cpu on a software renderer, where it is the faster, else gpu)",
+                               .cli = "pose",
+                               .choices = "auto|gpu|cpu"})};
     }
 };
 

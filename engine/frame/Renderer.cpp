@@ -74,6 +74,16 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
 
 void Renderer::sceneMoved() {
     sceneGpu_.updatePose(scene_);
+    poseTime_.reset();
+    turnSun();
+}
+
+void Renderer::sceneMovedTo(double time) {
+    poseTime_ = time;
+    turnSun();
+}
+
+void Renderer::turnSun() {
     const scene::Light* s = scene_.sun();
     for (const auto& l : scene_.rig.lights)
         if (s && &scene_.lights[l.first] == s) {
@@ -85,6 +95,11 @@ void Renderer::sceneMoved() {
 
 void Renderer::render(const FrameInput& in, const Overlay& overlay) {
     profiler_.beginFrame();
+    if (poseTime_) {
+        platform::Profiler::Scope scope(profiler_, "pose");
+        sceneGpu_.poseOnGpu(scene_, *poseTime_);
+        poseTime_.reset();
+    }
     const ViewInfo& view = in.view.info();
     const bool debugView = view.overlay;  // the octree over the lit scene
     if (gi_.settings.enabled || debugView) octree_.update(sceneGpu_, profiler_);  // GI off: direct light only

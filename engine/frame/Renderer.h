@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <optional>
 
 #include "gi/GiPass.h"
 #include "gl/Program.h"
@@ -102,6 +103,10 @@ class Renderer {
     // The scene was posed at another time (scene::poseScene): moved vertices and lights go to the GPU, and a
     // sun on an animated node turns the sun's direction with it. The octree follows at the next rebuild.
     void sceneMoved();
+    // The same with the vertices posed on the GPU at `time` (res::ScenePose, at the start of the next
+    // render, timed as its `pose` stage), after scene::poseScene(scene, time, false) has posed the lights and
+    // cameras.
+    void sceneMovedTo(double time);
 
     platform::Profiler& profiler() { return profiler_; }
     bool softwareRenderer() const { return software_; }
@@ -130,6 +135,8 @@ class Renderer {
     voxel::VoxelDebugPass voxelDebug_;
     gi::GiPass gi_;
     gl::UniformBlock<gpu::FrameUniforms> frameBlock_;
+    std::optional<double> poseTime_;  // a GPU pose due at the next render
+    void turnSun();
 };
 
 }  // namespace svogi::frame

@@ -52,7 +52,7 @@ int materialClass(const scene::Material& m) {
 
 }  // namespace
 
-SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bounds_(s.bounds) {
+SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bounds_(s.bounds), pose_(s) {
     // Texture layer size: the largest image in use, limited by the setting.
     int largest = 1;
     for (const auto& m : s.materials)
@@ -179,6 +179,16 @@ void SceneGpu::updatePose(const scene::Scene& s) {
     for (const auto& m : s.rig.meshes)
         vertices_.upload(m.first * sizeof(scene::Vertex), m.count * sizeof(scene::Vertex),
                          &s.vertices[m.first]);
+    uploadLights(s);
+}
+
+void SceneGpu::poseOnGpu(const scene::Scene& s, double time) {
+    if (s.rig.empty()) return;
+    pose_.pose(s.rig, time, vertices_);
+    uploadLights(s);
+}
+
+void SceneGpu::uploadLights(const scene::Scene& s) {
     if (!s.rig.lights.empty() && punctualLights_ > 0) {
         const std::vector<gpu::GpuLight> lights = punctualLights(s);
         lights_.upload(0, lights.size() * sizeof(gpu::GpuLight), lights.data());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gl/Objects.h"
+#include "resources/ScenePose.h"
 #include "scene/Scene.h"
 #include "shared/interop.h"
 
@@ -36,6 +37,10 @@ class SceneGpu {
     void draw(const DrawRange& r) const;
     // Writes the vertices and lights that the scene's animation moves (after scene::poseScene).
     void updatePose(const scene::Scene& scene);
+    // Poses the animated vertices at `time` on the GPU (ScenePose) and writes the lights (after
+    // scene::poseScene(scene, time, false) has posed them on the CPU).
+    void poseOnGpu(const scene::Scene& scene, double time);
+    const gl::Buffer& vertexBuffer() const { return vertices_; }
 
     // Triangle groups: opaque single-sided (back faces culled), opaque double-sided, alpha-masked.
     DrawRange opaqueSingleSided, opaqueDoubleSided, masked;
@@ -49,6 +54,8 @@ class SceneGpu {
   private:
     static std::vector<gpu::GpuLight> punctualLights(const scene::Scene& scene);
 
+    void uploadLights(const scene::Scene& scene);
+
     gl::VertexArray vao_;
     gl::Buffer vertices_, indices_, materials_, lights_;
     gl::Texture srgbArray_, linearArray_;
@@ -57,6 +64,7 @@ class SceneGpu {
     std::uint32_t punctualLights_ = 0;
     std::size_t textureBytes_ = 0;
     scene::Bounds bounds_;
+    ScenePose pose_;
 };
 
 }  // namespace svogi::res

@@ -193,8 +193,6 @@ glm::mat3 cofactor(const glm::mat3& m) {
 }
 }  // namespace
 
-namespace {
-// Every node's morph weights at time t.
 std::vector<std::vector<float>> nodeWeights(const AnimationRig& rig, double t) {
     std::vector<std::vector<float>> weights(rig.nodes.size());
     for (std::size_t i = 0; i < rig.nodes.size(); ++i) weights[i] = rig.nodes[i].weights;
@@ -202,6 +200,8 @@ std::vector<std::vector<float>> nodeWeights(const AnimationRig& rig, double t) {
         if (ch.path == AnimationRig::Path::Weights) weights[ch.node] = sampleWeights(ch, t);
     return weights;
 }
+
+namespace {
 
 // world x inverse bind of every skin's joints.
 std::vector<std::vector<glm::mat4>> skinJointMatrices(const AnimationRig& rig,
@@ -255,14 +255,15 @@ void extendBoundsOverAnimation(Scene& scene) {
     }
 }
 
-void poseScene(Scene& scene, double time) {
+void poseScene(Scene& scene, double time, bool meshes) {
     const AnimationRig& rig = scene.rig;
     if (rig.empty()) return;
     const std::vector<glm::mat4> world = nodeWorlds(rig, time);
-    const std::vector<std::vector<float>> weights = nodeWeights(rig, time);
-    const std::vector<std::vector<glm::mat4>> joints = skinJointMatrices(rig, world);
+    const std::vector<std::vector<float>> weights = meshes ? nodeWeights(rig, time) : std::vector<std::vector<float>>{};
+    const std::vector<std::vector<glm::mat4>> joints = meshes ? skinJointMatrices(rig, world) : std::vector<std::vector<glm::mat4>>{};
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
+        if (!meshes) break;
         for (std::size_t k = 0; k < m.count; ++k) {
             const glm::mat4 w = vertexMatrix(rig, m, k, world, joints);  // a skinned vertex: its own
             const glm::mat3 linear(w);

@@ -168,6 +168,8 @@ glm::mat4 skinMatrix(const std::vector<glm::mat4>& jointMatrices, const glm::uve
                      const glm::vec4& weights);
 // world x inverse bind for every joint of `skin`, from the nodes' world transforms.
 std::vector<glm::mat4> jointMatrices(const AnimationRig::Skin& skin, const std::vector<glm::mat4>& world);
+// Every node's morph weights at time t: its weights channel's, else its own (or its mesh's) defaults.
+std::vector<std::vector<float>> nodeWeights(const AnimationRig& rig, double t);
 
 struct Scene {
     std::filesystem::path path;
@@ -218,7 +220,8 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place);
 
 // Poses every animated node at `time` (seconds; all animations together, clamped to their keys) and rewrites
 // the vertices, lights and cameras under them from the rig. Nothing to do for a scene without animations.
-void poseScene(Scene& scene, double time);
+// `meshes` false: lights and cameras only (the renderer poses the vertices on the GPU, res::ScenePose).
+void poseScene(Scene& scene, double time, bool meshes = true);
 // Extends the scene's bounds over every pose of its animation (sampled at each key time and 64 even steps;
 // the loader calls it, so that the octree's cube holds what moves).
 void extendBoundsOverAnimation(Scene& scene);

@@ -646,52 +646,8 @@ TEST(SceneImport, MorphTargetsFollowTheirWeights) {
 }
 
 namespace {
-// A strip of two quads (rows y = 0, 1, 2) skinned to two joints: "hip" at the origin and its child "knee" at
-// y = 1. Row 0 follows the hip, row 2 the knee, row 1 both (0.5 each; `unnormalized`: 1 each). The knee
-// turns 90 degrees about x from 0 s to 1 s. The mesh's node sits at x = 5, which a skinned mesh ignores.
-struct SkinnedStrip {
-    test::GltfWriter w;
-    std::vector<glm::vec3> corners;
-    std::vector<glm::u8vec4> joints;
-    std::vector<glm::vec4> weights;
-    int knee = 0;
-};
-
-// `zeroWeights`: a corner whose weights are all zero (an error), or -1.
-SkinnedStrip skinnedStrip(int zeroWeights = -1, bool unnormalized = false) {
-    SkinnedStrip s;
-    const int m = s.w.addMaterial({});
-    const glm::vec3 q[6] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-    for (float row : {0.0f, 1.0f})
-        for (const glm::vec3& c : q) s.corners.push_back(c + glm::vec3(0, row, 0));
-    std::vector<glm::vec2> uvs(s.corners.size(), glm::vec2(0.0f));
-    s.w.addTriangles(s.corners, uvs, m);
-    auto& j = s.w.json();
-    j["nodes"][0]["translation"] = {5.0, 0.0, 0.0};
-    const int hip = s.w.nodeCount();
-    s.knee = hip + 1;
-    j["nodes"].push_back({{"name", "hip"}, {"children", {s.knee}}});
-    j["nodes"].push_back({{"name", "knee"}, {"translation", {0.0, 1.0, 0.0}}});
-    j["scenes"][0]["nodes"].push_back(hip);
-    for (const glm::vec3& c : s.corners) {
-        if (c.y == 0.0f) {
-            s.joints.push_back({0, 0, 0, 0});
-            s.weights.push_back({1, 0, 0, 0});
-        } else if (c.y == 1.0f) {
-            s.joints.push_back({0, 1, 0, 0});
-            s.weights.push_back(unnormalized ? glm::vec4(1, 1, 0, 0) : glm::vec4(0.5f, 0.5f, 0, 0));
-        } else {
-            s.joints.push_back({1, 0, 0, 0});
-            s.weights.push_back({1, 0, 0, 0});
-        }
-    }
-    if (zeroWeights >= 0) s.weights[static_cast<size_t>(zeroWeights)] = glm::vec4(0.0f);
-    s.w.addSkin(0, {hip, s.knee}, {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0))},
-                s.joints, s.weights);
-    const float h = std::sqrt(0.5f);
-    s.w.addChannel(s.knee, "rotation", {0.0f, 1.0f}, {0, 0, 0, 1, h, 0, 0, h}, "LINEAR");
-    return s;
-}
+using test::SkinnedStrip;
+using test::skinnedStrip;
 
 // The reference pose, written out from the specification (3.7.3): the sum over the influences of
 // weight / (sum of weights) x joint world x inverse bind, applied to the bind-space corner.

@@ -190,3 +190,51 @@ TEST_F(Animation, DISABLED_StabilitySweep) {
     cpu::writePng(dir / "stability.png", plotStability(runs, top * 1.1));
     std::printf("wrote %s (plot top %.4f)\n", (dir / "stability.json").string().c_str(), top * 1.1);
 }
+
+// The vertices posed on the GPU (res::ScenePose, --pose gpu) are scene::poseScene's: a node animation
+// (cornell-moving's box on its path) and a skinned strip whose knee turns while a morph target pushes it.
+TEST_F(Animation, TheGpuPoseIsTheCpuPose) {
+    test::SkinnedStrip strip = test::skinnedStrip();
+    {  // a morph target on the skinned mesh: every corner +0.2 z at weight 1, weighted 0 -> 1 over 1 s
+        auto& j = strip.w.json();
+        const std::vector<float> delta(3 * strip.corners.size(), 0.0f);
+        std::vector<float> dz = delta;
+        for (size_t k = 0; k < strip.corners.size(); ++k) dz[3 * k + 2] = 0.2f;
+        const int target = strip.w.addFloats(dz, "VEC3");
+        j["accessors"][target]["min"] = {0, 0, 0.2};
+        j["accessors"][target]["max"] = {0, 0, 0.2};
+        j["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", target}}};
+        j["meshes"][0]["weights"] = {0.0};
+        strip.w.addChannel(0, "weights", {0.0f, 1.0f}, {0, 1}, "LINEAR");
+    }
+    const auto skinned = strip.w.write(test::testOutputDir("animation"), "skinned-morphed");
+    for (const auto& file : {kScenes / "cornell-moving.gltf", skinned}) {
+        SCOPED_TRACE(file.filename().string());
+        scene::Scene onCpu = scene::loadScene(file), onGpu = scene::loadScene(file);
+        frame::Renderer r(test::glContext().info(), onGpu);
+        r.octree().settings.levels = 5;
+        const scene::Camera cam = onGpu.cameras.empty() ? scene::defaultCamera(onGpu.bounds) : onGpu.cameras[0];
+        size_t moved = 0;
+        for (double t : {0.3, 0.8, 1.7}) {
+            SCOPED_TRACE(t);
+            scene::poseScene(onCpu, t);
+            scene::poseScene(onGpu, t, false);
+            r.sceneMovedTo(t);
+            test::renderView(r, cam, 32, 32, "final");
+            std::vector<scene::Vertex> gpu(onGpu.vertices.size());
+            r.sceneGpu().vertexBuffer().download(0, gpu.size() * sizeof(scene::Vertex), gpu.data());
+            float worst = 0.0f;
+            for (size_t i = 0; i < gpu.size(); ++i) {
+                worst = std::max({worst, glm::distance(gpu[i].position, onCpu.vertices[i].position),
+                                  glm::distance(gpu[i].normal, onCpu.vertices[i].normal),
+                                  glm::distance(gpu[i].tangent, onCpu.vertices[i].tangent)});
+                EXPECT_EQ(gpu[i].material, onCpu.vertices[i].material) << i;
+                moved += glm::distance(onCpu.vertices[i].position, onGpu.vertices[i].position) > 1e-3f;
+            }
+            std::printf("%s at %.1f s: largest difference of a posed vertex, GPU against CPU, %.2g\n",
+                        file.filename().c_str(), t, worst);
+            EXPECT_LT(worst, 1e-4f);
+        }
+        EXPECT_GT(moved, 0u) << "the CPU copy the GPU started from was never posed: the test compares poses";
+    }
+}

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <cmath>
 #include <fstream>
 
 namespace svogi::test {
@@ -253,9 +254,49 @@ void writeCheckerPng(const std::filesystem::path& file, int size, int cells, glm
     stbi_write_png(file.string().c_str(), size, size, 4, px.data(), size * 4);
 }
 
+SkinnedStrip skinnedStrip(int zeroWeights, bool unnormalized) {
+    SkinnedStrip s;
+    const int m = s.w.addMaterial({});
+    const glm::vec3 q[6] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    for (float row : {0.0f, 1.0f})
+        for (const glm::vec3& c : q) s.corners.push_back(c + glm::vec3(0, row, 0));
+    std::vector<glm::vec2> uvs(s.corners.size(), glm::vec2(0.0f));
+    s.w.addTriangles(s.corners, uvs, m);
+    auto& j = s.w.json();
+    j["nodes"][0]["translation"] = {5.0, 0.0, 0.0};
+    const int hip = s.w.nodeCount();
+    s.knee = hip + 1;
+    j["nodes"].push_back({{"name", "hip"}, {"children", {s.knee}}});
+    j["nodes"].push_back({{"name", "knee"}, {"translation", {0.0, 1.0, 0.0}}});
+    j["scenes"][0]["nodes"].push_back(hip);
+    for (const glm::vec3& c : s.corners) {
+        if (c.y == 0.0f) {
+            s.joints.push_back({0, 0, 0, 0});
+            s.weights.push_back({1, 0, 0, 0});
+        } else if (c.y == 1.0f) {
+            s.joints.push_back({0, 1, 0, 0});
+            s.weights.push_back(unnormalized ? glm::vec4(1, 1, 0, 0) : glm::vec4(0.5f, 0.5f, 0, 0));
+        } else {
+            s.joints.push_back({1, 0, 0, 0});
+            s.weights.push_back({1, 0, 0, 0});
+        }
+    }
+    if (zeroWeights >= 0) s.weights[static_cast<size_t>(zeroWeights)] = glm::vec4(0.0f);
+    s.w.addSkin(0, {hip, s.knee}, {glm::mat4(1.0f), glm::translate(glm::mat4(1.0f), glm::vec3(0, -1, 0))},
+                s.joints, s.weights);
+    const float h = std::sqrt(0.5f);
+    s.w.addChannel(s.knee, "rotation", {0.0f, 1.0f}, {0, 0, 0, 1, h, 0, 0, h}, "LINEAR");
+    return s;
+}
+
 std::filesystem::path testOutputDir(const std::string& sub) {
     const char* env = std::getenv("SVOGI_TEST_OUTPUT");
+    // The build tree's (the tests' CMake default, which scripts/validate-gltf.sh reads), else the environment's.
+#ifdef SVOGI_TEST_OUTPUT_DIR
+    std::filesystem::path p = env ? env : SVOGI_TEST_OUTPUT_DIR;
+#else
     std::filesystem::path p = env ? env : std::filesystem::temp_directory_path() / "svogi-test-output";
+#endif
     p /= sub;
     std::filesystem::create_directories(p);
     return p;

@@ -62,6 +62,20 @@ class GltfWriter {
     std::vector<unsigned char> bin_;
 };
 
+// A strip of two quads (rows y = 0, 1, 2) skinned to two joints: "hip" at the origin and its child "knee" at
+// y = 1. Row 0 follows the hip, row 2 the knee, row 1 both (0.5 each; `unnormalized`: 1 each). The knee
+// turns 90 degrees about x from 0 s to 1 s. The mesh's node sits at x = 5, which a skinned mesh ignores.
+struct SkinnedStrip {
+    test::GltfWriter w;
+    std::vector<glm::vec3> corners;
+    std::vector<glm::u8vec4> joints;
+    std::vector<glm::vec4> weights;
+    int knee = 0;
+};
+
+// `zeroWeights`: a corner whose weights are all zero (an error), or -1.
+SkinnedStrip skinnedStrip(int zeroWeights = -1, bool unnormalized = false);
+
 // A checkerboard RGBA PNG: `cells` x `cells` squares, odd squares transparent (alpha 0).
 void writeCheckerPng(const std::filesystem::path& file, int size, int cells, glm::u8vec3 color);
 
