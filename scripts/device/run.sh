@@ -34,3 +34,11 @@ done
 # Issue #12: a moving scene, the clock 1/30 s per frame.
 $svogi bench assets/scenes/cornell-moving.gltf --egl device --resolution 256 --size 1280x720 --frames 20 \
   --warmup 3 --animate --json "$out/cornell-moving-animate.json" >>"$out/log.txt" 2>&1
+# Issue #12: posing a skinned grid of 160k vertices on the CPU and on the GPU, so that `--pose auto` can be
+# decided for GPUs from a measurement.
+python3 scripts/make-skinned-grid.py "$out" 400 >>"$out/log.txt" 2>&1
+for p in cpu gpu cpu gpu; do
+  $svogi bench "$out/skinned-grid.gltf" --egl device --animate --pose $p --resolution 64 --size 320x180 --gi off \
+    --frames 10 --warmup 2 --json "$out/pose-$p-$((++pose_run)).json" >>"$out/log.txt" 2>&1
+done
+rm -f "$out/skinned-grid.bin"
