@@ -37,6 +37,7 @@ $svogi bench assets/scenes/cornell-moving.gltf --egl device --resolution 256 --s
 # Issue #12: posing a skinned grid of 160k vertices on the CPU and on the GPU, so that `--pose auto` can be
 # decided for GPUs from a measurement.
 python3 scripts/make-skinned-grid.py "$out" 400 >>"$out/log.txt" 2>&1
+pose_run=0
 for p in cpu gpu cpu gpu; do
   $svogi bench "$out/skinned-grid.gltf" --egl device --animate --pose $p --resolution 64 --size 320x180 --gi off \
     --frames 10 --warmup 2 --json "$out/pose-$p-$((++pose_run)).json" >>"$out/log.txt" 2>&1
