@@ -23,6 +23,12 @@ for r in 256 512; do
   $svogi bench "$scene" --egl device --resolution $r --size 1280x720 --frames 20 --warmup 3 \
     --json "$out/sponza-$r.json" 2>&1 | tee -a "$out/log.txt"
 done
+# Issue #10: 1920x1080 frame and trace times at 256^3 and 512^3 with the hardware-independent counters
+# (--count adds one counted frame after the timed ones), beside the llvmpipe figures in docs/performance.md.
+for r in 256 512; do
+  $svogi bench "$scene" --egl device --resolution $r --size 1920x1080 --frames 10 --warmup 2 --count \
+    --json "$out/sponza-1080p-$r-count.json" >>"$out/log.txt" 2>&1
+done
 # Issue #11: both voxelizers, so that `auto` can be decided for GPUs from a measurement (rebuild stages only:
 # a small image).
 for r in 256 512 1024; do
