@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Quick start (a): set up, build, and run the Sponza GI demo: a glowing cube circles the courtyard and a point
-# light orbits above it (assets/demo/mover.gltf, written by scripts/make-demo-mover.py, added with --add), so
-# the octree rebuilt every frame carries their light across the floor and the walls. A window when a display
+# Quick start (a): set up, build, and run the Sponza GI demo: a glowing cube circles the courtyard, a point
+# light orbits above it and a skinned red banner sways (assets/demo/mover.gltf, written by
+# scripts/make-demo-mover.py, added with --add), so the octree rebuilt every frame carries their light across
+# the floor and the walls. A window when a display
 # works, else a headless render to a PNG whose path is printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."

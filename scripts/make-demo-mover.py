@@ -2,8 +2,10 @@
 """Writes assets/demo/mover.gltf: what moves through Sponza in the demo (scripts/demo.sh adds it with --add).
 
 A glowing orange cube, 0.8 m, that circles the courtyard on an ellipse 8 m by 1.3 m in 8 s while it turns, and
-a blue-white point light (40 cd) that orbits 4.5 m up on an ellipse 6 m by 3 m in 6 s. glTF 2.0, one file (the buffer as a data
-URI), KHR_lights_punctual and KHR_materials_emissive_strength; it passes the Khronos validator
+a blue-white point light (40 cd) that orbits 4.5 m up on an ellipse 6 m by 3 m in 6 s, and a red banner, 1.2 m
+by 3 m, hanging at x = -4, z = -1.7 from 4.2 m, skinned to a chain of four joints that sway in a travelling wave
+(4 s). glTF 2.0, one file (the buffer as a data URI), KHR_lights_punctual and KHR_materials_emissive_strength;
+it passes the Khronos validator
 (scripts/validate-gltf.sh). Standard library only; the same bytes every run.
 """
 import base64
@@ -33,6 +35,40 @@ def cube(half):
 
 def quat_y(angle):
     return (0.0, math.sin(angle / 2), 0.0, math.cos(angle / 2))
+
+
+def quat_z(angle):
+    return (0.0, 0.0, math.sin(angle / 2), math.cos(angle / 2))
+
+
+BANNER_TOP, BANNER_LENGTH, BANNER_WIDTH = 4.2, 3.0, 1.2
+JOINTS = 4  # down the banner, 0.75 m apart; the last carries the bottom quarter
+
+
+def banner():
+    """A grid in the banner's plane (x = 0 in its node, width along z), 4 columns by 12 rows, hanging from its
+    top edge; each vertex weighted between the two joints around its height."""
+    cols, rows = 4, 12
+    pos, nrm, joints, weights, idx = [], [], [], [], []
+    step = BANNER_LENGTH / JOINTS
+    for r in range(rows + 1):
+        depth = BANNER_LENGTH * r / rows  # below the top
+        k = min(int(depth / step), JOINTS - 1)
+        f = min(depth / step - k, 1.0) if k < JOINTS - 1 else 0.0
+        for c in range(cols + 1):
+            pos.append((0.0, -depth, BANNER_WIDTH * (c / cols - 0.5)))
+            nrm.append((1.0, 0.0, 0.0))
+            if f > 0.0:
+                joints.append((k, k + 1, 0, 0))
+                weights.append((1.0 - f, f, 0.0, 0.0))
+            else:
+                joints.append((k, 0, 0, 0))
+                weights.append((1.0, 0.0, 0.0, 0.0))
+    for r in range(rows):
+        for c in range(cols):
+            a = r * (cols + 1) + c
+            idx += [a, a + cols + 1, a + cols + 2, a, a + cols + 2, a + 1]
+    return pos, nrm, joints, weights, idx
 
 
 def main():
@@ -76,6 +112,22 @@ def main():
     a_turn = add(turn, "<4f", KEYS, "VEC4", FLOAT)
     a_lt = add(light_times, "<f", KEYS, "SCALAR", FLOAT, None, True)
     a_orbit = add(orbit, "<3f", KEYS, "VEC3", FLOAT)
+    # The banner: joint k at 0.75 m below the one above it; joints 1..3 sway about z (the banner's width) in a
+    # wave that travels down it, 4 s a period, phase 1 radian per joint.
+    b_pos, b_nrm, b_joints, b_weights, b_idx = banner()
+    a_bpos = add(b_pos, "<3f", len(b_pos), "VEC3", FLOAT, 34962, True)
+    a_bnrm = add(b_nrm, "<3f", len(b_nrm), "VEC3", FLOAT, 34962)
+    a_bjoints = add(b_joints, "<4B", len(b_joints), "VEC4", 5121, 34962)
+    a_bweights = add(b_weights, "<4f", len(b_weights), "VEC4", FLOAT, 34962)
+    a_bidx = add(b_idx, "<H", len(b_idx), "SCALAR", USHORT, 34963)
+    step = BANNER_LENGTH / JOINTS
+    inverse_bind = [(1.0, 0, 0, 0, 0, 1.0, 0, 0, 0, 0, 1.0, 0, 0, k * step, 0, 1.0) for k in range(JOINTS)]
+    a_ibm = add(inverse_bind, "<16f", JOINTS, "MAT4", FLOAT)
+    sway_times = [4.0 * k / (KEYS - 1) for k in range(KEYS)]
+    a_st = add(sway_times, "<f", KEYS, "SCALAR", FLOAT, None, True)
+    a_sway = [add([quat_z(0.22 * math.sin(2 * math.pi * t / 4.0 - j)) for t in sway_times], "<4f", KEYS, "VEC4",
+                  FLOAT) for j in range(1, JOINTS)]
+    first_joint = 3  # node index of joint 0 (nodes: mover, light, banner mesh, joints)
 
     gltf = {
         "asset": {"version": "2.0", "generator": "svogi scripts/make-demo-mover.py"},
@@ -83,26 +135,39 @@ def main():
         "extensions": {"KHR_lights_punctual": {"lights": [
             {"name": "orbiting light", "type": "point", "color": [0.6, 0.75, 1.0], "intensity": 40.0}]}},
         "scene": 0,
-        "scenes": [{"nodes": [0, 1]}],
+        "scenes": [{"nodes": [0, 1, 2, first_joint]}],
         "nodes": [
             {"name": "mover", "mesh": 0, "translation": list(path[0]), "rotation": list(turn[0])},
             {"name": "orbiting light", "translation": list(orbit[0]),
              "extensions": {"KHR_lights_punctual": {"light": 0}}},
-        ],
+            {"name": "banner", "mesh": 1, "skin": 0},
+        ] + [dict({"name": "banner joint %d" % j,
+                   "translation": [-4.0, BANNER_TOP, -1.7] if j == 0 else [0.0, -step, 0.0]},
+                  **({"children": [first_joint + j + 1]} if j + 1 < JOINTS else {})) for j in range(JOINTS)],
+        "skins": [{"name": "banner", "joints": [first_joint + j for j in range(JOINTS)],
+                   "inverseBindMatrices": a_ibm, "skeleton": first_joint}],
         "meshes": [{"name": "cube", "primitives": [
-            {"attributes": {"POSITION": a_pos, "NORMAL": a_nrm}, "indices": a_idx, "material": 0}]}],
+            {"attributes": {"POSITION": a_pos, "NORMAL": a_nrm}, "indices": a_idx, "material": 0}]},
+                   {"name": "banner", "primitives": [
+                       {"attributes": {"POSITION": a_bpos, "NORMAL": a_bnrm, "JOINTS_0": a_bjoints,
+                                       "WEIGHTS_0": a_bweights}, "indices": a_bidx, "material": 1}]}],
         "materials": [{"name": "glowing orange",
                        "pbrMetallicRoughness": {"baseColorFactor": [1.0, 0.45, 0.1, 1.0], "metallicFactor": 0.0,
                                                 "roughnessFactor": 0.6},
                        "emissiveFactor": [1.0, 0.4, 0.08],
-                       "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 6.0}}}],
+                       "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 6.0}}},
+                      {"name": "banner red", "doubleSided": True,
+                       "pbrMetallicRoughness": {"baseColorFactor": [0.85, 0.06, 0.05, 1.0], "metallicFactor": 0.0,
+                                                "roughnessFactor": 0.9}}],
         "animations": [{"name": "loop", "channels": [
             {"sampler": 0, "target": {"node": 0, "path": "translation"}},
             {"sampler": 1, "target": {"node": 0, "path": "rotation"}},
-            {"sampler": 2, "target": {"node": 1, "path": "translation"}}],
+            {"sampler": 2, "target": {"node": 1, "path": "translation"}}] + [
+            {"sampler": 2 + j, "target": {"node": first_joint + j, "path": "rotation"}} for j in range(1, JOINTS)],
             "samplers": [{"input": a_t, "output": a_path, "interpolation": "LINEAR"},
                          {"input": a_t, "output": a_turn, "interpolation": "LINEAR"},
-                         {"input": a_lt, "output": a_orbit, "interpolation": "LINEAR"}]}],
+                         {"input": a_lt, "output": a_orbit, "interpolation": "LINEAR"}] + [
+                {"input": a_st, "output": a_sway[j - 1], "interpolation": "LINEAR"} for j in range(1, JOINTS)]}],
         "accessors": accessors,
         "bufferViews": views,
         "buffers": [{"byteLength": len(blob),

@@ -179,7 +179,8 @@ constexpr double kFrameStep = 1.0 / 30.0;
 // Poses the scene at `time` and hands what moved to the renderer; returns the milliseconds it took.
 // Poses the scene at `time`: on the GPU (--pose gpu; auto on hardware) the CPU poses only lights and cameras
 // and the renderer's next frame the vertices (its `pose` stage); on the CPU (auto on a software renderer,
-// docs/performance.md) everything, then uploaded. Returns the milliseconds spent here (the bench's `animate`).
+// docs/performance.md) everything, then uploaded. Returns the milliseconds spent here (the bench's
+// `animate`).
 double advanceScene(scene::Scene& s, frame::Renderer& renderer, double time, frame::PoseOn on) {
     const auto t0 = std::chrono::steady_clock::now();
     const bool gpu = on == frame::PoseOn::Gpu || (on == frame::PoseOn::Auto && !renderer.softwareRenderer());
@@ -350,7 +351,9 @@ int runBench(const BenchOptions& o) {
     const double start = o.common.time.value_or(0.0);
     int clock = 0;
     const auto animate = [&] {
-        return o.animate && !s.rig.empty() ? advanceScene(s, renderer, start + ++clock * kFrameStep, o.common.frame.pose) : 0.0;
+        return o.animate && !s.rig.empty()
+                   ? advanceScene(s, renderer, start + ++clock * kFrameStep, o.common.frame.pose)
+                   : 0.0;
     };
     for (int f = 0; f < o.warmup; ++f) {
         animate();

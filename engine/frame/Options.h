@@ -33,22 +33,23 @@ struct FrameOptions {
     std::set<std::string> given;   // command-line option names the user set (without "--")
 
     static constexpr auto fields() {
-        return std::tuple{settings::field<&FrameOptions::trace>(
-            {.key = "trace",
-             .label = "trace resolution",
-             .help =
-                 "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half in an "
-                 "interactive window on a software renderer, else full)",
-             .cli = "trace",
-             .choices = "auto|full|half"}),
-                          settings::field<&FrameOptions::pose>(
-                              {.key = "pose",
-                               .label = "animation posed on",
-                               .help = "where an animated scene's vertices are posed each frame: gpu (a compute "
-                                       "pass writes the vertex buffer), cpu (scene::poseScene, then uploaded), "
-                                       "or auto (cpu on a software renderer, where it is the faster, else gpu)",
-                               .cli = "pose",
-                               .choices = "auto|gpu|cpu"})};
+        return std::tuple{
+            settings::field<&FrameOptions::trace>(
+                {.key = "trace",
+                 .label = "trace resolution",
+                 .help = "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half "
+                         "in an "
+                         "interactive window on a software renderer, else full)",
+                 .cli = "trace",
+                 .choices = "auto|full|half"}),
+            settings::field<&FrameOptions::pose>(
+                {.key = "pose",
+                 .label = "animation posed on",
+                 .help = "where an animated scene's vertices are posed each frame: gpu (a compute "
+                         "pass writes the vertex buffer), cpu (scene::poseScene, then uploaded), "
+                         "or auto (cpu on a software renderer, where it is the faster, else gpu)",
+                 .cli = "pose",
+                 .choices = "auto|gpu|cpu"})};
     }
 };
 

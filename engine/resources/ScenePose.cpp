@@ -46,8 +46,10 @@ ScenePose::ScenePose(const scene::Scene& s) {
     }
     std::vector<gpu::PoseSkinVertex> skin(rig.skinJoints.size());
     for (std::size_t i = 0; i < skin.size(); ++i) skin[i] = {rig.skinJoints[i], rig.skinWeights[i]};
-    local_ = bufferOf(rig.localVertices.data(), rig.localVertices.size() * sizeof(scene::Vertex), 0, "pose.local");
-    vertexMesh_ = bufferOf(vertexMesh.data(), vertexMesh.size() * sizeof(std::uint32_t), 0, "pose.vertexMesh");
+    local_ =
+        bufferOf(rig.localVertices.data(), rig.localVertices.size() * sizeof(scene::Vertex), 0, "pose.local");
+    vertexMesh_ =
+        bufferOf(vertexMesh.data(), vertexMesh.size() * sizeof(std::uint32_t), 0, "pose.vertexMesh");
     meshes_ = bufferOf(meshes.data(), meshes.size() * sizeof(gpu::PoseMesh), 0, "pose.meshes");
     morph_ = bufferOf(morph.data(), morph.size() * sizeof(glm::vec4), 0, "pose.morph");
     skin_ = bufferOf(skin.data(), skin.size() * sizeof(gpu::PoseSkinVertex), 0, "pose.skin");
@@ -80,10 +82,10 @@ void ScenePose::pose(const scene::AnimationRig& rig, double time, const gl::Buff
     if (!weights.empty()) weights_.upload(0, weights.size() * sizeof(float), weights.data());
 
     const std::pair<GLuint, const gl::Buffer*> bindings[] = {
-        {gpu::kSsboPoseLocal, &local_},       {gpu::kSsboPoseVertexMesh, &vertexMesh_},
-        {gpu::kSsboPoseMeshes, &meshes_},     {gpu::kSsboPoseMorph, &morph_},
-        {gpu::kSsboPoseSkin, &skin_},         {gpu::kSsboPoseMatrices, &matrices_},
-        {gpu::kSsboPoseWeights, &weights_},   {gpu::kSsboSceneVertices, &vertices}};
+        {gpu::kSsboPoseLocal, &local_},     {gpu::kSsboPoseVertexMesh, &vertexMesh_},
+        {gpu::kSsboPoseMeshes, &meshes_},   {gpu::kSsboPoseMorph, &morph_},
+        {gpu::kSsboPoseSkin, &skin_},       {gpu::kSsboPoseMatrices, &matrices_},
+        {gpu::kSsboPoseWeights, &weights_}, {gpu::kSsboSceneVertices, &vertices}};
     for (const auto& [index, buffer] : bindings) buffer->bindBase(GL_SHADER_STORAGE_BUFFER, index);
     program_.use();
     glUniform1ui(gpu::kLocPoseVertexCount, vertexCount_);

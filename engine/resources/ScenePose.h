@@ -1,8 +1,9 @@
 #pragma once
-// A scene's animation posed on the GPU (glTF node animation, morph targets, skins): what scene::poseScene does
-// for the vertices, in shaders/scene/pose.comp, written straight into the scene's vertex buffer, which every
-// pass then reads. The rig's bind-space vertices, morph deltas and skin weights go to the GPU once; a frame
-// uploads only the nodes' or joints' matrices and the morph weights, which the CPU computes from the channels.
+// A scene's animation posed on the GPU (glTF node animation, morph targets, skins): what scene::poseScene
+// does for the vertices, in shaders/scene/pose.comp, written straight into the scene's vertex buffer, which
+// every pass then reads. The rig's bind-space vertices, morph deltas and skin weights go to the GPU once; a
+// frame uploads only the nodes' or joints' matrices and the morph weights, which the CPU computes from the
+// channels.
 #include <cstdint>
 #include <vector>
 

@@ -192,7 +192,8 @@ TEST_F(Animation, DISABLED_StabilitySweep) {
 }
 
 // The vertices posed on the GPU (res::ScenePose, --pose gpu) are scene::poseScene's: a node animation
-// (cornell-moving's box on its path) and a skinned strip whose knee turns while a morph target pushes it.
+// (cornell-moving's box on its path), a skinned strip whose knee turns while a morph target pushes it, and
+// the demo's mover (assets/demo/mover.gltf) with its skinned banner.
 TEST_F(Animation, TheGpuPoseIsTheCpuPose) {
     test::SkinnedStrip strip = test::skinnedStrip();
     {  // a morph target on the skinned mesh: every corner +0.2 z at weight 1, weighted 0 -> 1 over 1 s
@@ -208,12 +209,15 @@ TEST_F(Animation, TheGpuPoseIsTheCpuPose) {
         strip.w.addChannel(0, "weights", {0.0f, 1.0f}, {0, 1}, "LINEAR");
     }
     const auto skinned = strip.w.write(test::testOutputDir("animation"), "skinned-morphed");
-    for (const auto& file : {kScenes / "cornell-moving.gltf", skinned}) {
+    // And the demo's object: a cube on a path, an orbiting light, a banner skinned to a swaying joint chain.
+    const auto demo = std::filesystem::path(SVOGI_SOURCE_DIR) / "assets/demo/mover.gltf";
+    for (const auto& file : {kScenes / "cornell-moving.gltf", skinned, demo}) {
         SCOPED_TRACE(file.filename().string());
         scene::Scene onCpu = scene::loadScene(file), onGpu = scene::loadScene(file);
         frame::Renderer r(test::glContext().info(), onGpu);
         r.octree().settings.levels = 5;
-        const scene::Camera cam = onGpu.cameras.empty() ? scene::defaultCamera(onGpu.bounds) : onGpu.cameras[0];
+        const scene::Camera cam =
+            onGpu.cameras.empty() ? scene::defaultCamera(onGpu.bounds) : onGpu.cameras[0];
         size_t moved = 0;
         for (double t : {0.3, 0.8, 1.7}) {
             SCOPED_TRACE(t);

@@ -291,7 +291,8 @@ SkinnedStrip skinnedStrip(int zeroWeights, bool unnormalized) {
 
 std::filesystem::path testOutputDir(const std::string& sub) {
     const char* env = std::getenv("SVOGI_TEST_OUTPUT");
-    // The build tree's (the tests' CMake default, which scripts/validate-gltf.sh reads), else the environment's.
+    // The build tree's (the tests' CMake default, which scripts/validate-gltf.sh reads), else the
+    // environment's.
 #ifdef SVOGI_TEST_OUTPUT_DIR
     std::filesystem::path p = env ? env : SVOGI_TEST_OUTPUT_DIR;
 #else
