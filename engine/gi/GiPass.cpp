@@ -116,7 +116,7 @@ void GiPass::readCosts() {
 }
 
 void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th,
-                              const gpu::ConeParams& cone, const glm::mat4& viewProj,
+                              const gpu::ConeParams& cone, int treeLevels, const glm::mat4& viewProj,
                               platform::Profiler& profiler) {
     platform::Profiler::Scope scope(profiler, "reproject");
     const int spread = std::clamp(settings.spreadFrames, 2, static_cast<int>(gpu::kMaxSpreadFrames));
@@ -133,9 +133,12 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
                        nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.traceList");
         historyValid_ = false;
     }
-    // Light traced with other cone settings is not this light: trace every pixel once more.
-    if (std::memcmp(&cone, &previousCone_, sizeof cone) != 0) historyValid_ = false;
+    // Light traced with other cone settings, or through another octree resolution, is not this light: trace
+    // every pixel once more.
+    if (std::memcmp(&cone, &previousCone_, sizeof cone) != 0 || treeLevels != previousLevels_)
+        historyValid_ = false;
     previousCone_ = cone;
+    previousLevels_ = treeLevels;
     current_ = 1 - current_;
     const Traced& now = spread_[current_];
     const Traced& last = spread_[1 - current_];
@@ -209,7 +212,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     c.pixelList = spread ? 1u : 0u;
     coneSet(count, aperture, c.cones);
     if (spread)
-        reprojectHistory(gbuffer, tw, th, c, viewProj, profiler);
+        reprojectHistory(gbuffer, tw, th, c, tree.levels(), viewProj, profiler);
     else
         historyValid_ = false;  // a frame traced whole leaves no surfaces to reproject from
     const gl::Texture& diffuseTarget = spread      ? spread_[current_].diffuse

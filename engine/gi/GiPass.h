@@ -227,7 +227,7 @@ class GiPass {
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
-                          const glm::mat4& viewProj, platform::Profiler& profiler);
+                          int treeLevels, const glm::mat4& viewProj, platform::Profiler& profiler);
 
     gl::ProgramRegistry& registry_;
     gl::Program inject_, radianceMipmap_, trace_, upsample_, reproject_;
@@ -247,6 +247,7 @@ class GiPass {
     gl::Buffer traceList_;  // gpu::TraceList + a pixel per traced pixel
     gl::UniformBlock<gpu::ReprojectParams> reprojectParams_;
     gpu::ConeParams previousCone_{};  // what traced the history: other settings make it stale
+    int previousLevels_ = 0;          // and the octree's levels
     glm::mat4 previousViewProj_{1.0f};
     std::uint32_t spreadFrame_ = 0;
     bool historyValid_ = false;

@@ -98,4 +98,9 @@ TEST_F(SpreadTrace, OtherConeSettingsAreTracedWholeAtOnce) {
     full.octree().settings.levels = 6;
     full.gi().settings.coneCount = 3;
     EXPECT_TRUE(identical(changed, rendered(full, camera)));
+    rendered(spread, camera);
+    EXPECT_NEAR(spread.gi().lastTracedFraction(), 0.5, 0.01);
+    spread.octree().settings.levels = 5;  // another octree: its light is other light
+    rendered(spread, camera);
+    EXPECT_DOUBLE_EQ(spread.gi().lastTracedFraction(), 1.0);
 }
