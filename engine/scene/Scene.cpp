@@ -1,6 +1,7 @@
 #include "scene/Scene.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -259,8 +260,10 @@ void poseScene(Scene& scene, double time, bool meshes) {
     const AnimationRig& rig = scene.rig;
     if (rig.empty()) return;
     const std::vector<glm::mat4> world = nodeWorlds(rig, time);
-    const std::vector<std::vector<float>> weights = meshes ? nodeWeights(rig, time) : std::vector<std::vector<float>>{};
-    const std::vector<std::vector<glm::mat4>> joints = meshes ? skinJointMatrices(rig, world) : std::vector<std::vector<glm::mat4>>{};
+    const std::vector<std::vector<float>> weights =
+        meshes ? nodeWeights(rig, time) : std::vector<std::vector<float>>{};
+    const std::vector<std::vector<glm::mat4>> joints =
+        meshes ? skinJointMatrices(rig, world) : std::vector<std::vector<glm::mat4>>{};
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
         if (!meshes) break;
@@ -342,6 +345,16 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place) {
         into.lights.push_back(std::move(l));
     }
     for (Camera c : other.cameras) {
+        // Every camera stays usable by name (--camera): one whose name is taken is called STEM:NAME, STEM the
+        // added file's name without its extension.
+        if (into.findCamera(c.name)) {
+            const std::string qualified = other.path.stem().string() + ":" + c.name;
+            const std::string w = other.path.string() + ": camera '" + c.name + "' is called '" + qualified +
+                                  "' here (the scene has one of that name)";
+            spdlog::warn("{}", w);  // as the loader's warnings are
+            into.warnings.push_back(w);
+            c.name = qualified;
+        }
         c.position = glm::vec3(place * glm::vec4(c.position, 1.0f));
         glm::mat3 rot = linear * glm::mat3_cast(c.orientation);
         for (int i = 0; i < 3; ++i) rot[i] = glm::normalize(rot[i]);

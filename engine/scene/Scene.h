@@ -215,7 +215,8 @@ Scene loadSceneFromMemory(const std::string& name, const unsigned char* bytes, s
 
 // Adds another scene (another file) into `into`, placed by `place` (a world transform applied to all of it):
 // its triangles, materials, images, lights, cameras and animations join `into`'s, and its animations play on
-// the same clock. Throws SceneError when the two together pass the loader's triangle limit.
+// the same clock; a camera whose name `into` has is renamed STEM:NAME (STEM: the added file's stem), with a
+// warning. Throws SceneError when the two together pass the loader's triangle limit.
 void appendScene(Scene& into, Scene other, const glm::mat4& place);
 
 // Poses every animated node at `time` (seconds; all animations together, clamped to their keys) and rewrites

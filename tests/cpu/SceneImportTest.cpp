@@ -586,6 +586,16 @@ TEST(SceneImport, AnAddedFileJoinsTheSceneAndItsClock) {
     EXPECT_DOUBLE_EQ(merged.animations[0].duration, 2.0);  // cornell-moving's one animation, listed by name
     EXPECT_FALSE(merged.animations[0].name.empty());
     EXPECT_NEAR(merged.bounds.max.x, std::max(room.bounds.max.x, 5.0f + 0.5f * mover.bounds.max.x), 1e-4f);
+    // Both files have a camera called "front": the added one is renamed so that either can be picked by name.
+    ASSERT_EQ(merged.cameras.size(), 2u);
+    EXPECT_EQ(merged.cameras[0].name, "front");
+    EXPECT_EQ(merged.cameras[1].name, "cornell-moving:front");
+    EXPECT_NEAR(glm::distance(merged.findCamera("cornell-moving:front")->position,
+                              glm::vec3(place * glm::vec4(mover.cameras[0].position, 1.0f))),
+                0.0f, 1e-5f);
+    EXPECT_TRUE(std::any_of(merged.warnings.begin(), merged.warnings.end(), [](const std::string& w) {
+        return w.find("cornell-moving:front") != std::string::npos;
+    }));
     const std::uint32_t base = static_cast<std::uint32_t>(room.vertices.size());
     for (std::size_t i = 0; i < mover.indices.size(); ++i)
         ASSERT_EQ(merged.indices[room.indices.size() + i], base + mover.indices[i]);
