@@ -28,12 +28,15 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
       radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
       trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}),
       upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}),
-      reproject_({{GL_COMPUTE_SHADER, "gi/reproject.comp"}}) {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_}) registry_.add(p);
+      reproject_({{GL_COMPUTE_SHADER, "gi/reproject.comp"}}),
+      fillHoles_({{GL_COMPUTE_SHADER, "gi/fill_holes.comp"}}) {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_, &fillHoles_})
+        registry_.add(p);
 }
 
 GiPass::~GiPass() {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_}) registry_.remove(p);
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_, &fillHoles_})
+        registry_.remove(p);
     if (traceCounting_) registry_.remove(traceCounting_.get());
 }
 
@@ -148,6 +151,7 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
     p.phase = spreadFrame_ % p.spreadFrames;
     p.historyValid = historyValid_ ? 1u : 0u;
     p.pixelScale = cone.pixelScale;
+    p.fillHoles = settings.spreadFillHoles ? 1u : 0u;
     reprojectParams_.update(p);
     reprojectParams_.bind(gpu::kUboPassExtra);
     const gpu::TraceList empty{0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u};
@@ -257,6 +261,21 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         }
         glMemoryBarrier(kBarriers);
         if (counting_) readCosts();
+    }
+    if (spread && settings.spreadFillHoles) {
+        // What the last frame could not give and the trace did not trace: from this frame's neighbours.
+        platform::Profiler::Scope scope(profiler, "fill_holes");
+        const Traced& now = spread_[current_];
+        glBindImageTexture(gpu::kImageDiffuseOut, now.diffuse.id(), 0, GL_FALSE, 0, GL_READ_WRITE,
+                           GL_RGBA16F);
+        glBindImageTexture(gpu::kImageSpecularOut, now.specular.id(), 0, GL_FALSE, 0, GL_READ_WRITE,
+                           GL_RGBA16F);
+        glBindImageTexture(gpu::kImageSurfaceOut, now.surface.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                           GL_RGBA32UI);
+        fillHoles_.use();
+        glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize), gl::groupCount(th, gpu::kTraceGroupSize),
+                          1);
+        glMemoryBarrier(kBarriers);
     }
     // No image bindings outlive the pass.
     const auto unbindImages = [] {

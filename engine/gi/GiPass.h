@@ -30,6 +30,7 @@ struct GiSettings {
     bool specular = true;
     bool halfResolution = false;
     int spreadFrames = 1;
+    bool spreadFillHoles = true;
     Footprint footprint = Footprint::Wide;
     bool nearField = true;
     bool clipBehind = true;
@@ -113,6 +114,13 @@ struct GiSettings {
                  .min = 1,
                  .max = gpu::kMaxSpreadFrames,
                  .cli = "spread"}),
+            field<&S::spreadFillHoles>(
+                {.key = "spread_fill_holes",
+                 .label = "fill disocclusions",
+                 .help = "spread over frames: a pixel the last frame cannot give takes its light from this "
+                         "frame's neighbours until its turn comes (off: it is traced at once), so that a "
+                         "moving camera costs what a still one does",
+                 .cli = "spread-fill"}),
             field<&S::footprint>({.key = "footprint",
                                   .label = "cone footprint",
                                   .help = "samples per step: narrow 1, wide 4 across the cone once it is "
@@ -230,7 +238,7 @@ class GiPass {
                           int treeLevels, const glm::mat4& viewProj, platform::Profiler& profiler);
 
     gl::ProgramRegistry& registry_;
-    gl::Program inject_, radianceMipmap_, trace_, upsample_, reproject_;
+    gl::Program inject_, radianceMipmap_, trace_, upsample_, reproject_, fillHoles_;
     gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;

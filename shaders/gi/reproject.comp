@@ -1,9 +1,11 @@
 // The trace spread over frames (GiSettings::spreadFrames): each frame, before the trace, every traced pixel
 // records the surface it now holds light for (position and normal). A pixel whose phase of the 2x2 pattern is
 // not due takes the previous frame's light from where its surface was in the previous frame's view, when the
-// pixel there held the same surface; every other pixel (due, disoccluded, off the previous view) goes to the
-// list the trace reads. With a still camera a pixel finds its own last value, so after spreadFrames frames
-// every pixel holds a trace of the current view: the full trace, exactly.
+// pixel there held the same surface. The pixels due go to the list the trace reads, and so do the others
+// (disoccluded, off the previous view) unless reproject.fillHoles says to leave them to gi/fill_holes.comp,
+// which takes their light from this frame's traced neighbours: a camera that moves then costs no more than
+// a still one. With a still camera a pixel finds its own last value, so after spreadFrames frames every pixel
+// holds a trace of the current view: the full trace, exactly.
 #include "../common/frame.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform ReprojectBlock { ReprojectParams reproject; };
@@ -88,7 +90,13 @@ void main() {
     ivec2 previous;
     if (!due && reprojected(p, n, size, traced, previous)) {
         imageStore(uDiffuseOut, pix, imageLoad(uDiffusePrevious, previous));
-        imageStore(uSpecularOut, pix, imageLoad(uSpecularPrevious, previous));
+        // A filled hole of the last frame is light like any other now (alpha 1: a source for the fill).
+        imageStore(uSpecularOut, pix, vec4(imageLoad(uSpecularPrevious, previous).rgb, 1.0));
+        return;
+    }
+    if (!due && reproject.fillHoles != 0u) {  // gi/fill_holes.comp fills it after the trace
+        imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(uSpecularOut, pix, vec4(0.0, 0.0, 0.0, kHoleMarker));
         return;
     }
     appendToTrace(pix);

@@ -404,7 +404,11 @@ struct ReprojectParams {
     uint phase;             // which pixels of the pattern are due this frame: frame index % spreadFrames
     uint historyValid;      // 0: the previous frame left nothing to reuse (every pixel is traced)
     uint pixelScale;        // G-buffer pixels per traced pixel along each axis
+    uint fillHoles;         // 0/1: pixels the history cannot give are filled from traced neighbours, not traced
+    uint _pad0, _pad1, _pad2;
 };
+// The specular alpha a hole carries from gi/reproject.comp through gi/fill_holes.comp (else 1; the sky 0).
+SVOGI_CONST(float, kHoleMarker, -1.0);
 
 // Hardware-independent cost of the trace (svogi bench --count; the trace compiled with SVOGI_COUNT): 64-bit
 // sums (lo, hi words) over the traced pixels, per slot.
@@ -447,7 +451,7 @@ static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);
 static_assert(sizeof(InjectParams) == 16);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
-static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 80);
+static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96);
 static_assert(sizeof(LightingParams) == 32);
 static_assert(sizeof(ToneMapParams) == 16);
 static_assert(sizeof(GpuMaterial) == 80 && offsetof(GpuMaterial, emissive) == 16 &&

@@ -50,34 +50,45 @@ TEST_F(SpreadTrace, AStillCameraConvergesToTheFullTraceAndAMovedOneIsReprojected
         full.octree().settings.levels = 6;
         full.gi().settings.halfResolution = half;
         const cpu::ImageF reference = rendered(full, after);
+        // Disoccluded pixels traced at once (--spread-fill off), or filled from their traced neighbours (on).
+        for (const bool fill : {false, true}) {
+            SCOPED_TRACE(fill ? "holes filled" : "holes traced");
+            const char* what =
+                half ? (fill ? "half, filled" : "half, traced") : (fill ? "full, filled" : "full, traced");
+            frame::Renderer spread(test::glContext().info(), s);
+            spread.octree().settings.levels = 6;
+            spread.gi().settings.halfResolution = half;
+            spread.gi().settings.spreadFrames = 4;
+            spread.gi().settings.spreadFillHoles = fill;
+            // The first frame has no history: every pixel is traced.
+            rendered(spread, before);
+            EXPECT_DOUBLE_EQ(spread.gi().lastTracedFraction(), 1.0);
+            rendered(spread, before);
+            const double still = spread.gi().lastTracedFraction();
+            std::printf("%s: still camera, %.3f of the pixels traced\n", what, still);
+            EXPECT_NEAR(still, 0.25, 0.01);
 
-        frame::Renderer spread(test::glContext().info(), s);
-        spread.octree().settings.levels = 6;
-        spread.gi().settings.halfResolution = half;
-        spread.gi().settings.spreadFrames = 4;
-        // The first frame has no history: every pixel is traced.
-        rendered(spread, before);
-        EXPECT_DOUBLE_EQ(spread.gi().lastTracedFraction(), 1.0);
-        rendered(spread, before);
-        const double still = spread.gi().lastTracedFraction();
-        std::printf("%s: still camera, %.3f of the pixels traced\n", half ? "half" : "full", still);
-        EXPECT_NEAR(still, 0.25, 0.01);
-
-        // Moved: the quarter due and the disocclusions are traced, the rest reprojected.
-        const cpu::ImageF moved = rendered(spread, after);
-        const double traced = spread.gi().lastTracedFraction();
-        const double mae = cpu::relativeMeanAbsoluteError(moved, reference);
-        std::printf("%s: first frame after the move, %.3f traced, relative MAE %.4f against the full trace\n",
-                    half ? "half" : "full", traced, mae);
-        EXPECT_LT(traced, 0.5);
-        EXPECT_GT(traced, 0.25);  // some disocclusion at the image's edges
-        EXPECT_GT(mae, 0.0);      // reprojected light is not traced light
-        EXPECT_LT(mae, half ? 0.07 : 0.04);
-        // Three more still frames: every phase has been traced from this camera.
-        for (int f = 0; f < 2; ++f) rendered(spread, after);
-        const cpu::ImageF converged = rendered(spread, after);
-        EXPECT_TRUE(identical(converged, reference))
-            << "relative MAE " << cpu::relativeMeanAbsoluteError(converged, reference);
+            // Moved: the quarter due is traced, the rest reprojected; the disocclusions traced or filled.
+            const cpu::ImageF moved = rendered(spread, after);
+            const double traced = spread.gi().lastTracedFraction();
+            const double mae = cpu::relativeMeanAbsoluteError(moved, reference);
+            std::printf(
+                "%s: first frame after the move, %.3f traced, relative MAE %.4f against the full trace\n",
+                what, traced, mae);
+            if (fill) {
+                EXPECT_NEAR(traced, 0.25, 0.01);  // a moving camera costs what a still one does
+            } else {
+                EXPECT_LT(traced, 0.5);
+                EXPECT_GT(traced, 0.26);  // some disocclusion at the image's edges
+            }
+            EXPECT_GT(mae, 0.0);  // reprojected light is not traced light
+            EXPECT_LT(mae, (half ? 0.07 : 0.04) * (fill ? 1.4 : 1.0));
+            // Three more still frames: every phase has been traced from this camera.
+            for (int f = 0; f < 2; ++f) rendered(spread, after);
+            const cpu::ImageF converged = rendered(spread, after);
+            EXPECT_TRUE(identical(converged, reference))
+                << "relative MAE " << cpu::relativeMeanAbsoluteError(converged, reference);
+        }
     }
 }
 
