@@ -20,6 +20,10 @@ constexpr float kPi = 3.14159265358979f;
 
 void GiPass::drawUi() {
     ui::drawSettings(settings);
+    // Reading the count waits for the last trace: a debug figure, shown only while the trace is spread.
+    if (settings.spreadFrames > 1 && traceList_)
+        ImGui::Text("spread: the last frame traced %.0f %% of the surface pixels",
+                    100.0 * lastTracedFraction());
 }
 
 GiPass::GiPass(gl::ProgramRegistry& programs)
