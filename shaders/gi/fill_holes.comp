@@ -5,6 +5,7 @@
 // (kHoleMarker), which the fill leaves as it is, so that no hole reads another one: the result does not depend
 // on the order the pixels are filled in.
 #include "../common/frame.glsl"
+#include "surface.glsl"
 
 layout(rgba16f, binding = kImageDiffuseOut) uniform image2D uDiffuse;
 layout(rgba16f, binding = kImageSpecularOut) uniform image2D uSpecular;
@@ -12,19 +13,13 @@ layout(rgba32ui, binding = kImageSurfaceOut) readonly uniform uimage2D uSurface;
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
-vec3 octDecode(vec2 e) {
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return normalize(n);
-}
-
 void main() {
     ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = imageSize(uDiffuse);
     if (any(greaterThanEqual(pix, size))) return;
     if (imageLoad(uSpecular, pix).a != kHoleMarker) return;
     uvec4 s = imageLoad(uSurface, pix);
-    vec3 p = uintBitsToFloat(s.xyz), n = octDecode(unpackSnorm2x16(s.w));
+    vec3 p = surfacePosition(s), n = surfaceNormal(s);
     float footprint = 0.02 * distance(p, frame.cameraPos);
     vec4 diffuse = vec4(0.0);
     vec3 specular = vec3(0.0);
@@ -37,8 +32,8 @@ void main() {
         vec4 sq = imageLoad(uSpecular, q);
         if (sq.a < 0.5) continue;  // the sky (0) or another hole (kHoleMarker)
         uvec4 t = imageLoad(uSurface, q);
-        vec3 nq = octDecode(unpackSnorm2x16(t.w));
-        float plane = abs(dot(uintBitsToFloat(t.xyz) - p, n));
+        vec3 nq = surfaceNormal(t);
+        float plane = abs(dot(surfacePosition(t) - p, n));
         float match = pow(max(dot(nq, n), 0.0), 8.0) * exp(-plane / footprint);
         vec4 dq = imageLoad(uDiffuse, q);
         diffuse += match * dq;

@@ -7,6 +7,7 @@
 // a still one. With a still camera a pixel finds its own last value, so after spreadFrames frames every pixel
 // holds a trace of the current view: the full trace, exactly.
 #include "../common/frame.glsl"
+#include "surface.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform ReprojectBlock { ReprojectParams reproject; };
 layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
@@ -23,21 +24,6 @@ layout(std430, binding = kSsboTraceList) buffer TraceListBlock {
 };
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
-
-const uint kNoSurface = 0x80008000u;  // packSnorm2x16 never writes -32768: the sky
-
-// Octahedral normal encoding (two snorm16 in one word).
-vec2 octEncode(vec3 n) {
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    vec2 e = n.xy;
-    if (n.z < 0.0) e = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return e;
-}
-vec3 octDecode(vec2 e) {
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return normalize(n);
-}
 
 // The pattern's phases 0..3; a checkerboard for two frames (phases 0 and 2 share a colour).
 uint patternIndex(ivec2 pix) {
@@ -61,8 +47,8 @@ bool reprojected(vec3 p, vec3 n, ivec2 size, ivec2 traced, out ivec2 previous) {
     previous = min(ivec2(uv * vec2(size)) / int(reproject.pixelScale), traced - 1);
     uvec4 s = imageLoad(uSurfacePrevious, previous);
     if (s.w == kNoSurface) return false;
-    vec3 q = uintBitsToFloat(s.xyz);
-    vec3 m = octDecode(unpackSnorm2x16(s.w));
+    vec3 q = surfacePosition(s);
+    vec3 m = surfaceNormal(s);
     // The same surface: close to p's plane, a few traced pixels from p at most, facing the same way (the
     // tolerances scale with the distance, as a pixel's footprint does).
     float d = distance(p, frame.cameraPos);
@@ -85,7 +71,7 @@ void main() {
     atomicAdd(traceList.surfaces, 1u);
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(size), depth);
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
-    imageStore(uSurfaceOut, pix, uvec4(floatBitsToUint(p), packSnorm2x16(octEncode(n))));
+    imageStore(uSurfaceOut, pix, packSurface(p, n));
     bool due = reproject.historyValid == 0u || patternIndex(pix) % reproject.spreadFrames == reproject.phase;
     ivec2 previous;
     if (!due && reprojected(p, n, size, traced, previous)) {
