@@ -65,6 +65,7 @@ Renderer::Renderer(const platform::ContextInfo& context, const scene::Scene& sce
       octree_(programs_, scene, context.softwareRenderer),
       voxelDebug_(programs_),
       gi_(programs_) {
+    if (gl::Program* pose = sceneGpu_.poseProgram()) programs_.add(pose);  // F5 reloads it with the others
     // A scene that nothing lights (Sponza) gets a default sun; one lit by its own lamps or emitters keeps
     // exactly its lights (cornell-emissive is lit by its panel alone).
     const scene::Light* s = scene.sun();

@@ -41,6 +41,8 @@ class SceneGpu {
     // scene::poseScene(scene, time, false) has posed them on the CPU).
     void poseOnGpu(const scene::Scene& scene, double time);
     const gl::Buffer& vertexBuffer() const { return vertices_; }
+    // The pose pass's program, for the renderer's ProgramRegistry (F5); null for a scene that does not move.
+    gl::Program* poseProgram() { return pose_.vertexCount() > 0 ? &pose_.program() : nullptr; }
 
     // Triangle groups: opaque single-sided (back faces culled), opaque double-sided, alpha-masked.
     DrawRange opaqueSingleSided, opaqueDoubleSided, masked;
