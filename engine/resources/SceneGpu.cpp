@@ -143,7 +143,19 @@ SceneGpu::SceneGpu(const scene::Scene& s, const SceneGpuSettings& settings) : bo
     // An animated scene's vertices and lights are written again every frame it moves (updatePose).
     const GLbitfield moving = s.rig.empty() ? 0 : GL_DYNAMIC_STORAGE_BIT;
     vertices_ = gl::Buffer(s.vertices.size() * sizeof(scene::Vertex), s.vertices.data(), moving, "vertices");
-    indices_ = gl::Buffer(indices.size() * sizeof(std::uint32_t), indices.data(), 0, "indices");
+    indices_ = gl::Buffer(indices.size() * sizeof(std::uint32_t), indices.data(), moving, "indices");
+    if (!s.rig.empty()) {  // which triangles each animated mesh owns, for updateWinding
+        std::vector<int> meshOf(s.vertices.size(), -1);
+        for (std::size_t m = 0; m < s.rig.meshes.size(); ++m)
+            for (std::size_t k = 0; k < s.rig.meshes[m].count; ++k)
+                meshOf[s.rig.meshes[m].first + k] = static_cast<int>(m);
+        meshTriangles_.resize(s.rig.meshes.size());
+        meshFlipped_.assign(s.rig.meshes.size(), 0);
+        for (std::size_t t = 0; t < indices.size(); t += 3)
+            if (const int m = meshOf[indices[t]]; m >= 0)
+                meshTriangles_[static_cast<std::size_t>(m)].push_back(static_cast<std::uint32_t>(t));
+        indexCopy_ = indices;
+    }
 
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
@@ -180,12 +192,28 @@ void SceneGpu::updatePose(const scene::Scene& s) {
         vertices_.upload(m.first * sizeof(scene::Vertex), m.count * sizeof(scene::Vertex),
                          &s.vertices[m.first]);
     uploadLights(s);
+    updateWinding(s);
+}
+
+void SceneGpu::updateWinding(const scene::Scene& s) {
+    bool changed = false;
+    for (std::size_t m = 0; m < meshTriangles_.size(); ++m) {
+        const auto& mesh = s.rig.meshes[m];
+        const char flip = mesh.mirroredNow != mesh.mirroredAtLoad;
+        if (flip == meshFlipped_[m]) continue;
+        for (std::uint32_t t : meshTriangles_[m]) std::swap(indexCopy_[t + 1], indexCopy_[t + 2]);
+        meshFlipped_[m] = flip;
+        changed = true;
+    }
+    // Rare (a scale channel through zero): the whole buffer, rather than a range per triangle.
+    if (changed) indices_.upload(0, indexCopy_.size() * sizeof(std::uint32_t), indexCopy_.data());
 }
 
 void SceneGpu::poseOnGpu(const scene::Scene& s, double time) {
     if (s.rig.empty()) return;
     pose_.pose(s.rig, time, vertices_);
     uploadLights(s);
+    updateWinding(s);
 }
 
 void SceneGpu::uploadLights(const scene::Scene& s) {

@@ -57,6 +57,9 @@ class SceneGpu {
     static std::vector<gpu::GpuLight> punctualLights(const scene::Scene& scene);
 
     void uploadLights(const scene::Scene& scene);
+    // Flips the winding of the animated meshes whose pose mirrors other than their load did (or no longer
+    // does), so that culling and gl_FrontFacing keep their front faces.
+    void updateWinding(const scene::Scene& scene);
 
     gl::VertexArray vao_;
     gl::Buffer vertices_, indices_, materials_, lights_;
@@ -67,6 +70,10 @@ class SceneGpu {
     std::size_t textureBytes_ = 0;
     scene::Bounds bounds_;
     ScenePose pose_;
+    // An animated scene's index buffer as uploaded, and where each animated mesh's triangles are in it.
+    std::vector<std::uint32_t> indexCopy_;
+    std::vector<std::vector<std::uint32_t>> meshTriangles_;
+    std::vector<char> meshFlipped_;
 };
 
 }  // namespace svogi::res

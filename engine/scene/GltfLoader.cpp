@@ -899,6 +899,8 @@ void loadNodes(const Context& ctx, const std::vector<size_t>& roots,
                 AnimationRig::Attached attached{p.node, first, count};
                 attached.skin = skin ? node.skin : -1;
                 attached.skinFirst = skinFirst;
+                attached.mirroredAtLoad = attached.mirroredNow =
+                    !skin && glm::determinant(glm::mat3(world)) < 0.0f;
                 const auto& prim = mesh.primitives[i];
                 if (!prim.targets.empty()) {
                     const size_t accessorCount =

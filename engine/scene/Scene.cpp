@@ -264,6 +264,10 @@ void poseScene(Scene& scene, double time, bool meshes) {
         meshes ? nodeWeights(rig, time) : std::vector<std::vector<float>>{};
     const std::vector<std::vector<glm::mat4>> joints =
         meshes ? skinJointMatrices(rig, world) : std::vector<std::vector<glm::mat4>>{};
+    // Which meshes the pose mirrors (both paths: the GPU pose keeps the indices in step too). A skinned
+    // mesh's transform is per vertex: it keeps the load's winding.
+    for (auto& m : scene.rig.meshes)
+        m.mirroredNow = m.skin < 0 ? glm::determinant(glm::mat3(world[m.node])) < 0.0f : m.mirroredAtLoad;
     std::size_t local = 0;
     for (const auto& m : rig.meshes) {
         if (!meshes) break;
@@ -390,6 +394,8 @@ void appendScene(Scene& into, Scene other, const glm::mat4& place) {
         const std::size_t morphBase = rig.morphPositions.size(), skinBase = rig.skins.size(),
                           skinVertexBase = rig.skinJoints.size();
         for (auto m : src.meshes) {
+            m.mirroredAtLoad = m.mirroredNow =
+                m.mirroredAtLoad != mirrored;  // its triangles were wound for both
             m.node += nodeBase;
             m.first += vertexBase;
             m.morphFirst += morphBase;

@@ -139,6 +139,9 @@ struct AnimationRig {
         std::size_t morphFirst = 0, morphTargets = 0;  // meshes: target j's deltas at morphFirst + j * count
         int skin = -1;                                 // meshes: index into `skins`, or -1
         std::size_t skinFirst = 0;                     // its vertices' joints and weights at skinFirst + k
+        // Meshes: whether the node's transform mirrors at load (the loader wound the triangles for it) and in
+        // the pose poseScene last made; when the two differ the triangles' winding must be flipped to draw.
+        bool mirroredAtLoad = false, mirroredNow = false;
     };
     std::vector<Node> nodes;
     std::vector<std::size_t> order;  // every node reachable from the scene's roots, parents first

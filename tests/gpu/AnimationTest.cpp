@@ -242,3 +242,38 @@ TEST_F(Animation, TheGpuPoseIsTheCpuPose) {
         EXPECT_GT(moved, 0u) << "the CPU copy the GPU started from was never posed: the test compares poses";
     }
 }
+
+// A scale channel that mirrors a single-sided quad (x -> -x) keeps its front face towards the camera: the
+// winding is flipped with the pose (SceneGpu::updateWinding), so back-face culling and the G-buffer's
+// gl_FrontFacing test still see the front. Posed on the CPU and on the GPU.
+TEST_F(Animation, AMirroringAnimationKeepsFrontFaces) {
+    test::GltfWriter w;
+    test::TestMaterial red;
+    red.baseColor = {0.9f, 0.1f, 0.1f, 1.0f};
+    const int m = w.addMaterial(red);
+    w.addQuad({-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}, m);  // faces +z
+    w.addCamera("front", {0, 0, 2}, {0, 0, 0}, 0.8f);
+    w.addChannel(0, "scale", {0.0f, 1.0f}, {1, 1, 1, -1, 1, 1}, "STEP");
+    const auto file = w.write(test::testOutputDir("animation"), "mirroring");
+    for (const bool gpu : {false, true}) {
+        SCOPED_TRACE(gpu ? "posed on the GPU" : "posed on the CPU");
+        scene::Scene s = scene::loadScene(file);
+        frame::Renderer r(test::glContext().info(), s);
+        r.octree().settings.levels = 5;
+        const scene::Camera cam = *s.findCamera("front");
+        const auto centreRed = [&] {
+            const cpu::ImageF albedo = test::renderView(r, cam, 16, 16, "albedo").hdr;
+            return albedo.at(8, 8)[0];
+        };
+        EXPECT_NEAR(centreRed(), 0.9f, 0.05f) << "unmirrored";
+        for (double t : {1.5, 0.5, 1.5}) {  // mirrored, back, mirrored again
+            scene::poseScene(s, t, !gpu);
+            if (gpu)
+                r.sceneMovedTo(t);
+            else
+                r.sceneMoved();
+            EXPECT_NEAR(centreRed(), 0.9f, 0.05f) << "at " << t << " s";
+        }
+        EXPECT_TRUE(s.rig.meshes[0].mirroredNow);
+    }
+}
