@@ -82,28 +82,28 @@ SVOGI_CONST(uint, kVertexPositionWord, 0u);   // xyz, world
 SVOGI_CONST(uint, kVertexNormalWord, 3u);     // xyz, world
 SVOGI_CONST(uint, kVertexUvWord, 10u);        // uv
 SVOGI_CONST(uint, kVertexMaterialWord, 12u);  // uint material index
-SVOGI_CONST(uint, kVertexTangentWord, 6u);     // xyz, w handedness
+SVOGI_CONST(uint, kVertexTangentWord, 6u);    // xyz, w handedness
 
 // ---- the scene's animation posed on the GPU (resources/ScenePose, shaders/scene/pose.comp) ----------------
 // Bound only while it runs; the scene's vertex buffer at kSsboSceneVertices is what it writes.
-SVOGI_CONST(uint, kSsboPoseLocal, 0u);        // the animated meshes' vertices in their nodes' (bind) space
-SVOGI_CONST(uint, kSsboPoseVertexMesh, 1u);   // per local vertex: its mesh (PoseMesh index)
-SVOGI_CONST(uint, kSsboPoseMeshes, 2u);       // PoseMesh per animated mesh
-SVOGI_CONST(uint, kSsboPoseMorph, 3u);        // morph deltas: position, normal (vec4 each) per target and vertex
-SVOGI_CONST(uint, kSsboPoseSkin, 4u);         // PoseSkinVertex per skinned vertex
-SVOGI_CONST(uint, kSsboPoseMatrices, 5u);     // this frame's: a node's world, or a skin's joint matrices
-SVOGI_CONST(uint, kSsboPoseWeights, 7u);      // this frame's morph weights, per mesh
+SVOGI_CONST(uint, kSsboPoseLocal, 0u);       // the animated meshes' vertices in their nodes' (bind) space
+SVOGI_CONST(uint, kSsboPoseVertexMesh, 1u);  // per local vertex: its mesh (PoseMesh index)
+SVOGI_CONST(uint, kSsboPoseMeshes, 2u);      // PoseMesh per animated mesh
+SVOGI_CONST(uint, kSsboPoseMorph, 3u);     // morph deltas: position, normal (vec4 each) per target and vertex
+SVOGI_CONST(uint, kSsboPoseSkin, 4u);      // PoseSkinVertex per skinned vertex
+SVOGI_CONST(uint, kSsboPoseMatrices, 5u);  // this frame's: a node's world, or a skin's joint matrices
+SVOGI_CONST(uint, kSsboPoseWeights, 7u);   // this frame's morph weights, per mesh
 SVOGI_CONST(int, kLocPoseVertexCount, 0);
 struct PoseMesh {
-    uint first;         // its first vertex in the scene's vertex buffer
-    uint localFirst;    // and in kSsboPoseLocal
+    uint first;       // its first vertex in the scene's vertex buffer
+    uint localFirst;  // and in kSsboPoseLocal
     uint count;
-    uint morphFirst;    // target j's deltas of vertex k at morphFirst + j * count + k
+    uint morphFirst;  // target j's deltas of vertex k at morphFirst + j * count + k
     uint morphTargets;
-    uint skinned;       // 0/1: the vertex's joints (kSsboPoseSkin at skinFirst + k) pick its matrices
+    uint skinned;  // 0/1: the vertex's joints (kSsboPoseSkin at skinFirst + k) pick its matrices
     uint skinFirst;
-    uint matrix;        // kSsboPoseMatrices: its node's world, or its skin's first joint matrix
-    uint weightFirst;   // kSsboPoseWeights: its morphTargets weights
+    uint matrix;       // kSsboPoseMatrices: its node's world, or its skin's first joint matrix
+    uint weightFirst;  // kSsboPoseWeights: its morphTargets weights
     uint _pad0, _pad1, _pad2;
 };
 struct PoseSkinVertex {
@@ -404,7 +404,7 @@ struct ReprojectParams {
     uint phase;             // which pixels of the pattern are due this frame: frame index % spreadFrames
     uint historyValid;      // 0: the previous frame left nothing to reuse (every pixel is traced)
     uint pixelScale;        // G-buffer pixels per traced pixel along each axis
-    uint fillHoles;         // 0/1: pixels the history cannot give are filled from traced neighbours, not traced
+    uint fillHoles;  // 0/1: pixels the history cannot give are filled from traced neighbours, not traced
     uint _pad0, _pad1, _pad2;
 };
 // The specular alpha a hole carries from gi/reproject.comp through gi/fill_holes.comp (else 1; the sky 0).

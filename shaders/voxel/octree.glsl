@@ -29,18 +29,8 @@ uint nodeOpacity(uint word) { return word >> kOpacityShift; }
 // Directional opacity (0..255 per axis) of an interior node from its tile record's opacity word.
 uvec3 unpackOpacity3(uint w) { return uvec3(w & 255u, (w >> 8) & 255u, (w >> 16) & 255u); }
 
-// A leaf's facing in its child word's low 24 bits.
-vec2 octEncode(vec3 n) {
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    vec2 p = n.xy;
-    if (n.z < 0.0) p = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return p;
-}
-vec3 octDecode(vec2 p) {
-    vec3 n = vec3(p, 1.0 - abs(p.x) - abs(p.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return normalize(n);
-}
+// A leaf's facing in its child word's low 24 bits, octahedral.
+#include "../common/octahedral.glsl"
 uint packFacing(vec3 normal, float agreement) {
     if (dot(normal, normal) <= 0.0) return 0u;
     uvec2 q = uvec2(clamp((octEncode(normalize(normal)) * 0.5 + 0.5) * 255.0 + 0.5, 0.0, 255.0));

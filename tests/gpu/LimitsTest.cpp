@@ -58,8 +58,9 @@ TEST_F(Limits, EveryBindingInTheSharedHeaderFitsTheDevice) {
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &ssbo);
     glGetIntegerv(GL_MAX_IMAGE_UNITS, &images);
     std::printf("storage-buffer bindings %d, image units %d\n", ssbo, images);
-    for (const GLuint b : {gpu::kSsboTraceList, gpu::kSsboVoxelizeWork, gpu::kSsboTraceCounts, gpu::kSsboTileData,
-                           gpu::kSsboAccumBase + gpu::kAccumPlanes - 1, gpu::kSsboPoseWeights})
+    for (const GLuint b :
+         {gpu::kSsboTraceList, gpu::kSsboVoxelizeWork, gpu::kSsboTraceCounts, gpu::kSsboTileData,
+          gpu::kSsboAccumBase + gpu::kAccumPlanes - 1, gpu::kSsboPoseWeights})
         EXPECT_LT(static_cast<GLint>(b), ssbo) << b;
     EXPECT_LE(static_cast<GLint>(gpu::kImageUnits), images);
 }
