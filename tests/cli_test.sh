@@ -34,6 +34,13 @@ expect_error "bad aperture" "--aperture" render "$scene" --out "$out/x.png" --ap
 expect_error "bad trace resolution" "--trace" render "$scene" --out "$out/x.png" --trace quarter --log-level off
 expect_error "bad footprint" "--footprint" render "$scene" --out "$out/x.png" --footprint huge --log-level off
 expect_error "bad resolution" "power of two" render "$scene" --out "$out/x.png" --resolution 100 --log-level off
+# Sponza at 2048^3 needs more nodes than llvmpipe's 128 MiB storage block holds: refused by the up-front node
+# check in seconds, not after a minute of voxelizing (docs/robustness.md); the image is never written. (A GPU
+# with larger blocks builds it.)
+if "$svogi" render "$scene" --size 8x8 --resolution 32 --gi off --out "$out/probe.png" --log-level info 2>&1 | grep -q "GL: llvmpipe"; then
+    expect_error "octree that cannot fit" "nodes at 2048^3" render "$root/assets/sponza/Sponza.gltf" --size 16x9 --resolution 2048 --out "$out/sponza-2048.png" --log-level off
+    [ -e "$out/sponza-2048.png" ] && { echo "FAIL the refused render wrote an image"; fail=1; }
+fi
 printf '{"asset": {"version": "2.0"' >"$out/broken.gltf"
 expect_error "malformed glTF" "broken.gltf" render "$out/broken.gltf" --out "$out/x.png" --log-level off
 expect_error "eye equals target" "same point" render "$scene" --out "$out/x.png" --eye 1,2,3 --target 1,2,3 --log-level off

@@ -4,6 +4,9 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 
@@ -82,10 +85,10 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p :
-         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
-          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_})
-        registry_.remove(p);
+    for (gl::Program* p : {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_,
+                           &prepare_, &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_,
+                           &leafFinalize_, &mipmap_, occupancyTriangles_.get(), occupancyTiles_.get()})
+        if (p) registry_.remove(p);
 }
 
 std::size_t OctreeBuilder::maxFragmentCapacity() const {
@@ -94,7 +97,8 @@ std::size_t OctreeBuilder::maxFragmentCapacity() const {
 }
 
 std::size_t OctreeBuilder::maxNodeCapacity() const {
-    return maxBlockBytes_ / sizeof(std::uint32_t);
+    return std::min(settings.maxNodeCapacity ? settings.maxNodeCapacity : SIZE_MAX,
+                    maxBlockBytes_ / sizeof(std::uint32_t));
 }
 
 void OctreeBuilder::ensureFragmentCapacity(std::size_t fragments) {
@@ -278,6 +282,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.alphaTest = settings.alphaTest ? 1u : 0u;
     paramValues_.maxEmission = maxEmission_;
     paramValues_.emissive = emissive_ ? 1u : 0u;
+    refuseIfNodesCannotFit(scene);
 
     for (int attempt = 0; attempt < 16; ++attempt) {
         const bool atLimit = nodeCapacity_ >= maxNodes;
@@ -314,6 +319,74 @@ void OctreeBuilder::refuseIfFragmentsCannotFit(std::size_t maxFragments) const {
                              " lists of " + std::to_string(maxFragments) +
                              " (one storage block of this device each) hold; use --resolution " +
                              std::to_string(1 << fits) + " or lower");
+}
+
+// Up front, once per resolution: whether the nodes can fit in the pool that one storage block allows. The
+// voxels the opaque triangles occupy on a coarser grid, level c, bound the tree from below without voxelizing
+// at full resolution: every occupied voxel has an occupied child (a triangle that touches a box touches one
+// of its eight children), so each level below c holds at least 8 * occupied(c) nodes (a tile of children per
+// occupied node), and level c at least occupied(c). Alpha-tested triangles are left out (their texels may cut
+// every voxel away); voxels a triangle only touches within the overlap test's slack (about one in 10^4,
+// docs/robustness.md) are covered by a 1 % discount. A tree as dense as a full one that fits is
+// never checked.
+void OctreeBuilder::refuseIfNodesCannotFit(const res::SceneGpu& scene) {
+    const int L = settings.levels;
+    const std::size_t maxNodes = maxNodeCapacity();
+    if (settings.mode != VoxelizationMode::Conservative || L < 2) return;  // thin voxels do not nest
+    double full = 0.0;
+    for (int l = 0; l <= L; ++l) full += std::ldexp(1.0, 3 * l);
+    if (full <= static_cast<double>(maxNodes)) return;
+    if (nodeCheck_ && nodeCheck_->levels == L && nodeCheck_->maxNodes == maxNodes &&
+        nodeCheck_->alphaTest == settings.alphaTest)
+        return;  // checked: a moving scene that outgrows the pool is caught by the pool's counter
+    // The finest grid below the tree whose bits fit one storage block (and 128 MiB: 1024^3).
+    constexpr std::size_t kMaxGridBytes = std::size_t(128) << 20;
+    int c = L - 1;
+    while (c > 1 && (std::size_t(1) << (3 * c - 3)) > std::min(maxBlockBytes_, kMaxGridBytes)) --c;
+    const std::size_t bytes = std::max<std::size_t>(4, std::size_t(1) << std::max(3 * c - 3, 0));
+    if (!occupancyTriangles_) {
+        const std::vector<std::string> defines{"SVOGI_OCCUPANCY=1"};
+        occupancyTriangles_ = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "voxel/voxelize_triangles.comp"}}, defines);
+        occupancyTiles_ = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "voxel/voxelize_tiles.comp"}}, defines);
+        registry_.add(occupancyTriangles_.get());
+        registry_.add(occupancyTiles_.get());
+    }
+    const auto start = std::chrono::steady_clock::now();
+    gl::Buffer grid(bytes, nullptr, 0, "octree.occupancy");
+    grid.clearToZero();
+    grid.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboOccupancy);
+    const gpu::OctreeParams tree = paramValues_;
+    paramValues_.resolution = 1u << c;
+    paramValues_.levels = static_cast<std::uint32_t>(c);
+    computeVoxelize(scene, scene.all(), 0, *occupancyTriangles_, *occupancyTiles_);
+    paramValues_ = tree;
+    setParams(0, 0, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboOccupancy, 0);
+    std::vector<std::uint32_t> bits(bytes / 4);
+    grid.download(0, bytes, bits.data());
+    std::uint64_t occupied = 0;
+    for (const std::uint32_t w : bits) occupied += static_cast<std::uint64_t>(std::popcount(w));
+    NodeCheck check;
+    check.levels = L;
+    check.coarseLevel = c;
+    check.occupied = occupied;
+    check.nodesAtLeast = static_cast<std::uint64_t>(static_cast<double>(occupied) *
+                                                    (8.0 * static_cast<double>(L - c) + 1.0) * 0.99);
+    check.maxNodes = maxNodes;
+    check.alphaTest = settings.alphaTest;
+    nodeCheck_ = check;
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    spdlog::debug("octree: {} voxels occupied at {}^3: at least {} nodes at {}^3, {} fit ({:.0f} ms)",
+                  occupied, 1 << c, check.nodesAtLeast, 1 << L, maxNodes, ms);
+    if (check.nodesAtLeast > maxNodes)
+        throw std::runtime_error("octree: the scene needs at least " + std::to_string(check.nodesAtLeast) +
+                                 " nodes at " + std::to_string(1 << L) + "^3 (its opaque triangles occupy " +
+                                 std::to_string(occupied) + " voxels at " + std::to_string(1 << c) +
+                                 "^3), over the " + std::to_string(maxNodes) +
+                                 " that one storage block of this device holds; use a lower --resolution");
 }
 
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).
@@ -387,22 +460,51 @@ void OctreeBuilder::resetTree() {
 // The batch's triangles into the fragment list; returns the fragments it needed (more than the list holds
 // when it overflowed).
 std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
-    const bool compute = voxelizerInUse() == Voxelizer::Compute;
-    if (compute) ensureWorkCapacity(std::max<std::size_t>(workCapacity_, settings.initialWorkCapacity));
-    for (;;) {
-        const std::uint32_t zero = 0;
-        counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
-        counters_.upload(offsetof(gpu::BuildCounters, workCount), sizeof(zero), &zero);
-        const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
-        counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
-        const std::uint32_t workCap = static_cast<std::uint32_t>(workCapacity_);
-        counters_.upload(offsetof(gpu::BuildCounters, workCapacity), sizeof(workCap), &workCap);
+    if (voxelizerInUse() != Voxelizer::Compute) {
+        resetVoxelizeCounters();
         setParams(batch, 0, 0);
-        if (!compute) {
-            rasterizeBatch(scene, batch);
-            return readCounter(offsetof(gpu::BuildCounters, fragmentCount));
-        }
-        computeVoxelizeBatch(scene, batch);
+        rasterizeBatch(scene, batch);
+        return readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+    }
+    const gpu::BuildCounters c =
+        computeVoxelize(scene, batches_[batch], batch, voxelizeTriangles_, voxelizeTiles_);
+    stats_.voxelizeTiles += c.workCount;
+    return c.fragmentCount;
+}
+
+void OctreeBuilder::resetVoxelizeCounters() {
+    const std::uint32_t zero = 0;
+    counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(zero), &zero);
+    counters_.upload(offsetof(gpu::BuildCounters, workCount), sizeof(zero), &zero);
+    const std::uint32_t cap = static_cast<std::uint32_t>(fragmentCapacity_);
+    counters_.upload(offsetof(gpu::BuildCounters, fragmentCapacity), sizeof(cap), &cap);
+    const std::uint32_t workCap = static_cast<std::uint32_t>(workCapacity_);
+    counters_.upload(offsetof(gpu::BuildCounters, workCapacity), sizeof(workCap), &workCap);
+}
+
+// The compute voxelizer (`triangles` and `tiles`: the fragment or the occupancy variant) over `range`: a
+// thread per triangle, the large ones cut into work tiles voxelized by a thread each. Returns the counters,
+// after growing the work list until the tiles fit.
+gpu::BuildCounters OctreeBuilder::computeVoxelize(const res::SceneGpu& scene, const res::DrawRange& range,
+                                                  std::uint32_t batch, gl::Program& triangles,
+                                                  gl::Program& tiles) {
+    ensureWorkCapacity(std::max<std::size_t>(workCapacity_, settings.initialWorkCapacity));
+    for (;;) {
+        resetVoxelizeCounters();
+        setParams(batch, 0, 0);
+        const std::uint32_t count = range.indexCount / 3;
+        scene.bind();
+        bindBuild();
+        work_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboVoxelizeWork);
+        triangles.use();
+        glProgramUniform1ui(triangles.id(), gpu::kLocVoxelizeFirstTriangle, range.firstIndex / 3);
+        glProgramUniform1ui(triangles.id(), gpu::kLocVoxelizeTriangleCount, count);
+        const GLuint groups = gl::groupCount(static_cast<int>(count), gpu::kGroupSize);
+        const GLuint x = std::min<GLuint>(std::max<GLuint>(groups, 1), maxGroupsX_);
+        glDispatchCompute(x, (groups + x - 1) / x, 1);
+        glMemoryBarrier(res::kOctreeBarriers);
+        dispatchOne(voxelizeTileArgs_);
+        dispatch(tiles, gpu::kSlotVoxelizeTiles);
         gpu::BuildCounters c{};
         counters_.download(0, sizeof(c), &c);
         // The work list overflowed: the fragments the tiles would have made are missing. Grow it (the count
@@ -421,27 +523,8 @@ std::uint32_t OctreeBuilder::voxelizeBatch(const res::SceneGpu& scene, std::uint
             ensureWorkCapacity(grown);
             continue;
         }
-        stats_.voxelizeTiles += c.workCount;
-        return c.fragmentCount;
+        return c;
     }
-}
-
-// A thread per triangle; the large ones cut into work tiles, voxelized by a thread each.
-void OctreeBuilder::computeVoxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch) {
-    const res::DrawRange& r = batches_[batch];
-    const std::uint32_t triangles = r.indexCount / 3;
-    scene.bind();
-    bindBuild();
-    work_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboVoxelizeWork);
-    voxelizeTriangles_.use();
-    glProgramUniform1ui(voxelizeTriangles_.id(), gpu::kLocVoxelizeFirstTriangle, r.firstIndex / 3);
-    glProgramUniform1ui(voxelizeTriangles_.id(), gpu::kLocVoxelizeTriangleCount, triangles);
-    const GLuint groups = gl::groupCount(static_cast<int>(triangles), gpu::kGroupSize);
-    const GLuint x = std::min<GLuint>(std::max<GLuint>(groups, 1), maxGroupsX_);
-    glDispatchCompute(x, (groups + x - 1) / x, 1);
-    glMemoryBarrier(res::kOctreeBarriers);
-    dispatchOne(voxelizeTileArgs_);
-    dispatch(voxelizeTiles_, gpu::kSlotVoxelizeTiles);
 }
 
 // One draw of the batch's triangles through the conservative geometry shader.

@@ -9,6 +9,8 @@
 // overflowing node pool grows, and the build is redone in the same frame: nothing is dropped.
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "gl/Objects.h"
@@ -51,6 +53,7 @@ struct OctreeSettings {
     std::size_t initialNodeCapacity = 1u << 20;
     std::size_t initialWorkCapacity = 1u << 16;  // the compute voxelizer's work tiles
     std::size_t maxFragmentCapacity = 0;
+    std::size_t maxNodeCapacity = 0;  // the node pool's cap; 0: one storage block
 
     static constexpr auto fields() {
         using S = OctreeSettings;
@@ -100,6 +103,17 @@ struct WorkingPart {
     std::size_t bytes;
 };
 
+// The up-front node check (OctreeBuilder::refuseIfNodesCannotFit): the voxels the scene's opaque triangles
+// occupy at a coarser level bound the tree's nodes from below.
+struct NodeCheck {
+    int levels = 0;              // the tree it was made for
+    int coarseLevel = 0;         // the grid it voxelized: 2^coarseLevel per side
+    std::uint64_t occupied = 0;  // voxels occupied there
+    std::uint64_t nodesAtLeast = 0;
+    std::size_t maxNodes = 0;  // what the pool may hold
+    bool alphaTest = true;
+};
+
 class OctreeBuilder {
   public:
     // `softwareRenderer` decides what the auto voxelizer means (platform::ContextInfo).
@@ -129,6 +143,7 @@ class OctreeBuilder {
     octree::OctreeSnapshot readBack() const;
     std::vector<gpu::VoxelFragment> readFragments() const;  // the last batch's list
     std::uint32_t readFragmentCount() const;                // fragments in the list (the last batch)
+    const std::optional<NodeCheck>& nodeCheck() const { return nodeCheck_; }  // the last one run
 
   private:
     std::size_t maxFragmentCapacity() const;  // the setting's cap, or what one storage block holds
@@ -148,7 +163,10 @@ class OctreeBuilder {
     void resetTree();
     std::uint32_t voxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
     void rasterizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
-    void computeVoxelizeBatch(const res::SceneGpu& scene, std::uint32_t batch);
+    gpu::BuildCounters computeVoxelize(const res::SceneGpu& scene, const res::DrawRange& range,
+                                       std::uint32_t batch, gl::Program& triangles, gl::Program& tiles);
+    void resetVoxelizeCounters();
+    void refuseIfNodesCannotFit(const res::SceneGpu& scene);
     void ensureWorkCapacity(std::size_t tiles);
     void refuseIfFragmentsCannotFit(std::size_t maxFragments) const;
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
@@ -183,6 +201,9 @@ class OctreeBuilder {
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
     std::vector<res::DrawRange> batches_;
     std::uint32_t lastBatchFragments_ = 0;
+    // The compute voxelizer's occupancy variant, compiled when the node check first runs.
+    std::unique_ptr<gl::Program> occupancyTriangles_, occupancyTiles_;
+    std::optional<NodeCheck> nodeCheck_;
 
     octree::Grid grid_;
     octree::OctreeStats stats_;

@@ -2,10 +2,13 @@
 // of the projected plane that a triangle touches (conservative), or the one at the pixel centre's depth
 // (thin), appended to the fragment list. The raster path calls it per fragment, the compute path per column of
 // a triangle's bounds. Needs the fragment and counter blocks and the materials declared before inclusion.
+// With SVOGI_OCCUPANCY (OctreeBuilder's up-front node check) it sets each touched voxel's bit in `occupancy`
+// instead, and reads no material.
 #include "tribox.glsl"
 
 uvec3 unswizzle(uvec3 v, uint axis) { return axis == 0u ? v.zxy : (axis == 1u ? v.yzx : v); }
 
+#ifndef SVOGI_OCCUPANCY
 void storeFragment(uint i, uvec3 voxel, uint albedo, uint normal, uint emission) {
     if (i >= counters.fragmentCapacity) return;  // counted: the build grows the list and redoes the batch
     fragments[i].posXY = voxel.x | (voxel.y << 16);
@@ -14,6 +17,7 @@ void storeFragment(uint i, uvec3 voxel, uint albedo, uint normal, uint emission)
     fragments[i].normal = normal;
     fragments[i].emission = emission;
 }
+#endif
 
 // The share of the pixel square [pixel, pixel + 1]^2 that the projected triangle covers: per edge, the part of
 // the square on the triangle's side of it (linear in the centre's distance to the edge, exact for axis-aligned
@@ -62,7 +66,14 @@ void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, v
             if (voxelOverlaps(box, vec3(pixel, float(z)) - kVoxelSlack))
                 touched |= 1u << (z - z0);
     if (touched == 0u) return;
-
+#ifdef SVOGI_OCCUPANCY
+    for (int z = z0; z <= z1; ++z)
+        if ((touched & (1u << (z - z0))) != 0u) {
+            uvec3 v = unswizzle(uvec3(uvec2(pixel), uint(z)), axis);
+            uint bit = v.x + octree.resolution * (v.y + octree.resolution * v.z);  // < 2^30 (OctreeBuilder)
+            atomicOr(occupancy[bit >> 5], 1u << (bit & 31u));
+        }
+#else
     GpuMaterial m = materials[materialIndex];
     vec4 base = materialBaseColor(m, uv, uvDx, uvDy);
     if (octree.alphaTest != 0u && alphaMasked(m, base.a)) return;
@@ -92,4 +103,5 @@ void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, v
             storeFragment(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), axis), (albedo & 0xFFFFFFu) | (q << 24),
                           normal, emission);
         }
+#endif
 }

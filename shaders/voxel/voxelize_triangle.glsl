@@ -64,6 +64,10 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
     vec2 uvDx = (T.uv1 - T.uv0) * dl1.x + (T.uv2 - T.uv0) * dl2.x;
     vec2 uvDy = (T.uv1 - T.uv0) * dl1.y + (T.uv2 - T.uv0) * dl2.y;
     bool thin = octree.voxelization == kVoxelizeThin;
+#ifdef SVOGI_OCCUPANCY
+    // A lower bound on the voxels: an alpha-tested triangle's may all be cut away.
+    if (octree.alphaTest != 0u && materials[T.material].alphaMode == kAlphaMask) return;
+#endif
     TriangleBoxTest box = setupTriangleBoxTest(T.t0, T.t1, T.t2, kVoxelSlack);
     for (int y = lo.y; y <= hi.y; ++y)
         for (int x = lo.x; x <= hi.x; ++x) {

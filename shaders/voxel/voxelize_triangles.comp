@@ -5,7 +5,11 @@
 #include "../common/material.glsl"
 #include "dispatch.glsl"
 
+#ifdef SVOGI_OCCUPANCY  // the up-front node check: a bit per voxel, no fragments
+layout(std430, binding = kSsboOccupancy) buffer OccupancyBlock { uint occupancy[]; };
+#else
 layout(std430, binding = kSsboFragments) writeonly buffer FragmentBlock { VoxelFragment fragments[]; };
+#endif
 layout(std430, binding = kSsboCounters) coherent buffer CounterBlock { BuildCounters counters; };
 layout(std430, binding = kSsboVoxelizeWork) writeonly buffer WorkBlock { VoxelizeWork work[]; };
 #include "voxelize_column.glsl"

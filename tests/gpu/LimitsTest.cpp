@@ -51,16 +51,16 @@ TEST_F(Limits, ASceneOverTheBudgetAtTheSmallestLayerIsRefused) {
 }
 
 // Every storage-buffer and image binding that shared/interop.h names fits the context's binding points (the
-// trace list at 30 is the highest; GL 4.5 promises only 8, llvmpipe has 80; the pose pass reuses low bindings
-// while it runs, res::ScenePose).
+// occupancy grid at 31 is the highest; GL 4.5 promises only 8, llvmpipe has 80; the pose pass reuses low
+// bindings while it runs, res::ScenePose).
 TEST_F(Limits, EveryBindingInTheSharedHeaderFitsTheDevice) {
     GLint ssbo = 0, images = 0;
     glGetIntegerv(GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS, &ssbo);
     glGetIntegerv(GL_MAX_IMAGE_UNITS, &images);
     std::printf("storage-buffer bindings %d, image units %d\n", ssbo, images);
     for (const GLuint b :
-         {gpu::kSsboTraceList, gpu::kSsboVoxelizeWork, gpu::kSsboTraceCounts, gpu::kSsboTileData,
-          gpu::kSsboAccumBase + gpu::kAccumPlanes - 1, gpu::kSsboPoseWeights})
+         {gpu::kSsboOccupancy, gpu::kSsboTraceList, gpu::kSsboVoxelizeWork, gpu::kSsboTraceCounts,
+          gpu::kSsboTileData, gpu::kSsboAccumBase + gpu::kAccumPlanes - 1, gpu::kSsboPoseWeights})
         EXPECT_LT(static_cast<GLint>(b), ssbo) << b;
     EXPECT_LE(static_cast<GLint>(gpu::kImageUnits), images);
 }

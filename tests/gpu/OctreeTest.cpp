@@ -426,3 +426,72 @@ TEST_F(Octree, ASettingTheDeviceCannotHoldFallsBackToTheLastGoodBuild) {
                 std::none_of(fresh.profiler.lastFrame().begin(), fresh.profiler.lastFrame().end(),
                              [](const auto& stage) { return stage.first == voxel::kStageVoxelize; }));
 }
+
+namespace {
+std::uint64_t interiorNodes(const octree::OctreeSnapshot& s, int level) {
+    std::uint64_t n = 0;
+    for (const auto& [key, v] : s.nodes[static_cast<std::size_t>(level)]) n += v.interior ? 1 : 0;
+    return n;
+}
+}  // namespace
+
+// The up-front node check's occupancy is the built tree's: one level above the leaves, it counts the nodes
+// that have children (leaving out alpha-tested triangles, which on Sponza changes nothing at 64^3: other
+// geometry or uncut texels occupy the same voxels), so its bound is below the nodes the tree has.
+TEST_F(Octree, TheNodeCheckBoundsTheTreeFromBelow) {
+    struct Case {
+        scene::Scene scene;
+        int levels;
+        bool alphaTest;
+        const char* name;
+    };
+    std::vector<Case> cases;
+    cases.push_back({scene::loadScene(kAssets / "scenes/cornell-sun.gltf"), 6, true, "cornell-sun 64^3"});
+    cases.push_back({test::sponza(), 7, false, "sponza 128^3, alpha test off"});
+    cases.push_back({test::sponza(), 7, true, "sponza 128^3"});
+    for (auto& c : cases) {
+        OctreeRig rig(c.scene, c.levels);
+        rig.builder.settings.alphaTest = c.alphaTest;
+        // A pool cap below a full tree's, so that the check runs, and far above what the scene needs.
+        rig.builder.settings.maxNodeCapacity = std::size_t(1) << (3 * c.levels - 1);
+        rig.build();
+        ASSERT_TRUE(rig.builder.nodeCheck().has_value()) << c.name;
+        const voxel::NodeCheck& check = *rig.builder.nodeCheck();
+        const auto tree = rig.builder.readBack();
+        const std::uint64_t interior = interiorNodes(tree, check.coarseLevel);
+        std::printf(
+            "%s: check at %d^3: %llu occupied, at least %llu nodes; the tree: %llu with children, %llu "
+            "nodes\n",
+            c.name, 1 << check.coarseLevel, static_cast<unsigned long long>(check.occupied),
+            static_cast<unsigned long long>(check.nodesAtLeast), static_cast<unsigned long long>(interior),
+            static_cast<unsigned long long>(rig.builder.stats().nodes));
+        EXPECT_EQ(check.coarseLevel, c.levels - 1) << c.name;
+        EXPECT_LE(check.nodesAtLeast, rig.builder.stats().nodes) << c.name;
+        EXPECT_LE(check.occupied, interior + interior / 1000) << c.name;  // slack voxels: docs/robustness.md
+        EXPECT_GE(check.occupied, interior - interior / 1000) << c.name;  // and tight
+    }
+}
+
+// A tree that needs more nodes than the pool may hold is refused before it is voxelized at its resolution.
+TEST_F(Octree, ATreeThePoolCannotHoldIsRefusedBeforeTheBuild) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-sun.gltf");
+    OctreeRig rig(s, 7);
+    rig.builder.settings.maxNodeCapacity = 4096;
+    rig.profiler.beginFrame();
+    try {
+        rig.builder.update(rig.gpu, rig.profiler);
+        ADD_FAILURE() << "a tree the pool cannot hold did not throw";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("nodes at 128^3"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("voxels at 64^3"), std::string::npos) << e.what();
+    }
+    rig.profiler.endFrame();
+    EXPECT_TRUE(std::none_of(rig.profiler.lastFrame().begin(), rig.profiler.lastFrame().end(),
+                             [](const auto& stage) { return stage.first == voxel::kStageVoxelize; }));
+    ASSERT_TRUE(rig.builder.nodeCheck().has_value());
+    EXPECT_GT(rig.builder.nodeCheck()->nodesAtLeast, 4096u);
+    // With room for it, the same tree builds, and has at least the nodes the check said.
+    rig.builder.settings.maxNodeCapacity = 1u << 20;
+    rig.build();
+    EXPECT_GE(rig.builder.stats().nodes, rig.builder.nodeCheck()->nodesAtLeast);
+}
