@@ -130,6 +130,13 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     }
 }
 
+void OctreeBuilder::ensureSpillCapacity(std::size_t entries) {
+    entries = std::bit_ceil(std::max<std::size_t>(entries, 1));
+    if (entries <= spillCapacity_ && spill_) return;
+    spillCapacity_ = entries;
+    spill_ = gl::Buffer(entries * sizeof(gpu::LeafSpill), nullptr, 0, "octree.leafSpill");
+}
+
 void OctreeBuilder::ensureWorkCapacity(std::size_t tiles) {
     if (tiles <= workCapacity_ && work_) return;
     workCapacity_ = tiles;
@@ -146,6 +153,7 @@ Voxelizer OctreeBuilder::voxelizerInUse() const {
 std::vector<WorkingPart> OctreeBuilder::workingSet() const {
     std::size_t sums = 0;
     for (const auto& a : accum_) sums += a.size();
+    sums += spill_.size();
     return {{"fragment_list", fragments_.size() + fragNode_.size()},
             {"leaf_sums", sums},
             {"node_values", albedo_.size() + normal_.size() + emission_.size() + tilePos_.size()},
@@ -230,6 +238,7 @@ void OctreeBuilder::bindBuild() {
     drawArgs_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboDrawArgs);
     for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i)
         accum_[i].bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboAccumBase + i);
+    spill_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLeafSpill);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
 }
 
@@ -268,6 +277,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     ensureFragmentCapacity(
         std::min(std::max(fragmentCapacity_, settings.initialFragmentCapacity), maxFragments));
     ensureNodeCapacity(std::max(nodeCapacity_, settings.initialNodeCapacity));
+    ensureSpillCapacity(std::max(spillCapacity_, settings.initialSpillCapacity));
     if (batches_.empty() || batches_.front().firstIndex != 0 || settings.maxFragmentCapacity)
         batches_ = {scene.all()};
 
@@ -428,7 +438,11 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
     }
     stats_.batches = static_cast<int>(batches_.size());
     stats_.fragmentCapacity = fragmentCapacity_;
-    if (growNodePoolIfFull()) return false;
+    gpu::BuildCounters counters{};
+    counters_.download(0, sizeof(counters), &counters);
+    const bool poolGrew = growNodePoolIfFull(counters);  // both may grow before the one rebuild
+    if (growSpillIfFull(counters) || poolGrew) return false;
+    stats_.spilledLeaves = counters.spillCount;
     {
         platform::Profiler::Scope scope(profiler, kStageLeaves);
         finalizeLeaves();
@@ -446,7 +460,9 @@ void OctreeBuilder::resetTree() {
     gpu::BuildCounters c{};
     c.fragmentCapacity = static_cast<std::uint32_t>(fragmentCapacity_);
     c.tileCapacity = static_cast<std::uint32_t>(nodeCapacity_ / 8);
+    c.spillCapacity = static_cast<std::uint32_t>(spillCapacity_);
     counters_.upload(0, sizeof(c), &c);
+    spill_.clearToZero();
     ranges_.clearToZero();
     dispatch_.clearToZero();
     drawArgs_.clearToZero();
@@ -616,8 +632,8 @@ void OctreeBuilder::accumulateLeaves(std::uint32_t batch) {
 }
 
 // Reads the tile counter; when the tree did not fit, grows the pool and returns true (build again).
-bool OctreeBuilder::growNodePoolIfFull() {
-    const std::uint32_t tiles = readCounter(offsetof(gpu::BuildCounters, tileCount));
+bool OctreeBuilder::growNodePoolIfFull(const gpu::BuildCounters& c) {
+    const std::uint32_t tiles = c.tileCount;
     const std::size_t needed = static_cast<std::size_t>(tiles) * 8;
     if (needed <= nodeCapacity_) return false;
     // The count is a lower bound (nodes past the pool's end were not subdivided): past what one storage
@@ -634,6 +650,25 @@ bool OctreeBuilder::growNodePoolIfFull() {
     spdlog::info("octree: {}", stats_.lastEvent);
     ++stats_.nodeGrows;
     ensureNodeCapacity(grown);
+    return true;
+}
+
+// Reads the spill table's misses; when a crowded leaf found no entry, grows the table and returns true (build
+// again). The misses count fragments, not leaves, so the table grows at least enough, and at least twofold.
+bool OctreeBuilder::growSpillIfFull(const gpu::BuildCounters& c) {
+    if (c.spillMisses == 0) return false;
+    const std::size_t maxEntries = maxBlockBytes_ / sizeof(gpu::LeafSpill);
+    const std::size_t wanted = std::max(
+        2 * spillCapacity_, std::bit_ceil(2 * (static_cast<std::size_t>(c.spillCount) + c.spillMisses)));
+    if (spillCapacity_ >= maxEntries)
+        throw std::runtime_error("octree: more leaves with over " + std::to_string(gpu::kPackedSumFragments) +
+                                 " fragments than one storage block's spill table holds at " +
+                                 std::to_string(grid_.resolution()) + "^3");
+    stats_.lastEvent = "leaf spill table grew from " + std::to_string(spillCapacity_) + " to " +
+                       std::to_string(std::min(wanted, maxEntries)) + " entries";
+    spdlog::info("octree: {}", stats_.lastEvent);
+    ++stats_.spillGrows;
+    ensureSpillCapacity(std::min(wanted, std::bit_floor(maxEntries)));
     return true;
 }
 

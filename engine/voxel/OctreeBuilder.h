@@ -52,6 +52,8 @@ struct OctreeSettings {
     std::size_t initialFragmentCapacity = 1u << 20;
     std::size_t initialNodeCapacity = 1u << 20;
     std::size_t initialWorkCapacity = 1u << 16;  // the compute voxelizer's work tiles
+    std::size_t initialSpillCapacity = 1u
+                                       << 10;  // leaves past kPackedSumFragments fragments (a power of two)
     std::size_t maxFragmentCapacity = 0;
     std::size_t maxNodeCapacity = 0;  // the node pool's cap; 0: one storage block
 
@@ -172,7 +174,9 @@ class OctreeBuilder {
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
     void subdivideLevel(std::uint32_t batch, std::uint32_t level);
     void accumulateLeaves(std::uint32_t batch);
-    bool growNodePoolIfFull();
+    bool growNodePoolIfFull(const gpu::BuildCounters& c);
+    bool growSpillIfFull(const gpu::BuildCounters& c);
+    void ensureSpillCapacity(std::size_t entries);
     void finalizeLeaves();
     void mipmap();
     void collectStatistics();
@@ -198,6 +202,8 @@ class OctreeBuilder {
     gl::Buffer radiance_;  // resident with child_: leaf radiance from light injection
     gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
+    gl::Buffer spill_;  // LeafSpill entries
+    std::size_t spillCapacity_ = 0;
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
     std::vector<res::DrawRange> batches_;
     std::uint32_t lastBatchFragments_ = 0;

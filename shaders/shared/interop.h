@@ -257,20 +257,32 @@ SVOGI_FN uvec3 unpackPos(uint p) {
 }
 
 // Accumulator planes (one uint per node each): sums over a leaf's fragments. Integer sums make the leaf
-// average independent of the order in which threads add (docs/design-notes.md, determinism).
-SVOGI_CONST(uint, kAccumAlbedoR, 0u);
-SVOGI_CONST(uint, kAccumAlbedoG, 1u);
-SVOGI_CONST(uint, kAccumAlbedoB, 2u);
-SVOGI_CONST(uint, kAccumCoverage, 3u);
-SVOGI_CONST(uint, kAccumNormalX, 4u);  // signed, two's complement
-SVOGI_CONST(uint, kAccumNormalY, 5u);
-SVOGI_CONST(uint, kAccumNormalZ, 6u);
-SVOGI_CONST(uint, kAccumEmissionR, 7u);
-SVOGI_CONST(uint, kAccumEmissionG, 8u);
-SVOGI_CONST(uint, kAccumEmissionB, 9u);
-SVOGI_CONST(uint, kAccumCount, 10u);
-SVOGI_CONST(uint, kAccumPlanes, 11u);
-SVOGI_CONST(uint, kSsboAccumBase, 12u);  // planes at bindings 12 .. 22
+// average independent of the order in which threads add (docs/design-notes.md, determinism). The 8-bit values
+// (albedo, coverage, and the normal biased by kNormalBias to 1..255) are summed two to a word, 16 bits each,
+// over a leaf's first kPackedSumFragments fragments (257 x 255 < 2^16: no carry crosses a half); the count
+// says which fragments those were, and the rest of a crowded leaf's fragments add full sums to its entry in
+// the spill table (LeafSpill). Emission (10 bits) and the count keep a word each.
+SVOGI_CONST(uint, kAccumAlbedoRG, 0u);  // r | g << 16
+SVOGI_CONST(uint, kAccumAlbedoBA, 1u);  // b | coverage << 16
+SVOGI_CONST(uint, kAccumNormalXY, 2u);  // (x + bias) | (y + bias) << 16
+SVOGI_CONST(uint, kAccumNormalZ, 3u);   // z + bias
+SVOGI_CONST(uint, kAccumEmissionR, 4u);
+SVOGI_CONST(uint, kAccumEmissionG, 5u);
+SVOGI_CONST(uint, kAccumEmissionB, 6u);
+SVOGI_CONST(uint, kAccumCount, 7u);
+SVOGI_CONST(uint, kAccumPlanes, 8u);
+SVOGI_CONST(uint, kPackedSumFragments, 257u);
+SVOGI_CONST(uint, kNormalBias, 128u);
+SVOGI_CONST(uint, kSsboAccumBase, 12u);  // planes at bindings 12 .. 19
+SVOGI_CONST(uint, kSsboLeafSpill, 20u);  // LeafSpill entries: an open-addressing hash on the leaf's node
+SVOGI_CONST(uint, kSpillProbes, 32u);    // slots a lookup tries before it counts a miss (the table grows)
+SVOGI_CONST(uint, kNoSpill, 0xFFFFFFFFu);
+// The sums of a leaf's fragments past its first kPackedSumFragments.
+struct LeafSpill {
+    uint leaf;  // the leaf's node + 1; 0: a free slot
+    uint albedoR, albedoG, albedoB, coverage;
+    uint normalX, normalY, normalZ;  // signed, two's complement
+};
 SVOGI_CONST(uint, kSsboTilePos, 23u);
 SVOGI_CONST(uint, kSsboFragNode, 24u);
 SVOGI_CONST(uint, kSsboNodeEmission, 25u);
@@ -279,7 +291,7 @@ SVOGI_CONST(uint, kSsboTileData, 27u);
 SVOGI_CONST(uint, kSsboTraceCounts, 28u);   // svogi bench --count: the trace's cost counters
 SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
 SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread trace traces this frame (TraceList)
-SVOGI_CONST(uint, kSsboOccupancy, 31u);  // the up-front node check: a bit per voxel of a coarser grid
+SVOGI_CONST(uint, kSsboOccupancy, 31u);     // the up-front node check: a bit per voxel of a coarser grid
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
@@ -305,7 +317,10 @@ struct BuildCounters {
     uint batch;      // current batch
     uint workCount;  // compute voxelizer: work tiles appended (may exceed capacity: the batch is redone)
     uint workCapacity;
-    uint pad0;
+    uint spillCount;     // leaves that took a spill entry
+    uint spillCapacity;  // entries (a power of two)
+    uint spillMisses;    // fragments that found no free entry within kSpillProbes: the build is redone
+    uint pad0, pad1;
 };
 
 // The compute voxelizer: a thread per triangle voxelizes the columns of its projected bounds when they fit in
@@ -446,7 +461,7 @@ struct ConeParams {
 
 #ifdef __cplusplus
 static_assert(sizeof(VoxelFragment) == 20);
-static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 32);
+static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof(LeafSpill) == 32);
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);

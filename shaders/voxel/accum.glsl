@@ -1,12 +1,32 @@
-// The leaf accumulator planes: integer sums over a leaf's fragments (see shared/interop.h).
-layout(std430, binding = kSsboAccumBase + kAccumAlbedoR) buffer Acc0 { uint accAlbedoR[]; };
-layout(std430, binding = kSsboAccumBase + kAccumAlbedoG) buffer Acc1 { uint accAlbedoG[]; };
-layout(std430, binding = kSsboAccumBase + kAccumAlbedoB) buffer Acc2 { uint accAlbedoB[]; };
-layout(std430, binding = kSsboAccumBase + kAccumCoverage) buffer Acc3 { uint accCoverage[]; };
-layout(std430, binding = kSsboAccumBase + kAccumNormalX) buffer Acc4 { uint accNormalX[]; };
-layout(std430, binding = kSsboAccumBase + kAccumNormalY) buffer Acc5 { uint accNormalY[]; };
-layout(std430, binding = kSsboAccumBase + kAccumNormalZ) buffer Acc6 { uint accNormalZ[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionR) buffer Acc7 { uint accEmissionR[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionG) buffer Acc8 { uint accEmissionG[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionB) buffer Acc9 { uint accEmissionB[]; };
-layout(std430, binding = kSsboAccumBase + kAccumCount) buffer Acc10 { uint accCount[]; };
+// The leaf accumulator planes and the spill table: integer sums over a leaf's fragments (see shared/interop.h).
+layout(std430, binding = kSsboAccumBase + kAccumAlbedoRG) buffer Acc0 { uint accAlbedoRG[]; };
+layout(std430, binding = kSsboAccumBase + kAccumAlbedoBA) buffer Acc1 { uint accAlbedoBA[]; };
+layout(std430, binding = kSsboAccumBase + kAccumNormalXY) buffer Acc2 { uint accNormalXY[]; };
+layout(std430, binding = kSsboAccumBase + kAccumNormalZ) buffer Acc3 { uint accNormalZ[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionR) buffer Acc4 { uint accEmissionR[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionG) buffer Acc5 { uint accEmissionG[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionB) buffer Acc6 { uint accEmissionB[]; };
+layout(std430, binding = kSsboAccumBase + kAccumCount) buffer Acc7 { uint accCount[]; };
+
+#ifdef SVOGI_NEED_SPILL  // with SVOGI_NEED_COUNTERS (the table's capacity)
+layout(std430, binding = kSsboLeafSpill) buffer SpillBlock { LeafSpill spill[]; };
+
+// The leaf's spill entry: found, or (with `insert`) taken; kNoSpill when the probes run out (counted, so
+// that the build grows the table and is redone) or, without `insert`, when the leaf has none.
+uint spillSlot(uint leaf, bool insert) {
+    uint mask = counters.spillCapacity - 1u;
+    uint h = (leaf * 2654435761u) & mask;  // Knuth's multiplicative hash
+    for (uint k = 0u; k < kSpillProbes; ++k) {
+        uint s = (h + k) & mask;
+        uint key = insert ? atomicCompSwap(spill[s].leaf, 0u, leaf + 1u) : spill[s].leaf;
+        if (key == leaf + 1u) return s;
+        if (key == 0u) {
+            if (!insert) return kNoSpill;
+            atomicAdd(counters.spillCount, 1u);
+            return s;
+        }
+    }
+    if (insert) atomicAdd(counters.spillMisses, 1u);
+    return kNoSpill;
+}
+#endif

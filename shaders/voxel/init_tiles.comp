@@ -14,8 +14,7 @@ void main() {
     nodeAlbedo[n] = 0u;
     nodeNormal[n] = 0u;
     nodeEmission[n] = 0u;
-    accAlbedoR[n] = 0u; accAlbedoG[n] = 0u; accAlbedoB[n] = 0u; accCoverage[n] = 0u;
-    accNormalX[n] = 0u; accNormalY[n] = 0u; accNormalZ[n] = 0u;
+    accAlbedoRG[n] = 0u; accAlbedoBA[n] = 0u; accNormalXY[n] = 0u; accNormalZ[n] = 0u;
     accCount[n] = 0u;
     if (octree.emissive != 0u) {  // else the emission sums are not allocated (OctreeBuilder::ensureNodeCapacity)
         accEmissionR[n] = 0u; accEmissionG[n] = 0u; accEmissionB[n] = 0u;

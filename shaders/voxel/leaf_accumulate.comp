@@ -1,6 +1,7 @@
 // Leaf values, part 1: each fragment adds its values to its leaf's integer sums (order-independent).
 #define SVOGI_NEED_COUNTERS
 #define SVOGI_NEED_FRAGMENTS
+#define SVOGI_NEED_SPILL
 #include "build_common.glsl"
 #include "accum.glsl"
 layout(local_size_x = kGroupSize) in;
@@ -18,17 +19,28 @@ void main() {
     int packedNormal = int(f.normal);
     ivec3 n = ivec3(bitfieldExtract(packedNormal, 0, 8), bitfieldExtract(packedNormal, 8, 8), bitfieldExtract(packedNormal, 16, 8));
     uvec3 e = (uvec3(f.emission) >> uvec3(0u, 10u, 20u)) & 1023u;
-    atomicAdd(accAlbedoR[leaf], a.x);
-    atomicAdd(accAlbedoG[leaf], a.y);
-    atomicAdd(accAlbedoB[leaf], a.z);
-    atomicAdd(accCoverage[leaf], a.w);
-    atomicAdd(accNormalX[leaf], uint(n.x));
-    atomicAdd(accNormalY[leaf], uint(n.y));
-    atomicAdd(accNormalZ[leaf], uint(n.z));
+    // The count first: it says whether this fragment's values fit the leaf's packed sums.
+    if (atomicAdd(accCount[leaf], 1u) < kPackedSumFragments) {
+        uvec3 nb = uvec3(n + int(kNormalBias));
+        atomicAdd(accAlbedoRG[leaf], a.x | (a.y << 16));
+        atomicAdd(accAlbedoBA[leaf], a.z | (a.w << 16));
+        atomicAdd(accNormalXY[leaf], nb.x | (nb.y << 16));
+        atomicAdd(accNormalZ[leaf], nb.z);
+    } else {
+        uint s = spillSlot(leaf, true);
+        if (s != kNoSpill) {
+            atomicAdd(spill[s].albedoR, a.x);
+            atomicAdd(spill[s].albedoG, a.y);
+            atomicAdd(spill[s].albedoB, a.z);
+            atomicAdd(spill[s].coverage, a.w);
+            atomicAdd(spill[s].normalX, uint(n.x));
+            atomicAdd(spill[s].normalY, uint(n.y));
+            atomicAdd(spill[s].normalZ, uint(n.z));
+        }
+    }
     if (octree.emissive != 0u && e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
         atomicAdd(accEmissionR[leaf], e.x);
         atomicAdd(accEmissionG[leaf], e.y);
         atomicAdd(accEmissionB[leaf], e.z);
     }
-    atomicAdd(accCount[leaf], 1u);
 }

@@ -2,6 +2,8 @@
 // leaf's opacity (its average coverage) into its child word.
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
+#define SVOGI_NEED_COUNTERS
+#define SVOGI_NEED_SPILL
 #include "build_common.glsl"
 #include "accum.glsl"
 layout(local_size_x = kGroupSize) in;
@@ -18,10 +20,21 @@ void main() {
         nodeChild[n] = 0u;
         return;
     }
-    uvec4 a = uvec4(roundedMean(accAlbedoR[n], count), roundedMean(accAlbedoG[n], count),
-                    roundedMean(accAlbedoB[n], count), roundedMean(accCoverage[n], count));
+    uint rg = accAlbedoRG[n], ba = accAlbedoBA[n], nxy = accNormalXY[n];
+    uvec4 albedoSum = uvec4(rg & 0xFFFFu, rg >> 16, ba & 0xFFFFu, ba >> 16);
+    ivec3 normalSum = ivec3(int(nxy & 0xFFFFu), int(nxy >> 16), int(accNormalZ[n])) -
+                      int(min(count, kPackedSumFragments) * kNormalBias);
+    if (count > kPackedSumFragments) {
+        uint s = spillSlot(n, false);  // none only after a miss, and then the build is redone
+        if (s != kNoSpill) {
+            albedoSum += uvec4(spill[s].albedoR, spill[s].albedoG, spill[s].albedoB, spill[s].coverage);
+            normalSum += ivec3(int(spill[s].normalX), int(spill[s].normalY), int(spill[s].normalZ));
+        }
+    }
+    uvec4 a = uvec4(roundedMean(albedoSum.x, count), roundedMean(albedoSum.y, count),
+                    roundedMean(albedoSum.z, count), roundedMean(albedoSum.w, count));
     nodeAlbedo[n] = a.x | (a.y << 8) | (a.z << 16) | (a.w << 24);
-    vec3 nsum = vec3(ivec3(int(accNormalX[n]), int(accNormalY[n]), int(accNormalZ[n])));
+    vec3 nsum = vec3(normalSum);
     vec3 nrm = nsum / (float(count) * float(kNormalQuant));
     float len = length(nrm);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "cpu/Voxelizer.h"
@@ -494,4 +495,54 @@ TEST_F(Octree, ATreeThePoolCannotHoldIsRefusedBeforeTheBuild) {
     rig.builder.settings.maxNodeCapacity = 1u << 20;
     rig.build();
     EXPECT_GE(rig.builder.stats().nodes, rig.builder.nodeCheck()->nodesAtLeast);
+}
+
+// Leaves whose fragments outnumber what the packed 16-bit sums take (kPackedSumFragments) add the rest to
+// the spill table; their values are still the CPU reference's, and a spill table too small grows.
+TEST_F(Octree, CrowdedLeavesSpillAndKeepTheirValues) {
+    test::GltfWriter w;
+    int materials[3];
+    const glm::vec4 colours[3] = {
+        {0.9f, 0.2f, 0.1f, 1.0f}, {0.1f, 0.8f, 0.3f, 1.0f}, {0.2f, 0.3f, 1.0f, 1.0f}};
+    for (int i = 0; i < 3; ++i) {
+        test::TestMaterial m;
+        m.baseColor = colours[i];
+        materials[i] = w.addMaterial(m);
+    }
+    // The cube is [0, 1]^3 (two tiny triangles at the corners), voxels 1/32 wide. Each stack: 400 small
+    // triangles, tilted this way and that, within a voxel or two, so that each gets 400 fragments.
+    const glm::vec3 corners[2] = {glm::vec3(0.0f), glm::vec3(1.0f)};
+    w.addTriangles({corners[0], corners[0] + glm::vec3(1e-3f, 0, 0), corners[0] + glm::vec3(0, 1e-3f, 0)}, {},
+                   materials[0]);
+    w.addTriangles({corners[1], corners[1] - glm::vec3(1e-3f, 0, 0), corners[1] - glm::vec3(0, 1e-3f, 0)}, {},
+                   materials[0]);
+    constexpr int kStacks = 3, kPerStack = 400;
+    for (int s = 0; s < kStacks; ++s) {
+        const glm::vec3 o = glm::vec3(0.5f + 0.125f * static_cast<float>(s), 0.5f, 0.5f) + glm::vec3(0.004f);
+        for (int k = 0; k < kPerStack; ++k) {
+            const float z = 0.012f * static_cast<float>(k) / kPerStack;
+            const float tilt = 0.002f * static_cast<float>(k % 5);
+            w.addTriangles(
+                {o + glm::vec3(0, 0, z), o + glm::vec3(0.02f, 0, z + tilt), o + glm::vec3(0, 0.02f, z)}, {},
+                materials[k % 3]);
+        }
+    }
+    const scene::Scene scene = scene::loadScene(w.write(test::testOutputDir("octree"), "crowded-leaves"));
+    OctreeRig rig(scene, 5);
+    rig.builder.settings.initialSpillCapacity = 1;  // three crowded leaves: the table must grow
+    rig.build();
+    const auto fragments = rig.builder.readFragments();
+    std::unordered_map<std::uint64_t, int> perVoxel;
+    for (const auto& f : fragments)
+        ++perVoxel[octree::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})];
+    int crowded = 0;
+    for (const auto& [key, n] : perVoxel) crowded += n > static_cast<int>(gpu::kPackedSumFragments);
+    const auto& st = rig.builder.stats();
+    std::printf("crowded leaves: %d with over %u fragments; %llu spilled, %d spill-table grows\n", crowded,
+                gpu::kPackedSumFragments, static_cast<unsigned long long>(st.spilledLeaves), st.spillGrows);
+    EXPECT_GE(crowded, kStacks);  // a stack may straddle two voxels of the grid's (padded) cube
+    EXPECT_EQ(st.spilledLeaves, static_cast<std::uint64_t>(crowded));
+    EXPECT_GT(st.spillGrows, 0);
+    const auto ref = cpu::referenceOctree(fragments, 5, octree::maxEmission(scene));
+    expectSameTree(rig.builder.readBack(), ref, "crowded leaves", /*exactNormals=*/false);
 }
