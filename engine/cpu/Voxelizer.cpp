@@ -126,7 +126,7 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
     s.nodes.resize(static_cast<std::size_t>(levels) + 1);
     std::map<std::uint64_t, LeafSums> leaves;
     for (const auto& f : fragments) {
-        const glm::uvec3 p(f.posXY & 0xFFFF, f.posXY >> 16, f.posZ);
+        const glm::uvec3 p = gpu::fragmentPosition(f);
         LeafSums& l = leaves[octree::OctreeSnapshot::key(p)];
         for (int c = 0; c < 4; ++c) l.albedo[c] += (f.albedo >> (8 * c)) & 0xFF;
         for (int c = 0; c < 3; ++c) l.normal[c] += static_cast<std::int8_t>((f.normal >> (8 * c)) & 0xFF);

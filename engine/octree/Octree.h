@@ -50,7 +50,7 @@ struct MemoryReport {
 
 inline constexpr std::size_t kResidentBytesPerNode = 8;  // child word (with opacity) + RGB9E5 radiance
 inline constexpr std::size_t kTileRecordBytes = 28;  // per interior node: 6 directional radiances + opacities
-inline constexpr std::size_t kFragmentBytes = 20;
+inline constexpr std::size_t kFragmentBytes = 16;  // gpu::VoxelFragment (static_assert in OctreeBuilder.cpp)
 
 MemoryReport memoryReport(const OctreeStats& stats, std::size_t workingBytes);
 

@@ -16,6 +16,8 @@
 
 namespace svogi::voxel {
 
+static_assert(sizeof(gpu::VoxelFragment) == octree::kFragmentBytes);
+
 namespace {
 
 // A grown buffer's capacity: what was needed and a quarter more (a scene that moves needs a little more in
@@ -116,13 +118,14 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     child_ = gl::Buffer(bytes, nullptr, 0, "octree.child");
     albedo_ = gl::Buffer(bytes, nullptr, 0, "octree.albedo");
     normal_ = gl::Buffer(bytes, nullptr, 0, "octree.normal");
-    emission_ = gl::Buffer(bytes, nullptr, 0, "octree.emission");
+    emission_ = gl::Buffer(emissive_ ? bytes : 16, nullptr, 0, "octree.emission");
     radiance_ = gl::Buffer(bytes, nullptr, 0, "octree.radiance");
     tileData_ =
         gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
-    // A scene that emits nothing has no emission sums (leaf_accumulate adds only non-zero emission, and
-    // leaf_finalize reads them only when OctreeParams::emissive says so).
+    // A scene that emits nothing has no emission sums and no node emission (leaf_accumulate adds only
+    // non-zero emission; leaf_finalize, init_tiles and inject touch them only when OctreeParams::emissive
+    // says so).
     for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i) {
         const bool emission =
             i == gpu::kAccumEmissionR || i == gpu::kAccumEmissionG || i == gpu::kAccumEmissionB;
@@ -715,7 +718,7 @@ octree::OctreeSnapshot OctreeBuilder::readBack() const {
     tileData_.download(0, tileData.size() * 4, tileData.data());
     albedo_.download(0, n * 4, albedo.data());
     normal_.download(0, n * 4, normal.data());
-    emission_.download(0, n * 4, emission.data());
+    if (emissive_) emission_.download(0, n * 4, emission.data());
     tilePos_.download(0, tiles * 4, tilePos.data());
     std::vector<gpu::LevelRange> ranges(gpu::kMaxRanges);
     ranges_.download(0, ranges.size() * sizeof(gpu::LevelRange), ranges.data());

@@ -51,6 +51,7 @@ void main() {
         if (inject.punctualShadows != 0u) v = voxelVisibility(p + l * leaf, lights[k].position, L);
         irradiance += e * nl * v;
     }
-    vec3 emission = unpackRgb9e5(nodeEmission[n]);
+    // A scene that emits nothing has no node emission (OctreeBuilder::ensureNodeCapacity).
+    vec3 emission = octree.emissive != 0u ? unpackRgb9e5(nodeEmission[n]) : vec3(0.0);
     nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
 }

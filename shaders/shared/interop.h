@@ -300,14 +300,17 @@ SVOGI_CONST(uint, kTileOpacityWord, 6u);
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
 
-// One voxel fragment (20 bytes): produced by voxelization, read by the build.
+// One voxel fragment (16 bytes): produced by voxelization, read by the build. Its leaf coordinates take 11
+// bits per axis (2048 per side): z's eleventh bit rides in the normal's unused top byte.
 struct VoxelFragment {
-    uint posXY;     // x | y << 16 (leaf coordinates)
-    uint posZ;      // z
+    uint pos;       // x | y << 11 | (z & 1023) << 22
     uint albedo;    // RGBA8: linear albedo, a = coverage (alpha x the share of the voxel the triangle covers)
-    uint normal;    // x, y, z as signed 8-bit (kNormalQuant), w unused
+    uint normal;    // x, y, z as signed 8-bit (kNormalQuant); the top byte z >> 10
     uint emission;  // r | g << 10 | b << 20 in units of maxEmission / kEmissionQuant
 };
+SVOGI_FN uvec3 fragmentPosition(VoxelFragment f) {
+    return uvec3(f.pos & 2047u, (f.pos >> 11) & 2047u, (f.pos >> 22) | ((f.normal >> 24) << 10));
+}
 
 struct BuildCounters {
     uint fragmentCount;  // fragments appended (may exceed capacity: then the batch is redone)
@@ -460,7 +463,7 @@ struct ConeParams {
 };
 
 #ifdef __cplusplus
-static_assert(sizeof(VoxelFragment) == 20);
+static_assert(sizeof(VoxelFragment) == 16);
 static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof(LeafSpill) == 32);
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);

@@ -28,8 +28,5 @@ uint tilesInPool() { return min(counters.tileCount, counters.tileCapacity); }
 #endif
 
 #ifdef SVOGI_NEED_FRAGMENTS
-uvec3 fragmentPos(uint i) {
-    VoxelFragment f = fragments[i];
-    return uvec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ);
-}
+uvec3 fragmentPos(uint i) { return fragmentPosition(fragments[i]); }
 #endif

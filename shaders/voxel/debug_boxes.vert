@@ -42,10 +42,10 @@ void main() {
     uint level = uLevel;
     if (mode == kDebugModePoints) {
         VoxelFragment f = fragments[gl_InstanceID];
-        cell = vec3(f.posXY & 0xFFFFu, f.posXY >> 16, f.posZ) + 0.5;
+        cell = vec3(fragmentPosition(f)) + 0.5;
         size = octree.side / float(octree.resolution);
         albedo = unpackUnorm4x8(f.albedo).rgb;
-        normal = unpackSnorm4x8(f.normal).xyz;
+        normal = unpackSnorm4x8(f.normal & 0xFFFFFFu).xyz;
         level = octree.levels;
         gl_PointSize = 2.0;
         gl_Position = uViewProj * vec4(octree.origin + cell * size, 1.0);

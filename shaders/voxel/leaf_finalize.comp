@@ -41,6 +41,6 @@ void main() {
     vec3 e = octree.emissive != 0u
                  ? vec3(accEmissionR[n], accEmissionG[n], accEmissionB[n]) / (float(count) * float(kEmissionQuant))
                  : vec3(0.0);
-    nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
+    if (octree.emissive != 0u) nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
     nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
 }

@@ -41,7 +41,7 @@ struct OctreeRig {
 
 std::unordered_set<std::uint64_t> voxelSet(const std::vector<gpu::VoxelFragment>& f) {
     std::unordered_set<std::uint64_t> s;
-    for (const auto& v : f) s.insert(octree::OctreeSnapshot::key({v.posXY & 0xFFFF, v.posXY >> 16, v.posZ}));
+    for (const auto& v : f) s.insert(octree::OctreeSnapshot::key(gpu::fragmentPosition(v)));
     return s;
 }
 
@@ -221,6 +221,10 @@ TEST_F(Octree, ComputeVoxelizationOfSpecialTriangles) {
     expectExact(
         singleTriangle("huge", {-1.0f, -1.0f, 0.01f}, {1.0f, -1.0f, 0.02f}, {-1.0f, 1.0f, 0.0f}, lo, hi), 10,
         "very large triangle");
+    // At 2048^3, past 1024 on every axis: a fragment's z keeps its eleventh bit in the normal's top byte.
+    expectExact(singleTriangle("far-corner", {0.93f, 0.94f, 0.95f}, {0.96f, 0.94f, 0.97f},
+                               {0.94f, 0.97f, 0.99f}, lo, hi),
+                11, "small triangle in the far corner");
 }
 
 TEST_F(Octree, ComputeVoxelizationOfTheScenes) {
@@ -273,7 +277,7 @@ TEST_F(Octree, FragmentCoverageIsTheTrianglesShareOfTheVoxel) {
         rig.build();
         std::map<std::uint64_t, std::uint32_t> c;  // voxel -> coverage (0..255)
         for (const auto& f : rig.builder.readFragments())
-            c[octree::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})] += f.albedo >> 24;
+            c[octree::OctreeSnapshot::key(gpu::fragmentPosition(f))] += f.albedo >> 24;
         return c;
     };
     const auto key = [](std::uint32_t x, std::uint32_t y, std::uint32_t z) {
@@ -533,8 +537,7 @@ TEST_F(Octree, CrowdedLeavesSpillAndKeepTheirValues) {
     rig.build();
     const auto fragments = rig.builder.readFragments();
     std::unordered_map<std::uint64_t, int> perVoxel;
-    for (const auto& f : fragments)
-        ++perVoxel[octree::OctreeSnapshot::key({f.posXY & 0xFFFF, f.posXY >> 16, f.posZ})];
+    for (const auto& f : fragments) ++perVoxel[octree::OctreeSnapshot::key(gpu::fragmentPosition(f))];
     int crowded = 0;
     for (const auto& [key, n] : perVoxel) crowded += n > static_cast<int>(gpu::kPackedSumFragments);
     const auto& st = rig.builder.stats();
