@@ -70,6 +70,7 @@ cmp -s "$out/cones6.hdr" "$out/narrow.hdr" && { echo "FAIL --footprint narrow re
 "$svogi" bench "$scene" --size 64x64 --frames 2 --warmup 1 --json "$out/bench.json" --log-level warn >/dev/null || { echo "FAIL bench"; fail=1; }
 grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
 grep -q '"voxelizer": "compute"' "$out/bench.json" || { echo "FAIL bench json: llvmpipe's auto voxelizer is not compute"; fail=1; }
+grep -q '"spilled_leaves": ' "$out/bench.json" || { echo "FAIL bench json: no spilled_leaves"; fail=1; }
 grep -q '"leaf_sums"' "$out/bench.json" || { echo "FAIL bench json has no working-set parts"; fail=1; }
 "$svogi" bench "$scene" --size 32x32 --frames 1 --warmup 0 --voxelizer raster --json "$out/bench-raster.json" --log-level warn >/dev/null || { echo "FAIL bench --voxelizer raster"; fail=1; }
 grep -q '"voxelizer": "raster"' "$out/bench-raster.json" || { echo "FAIL --voxelizer raster did not reach the build"; fail=1; }

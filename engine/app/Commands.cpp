@@ -414,6 +414,7 @@ int runBench(const BenchOptions& o) {
         j["memory_mb"]["working_parts"][part.name] = static_cast<double>(part.bytes) / (1 << 20);
     j["voxelizer"] = st.voxelizer;
     j["voxelize_tiles"] = st.voxelizeTiles;
+    j["spilled_leaves"] = st.spilledLeaves;  // leaves past the packed sums' 257 fragments
     j["settings"] = {{"octree", settingsJson(renderer.octree().settings)},
                      {"gi", settingsJson(renderer.gi().settings)},
                      {"shadow", settingsJson(renderer.shadow().settings)},

@@ -768,8 +768,10 @@ void OctreeBuilder::drawUi() {
     ImGui::Text("voxelizer: %s%s; %llu work tiles", s.voxelizer,
                 settings.voxelizer == Voxelizer::Auto ? " (auto)" : "",
                 static_cast<unsigned long long>(s.voxelizeTiles));
-    ImGui::Text("%llu fragments in %d batch(es); list %llu", static_cast<unsigned long long>(s.fragments),
-                s.batches, static_cast<unsigned long long>(s.fragmentCapacity));
+    ImGui::Text("%llu fragments in %d batch(es); list %llu; %llu crowded leaves spilled",
+                static_cast<unsigned long long>(s.fragments), s.batches,
+                static_cast<unsigned long long>(s.fragmentCapacity),
+                static_cast<unsigned long long>(s.spilledLeaves));
     ImGui::Text(
         "%llu nodes; pool %llu (%.0f%% used)", static_cast<unsigned long long>(s.nodes),
         static_cast<unsigned long long>(s.nodeCapacity),
