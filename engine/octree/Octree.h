@@ -28,6 +28,8 @@ struct OctreeStats {
     std::uint64_t fragments = 0;      // appended over all batches
     std::uint64_t spilledLeaves = 0;  // leaves with more fragments than their packed sums take
     int spillGrows = 0;
+    std::uint64_t topCells =
+        0;  // occupied cells that built the levels above the cell level, over all batches
     int batches = 0;
     int fragmentGrows = 0, nodeGrows = 0, batchSplits = 0;  // this build's recoveries from overflow
     std::vector<std::uint64_t> nodesPerLevel;  // allocated node slots per level (level 0: the root)

@@ -63,13 +63,17 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       leafAccumulate_(compute("voxel/leaf_accumulate.comp")),
       leafFinalize_(compute("voxel/leaf_finalize.comp")),
       mipmap_(compute("voxel/mipmap.comp")),
+      markCells_(compute("voxel/mark_cells.comp")),
+      listCells_(compute("voxel/list_cells.comp")),
+      mapCells_(compute("voxel/map_cells.comp")),
+      takeCellNodes_(compute("voxel/take_cell_nodes.comp")),
       maxEmission_(octree::maxEmission(scene)),
       emissive_(octree::emits(scene)),
       projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
-    for (gl::Program* p :
-         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
-          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_})
+    for (gl::Program* p : {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_,
+                           &prepare_, &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_,
+                           &leafFinalize_, &mipmap_, &markCells_, &listCells_, &mapCells_, &takeCellNodes_})
         registry_.add(p);
     GLint64 block = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
@@ -87,9 +91,10 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p : {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_,
-                           &prepare_, &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_,
-                           &leafFinalize_, &mipmap_, occupancyTriangles_.get(), occupancyTiles_.get()})
+    for (gl::Program* p :
+         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
+          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
+          &listCells_, &mapCells_, &takeCellNodes_, occupancyTriangles_.get(), occupancyTiles_.get()})
         if (p) registry_.remove(p);
 }
 
@@ -161,6 +166,7 @@ std::vector<WorkingPart> OctreeBuilder::workingSet() const {
             {"leaf_sums", sums},
             {"node_values", albedo_.size() + normal_.size() + emission_.size() + tilePos_.size()},
             {"voxelizer_work", work_.size()},
+            {"top_cells", cellGrid_.size() + cellList_.size() + cellListNode_.size() + cellNodes_.size()},
             {"bookkeeping", counters_.size() + ranges_.size() + dispatch_.size() + drawArgs_.size()}};
 }
 
@@ -295,6 +301,10 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.alphaTest = settings.alphaTest ? 1u : 0u;
     paramValues_.maxEmission = maxEmission_;
     paramValues_.emissive = emissive_ ? 1u : 0u;
+    // Cells two levels above the leaves (at most kMaxCellLevel: their node map stays at 1 MB) build the
+    // levels above them; the fragments tag the last two (docs/performance.md has the measurements).
+    paramValues_.cellLevel =
+        L >= 3 ? std::min<std::uint32_t>(static_cast<std::uint32_t>(L) - 2, gpu::kMaxCellLevel) : 0;
     refuseIfNodesCannotFit(scene);
 
     for (int attempt = 0; attempt < 16; ++attempt) {
@@ -410,6 +420,7 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
         resetTree();
     }
     stats_.fragments = 0;
+    stats_.topCells = 0;
     for (std::size_t b = 0; b < batches_.size(); ++b) {
         if (b >= gpu::kMaxBatches)
             throw std::runtime_error("octree: more than " + std::to_string(gpu::kMaxBatches) +
@@ -432,7 +443,8 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
             bindBuild();
             setParams(batch, 0, 0);
             dispatchOne(prepare_);
-            for (std::uint32_t level = 0; level < L; ++level) subdivideLevel(batch, level);
+            for (std::uint32_t level = subdivideTopLevels(batch, count); level < L; ++level)
+                subdivideLevel(batch, level);
         }
         {
             platform::Profiler::Scope scope(profiler, kStageLeaves);
@@ -626,6 +638,62 @@ void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level) {
     const std::uint32_t next = gpu::rangeIndex(batch, level + 1);
     setParams(batch, level + 1, next);
     dispatch(initTiles_, gpu::slotNodes(next));  // a thread per node of the new tiles
+}
+
+void OctreeBuilder::ensureCellCapacity(std::size_t cells) {
+    if (cells <= cellCapacity_ && cellList_) return;
+    cellCapacity_ = cells;
+    cellList_ = gl::Buffer(cells * sizeof(gpu::VoxelFragment), nullptr, 0, "octree.cellList");
+    cellListNode_ = gl::Buffer(cells * sizeof(std::uint32_t), nullptr, 0, "octree.cellListNode");
+}
+
+// The levels above cellLevel from the batch's occupied cells there (shaders/voxel/cells.glsl says why), then
+// each fragment's node at cellLevel - 1 from the cells' map. Returns the first level the fragments tag.
+std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32_t fragments) {
+    const std::uint32_t k = paramValues_.cellLevel;
+    if (k == 0) return 0;
+    if (cellGridLevel_ != k || !cellGrid_) {
+        cellGridLevel_ = k;
+        cellGrid_ = gl::Buffer(std::max<std::size_t>(16, (std::size_t(1) << (3 * k)) / 8), nullptr, 0,
+                               "octree.cellGrid");
+        cellNodes_ = gl::Buffer((std::size_t(1) << (3 * (k - 1))) * sizeof(std::uint32_t), nullptr, 0,
+                                "octree.cellNodes");
+    }
+    cellGrid_.clearToZero();
+    cellGrid_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboOccupancy);
+    cellNodes_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCellNodes);
+    setParams(batch, 0, 0);
+    dispatch(markCells_, gpu::kSlotFragments);
+    // The cell list in the fragments' place; its length is counted past its end: grow and list again.
+    ensureCellCapacity(std::max<std::size_t>(cellCapacity_, 1u << 12));
+    const GLuint words = static_cast<GLuint>(std::max<std::size_t>((std::size_t(1) << (3 * k)) / 32, 1));
+    const GLuint groups = gl::groupCount(static_cast<int>(words), gpu::kGroupSize);
+    std::uint32_t cells = 0;
+    for (;;) {
+        const std::uint32_t counts[2] = {0, static_cast<std::uint32_t>(cellCapacity_)};
+        counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(counts), counts);
+        cellList_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments);
+        cellListNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
+        listCells_.use();
+        glDispatchCompute(std::min<GLuint>(groups, maxGroupsX_), (groups + maxGroupsX_ - 1) / maxGroupsX_, 1);
+        glMemoryBarrier(res::kOctreeBarriers);
+        cells = readCounter(offsetof(gpu::BuildCounters, fragmentCount));
+        if (cells <= cellCapacity_) break;
+        ensureCellCapacity(withRoom(cells));
+    }
+    dispatchOne(prepare_);
+    for (std::uint32_t level = 0; level < k; ++level) subdivideLevel(batch, level);
+    setParams(batch, k, 0);
+    dispatch(mapCells_, gpu::kSlotFragments);
+    // The fragments back, with their nodes at level k - 1.
+    const std::uint32_t counts[2] = {fragments, static_cast<std::uint32_t>(fragmentCapacity_)};
+    counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(counts), counts);
+    bindBuild();
+    cellNodes_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCellNodes);
+    dispatchOne(prepare_);
+    dispatch(takeCellNodes_, gpu::kSlotFragments);
+    stats_.topCells += cells;
+    return k;
 }
 
 // Each fragment of the batch adds its values to its leaf's integer sums.

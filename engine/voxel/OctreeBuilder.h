@@ -173,6 +173,8 @@ class OctreeBuilder {
     void refuseIfFragmentsCannotFit(std::size_t maxFragments) const;
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
     void subdivideLevel(std::uint32_t batch, std::uint32_t level);
+    std::uint32_t subdivideTopLevels(std::uint32_t batch, std::uint32_t fragments);
+    void ensureCellCapacity(std::size_t cells);
     void accumulateLeaves(std::uint32_t batch);
     bool growNodePoolIfFull(const gpu::BuildCounters& c);
     bool growSpillIfFull(const gpu::BuildCounters& c);
@@ -183,7 +185,8 @@ class OctreeBuilder {
 
     gl::ProgramRegistry& registry_;
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
-        tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_;
+        tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_, markCells_, listCells_,
+        mapCells_, takeCellNodes_;
     float maxEmission_ = 1.0f;
     bool emissive_ = false;
     double projectedArea_ = 0.0;  // octree::projectedArea of the scene
@@ -203,6 +206,11 @@ class OctreeBuilder {
     gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
     gl::Buffer spill_;  // LeafSpill entries
+    // The top levels' cells (subdivideTopLevels): the grid's bits, the list and its nodes, the parents'
+    // nodes.
+    gl::Buffer cellGrid_, cellList_, cellListNode_, cellNodes_;
+    std::size_t cellCapacity_ = 0;
+    std::uint32_t cellGridLevel_ = 0;
     std::size_t spillCapacity_ = 0;
     std::size_t fragmentCapacity_ = 0, nodeCapacity_ = 0;
     std::vector<res::DrawRange> batches_;

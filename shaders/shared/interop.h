@@ -291,7 +291,9 @@ SVOGI_CONST(uint, kSsboTileData, 27u);
 SVOGI_CONST(uint, kSsboTraceCounts, 28u);   // svogi bench --count: the trace's cost counters
 SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
 SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread trace traces this frame (TraceList)
-SVOGI_CONST(uint, kSsboOccupancy, 31u);     // the up-front node check: a bit per voxel of a coarser grid
+SVOGI_CONST(uint, kSsboOccupancy, 31u);     // a bit per voxel of a coarser grid: the node check, the top cells
+SVOGI_CONST(uint, kSsboCellNodes, 21u);     // the top cells' parents' nodes, a word per cell of cellLevel - 1
+SVOGI_CONST(uint, kMaxCellLevel, 7u);       // 128^3 cells: a 256 KB grid, a 1 MB node map
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
@@ -308,6 +310,12 @@ struct VoxelFragment {
     uint normal;    // x, y, z as signed 8-bit (kNormalQuant); the top byte z >> 10
     uint emission;  // r | g << 10 | b << 20 in units of maxEmission / kEmissionQuant
 };
+SVOGI_FN uint fragmentPosWord(uvec3 v) {
+    return v.x | (v.y << 11u) | ((v.z & 1023u) << 22u);
+}
+SVOGI_FN uint fragmentPosHighBits(uvec3 v) {  // in the normal's top byte
+    return (v.z >> 10u) << 24u;
+}
 SVOGI_FN uvec3 fragmentPosition(VoxelFragment f) {
     return uvec3(f.pos & 2047u, (f.pos >> 11) & 2047u, (f.pos >> 22) | ((f.normal >> 24) << 10));
 }
@@ -373,7 +381,8 @@ struct OctreeParams {
     uint range;         // rangeIndex(batch, level) of the nodes it walks
     uint maxGroupsX;    // work groups per dimension (larger dispatches wrap into y)
     uint emissive;      // 0/1: some material emits (else the emission sums are not allocated)
-    uint _pad0, _pad1;  // std140 rounds the struct to 16 bytes
+    uint cellLevel;     // the levels above it are built from the batch's occupied cells there (0: none)
+    uint _pad1;         // std140 rounds the struct to 16 bytes
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------

@@ -11,9 +11,9 @@ uvec3 unswizzle(uvec3 v, uint axis) { return axis == 0u ? v.zxy : (axis == 1u ? 
 #ifndef SVOGI_OCCUPANCY
 void storeFragment(uint i, uvec3 voxel, uint albedo, uint normal, uint emission) {
     if (i >= counters.fragmentCapacity) return;  // counted: the build grows the list and redoes the batch
-    fragments[i].pos = voxel.x | (voxel.y << 11) | ((voxel.z & 1023u) << 22);
+    fragments[i].pos = fragmentPosWord(voxel);
     fragments[i].albedo = albedo;
-    fragments[i].normal = (normal & 0xFFFFFFu) | ((voxel.z >> 10) << 24);
+    fragments[i].normal = (normal & 0xFFFFFFu) | fragmentPosHighBits(voxel);
     fragments[i].emission = emission;
 }
 #endif
