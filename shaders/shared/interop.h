@@ -291,9 +291,9 @@ SVOGI_CONST(uint, kSsboTileData, 27u);
 SVOGI_CONST(uint, kSsboTraceCounts, 28u);   // svogi bench --count: the trace's cost counters
 SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
 SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread trace traces this frame (TraceList)
-SVOGI_CONST(uint, kSsboOccupancy, 31u);     // a bit per voxel of a coarser grid: the node check, the top cells
-SVOGI_CONST(uint, kSsboCellNodes, 21u);     // the top cells' parents' nodes, a word per cell of cellLevel - 1
-SVOGI_CONST(uint, kMaxCellLevel, 7u);       // 128^3 cells: a 256 KB grid, a 1 MB node map
+SVOGI_CONST(uint, kSsboOccupancy, 31u);  // a bit per voxel of a coarser grid: the node check, the top cells
+SVOGI_CONST(uint, kSsboCellNodes, 21u);  // the top cells' parents' nodes, a word per cell of cellLevel - 1
+SVOGI_CONST(uint, kMaxCellLevel, 7u);    // 128^3 cells: a 256 KB grid, a 1 MB node map
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
 // along x | y << 8 | z << 16 (the same both ways along an axis).
 SVOGI_CONST(uint, kTileDataWords, 7u);
