@@ -27,9 +27,13 @@ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     git diff --quiet -- assets/demo/mover.gltf ||
         { echo "validate-gltf: assets/demo/mover.gltf differs from what scripts/make-demo-mover.py writes" >&2; exit 1; }
 fi
-# The animated files the tests write (a skinned and a morphed mesh), when the tests have run.
+# The scenes the tests write, when the tests have run: the well-formed ones of the import tests (the rest of
+# that folder, and cli/, are broken on purpose), and every file of the folders that hold only well-formed ones.
 written=()
 for f in skinned morph clock; do
     if [ -f "$build_dir/test-output/import/$f.gltf" ]; then written+=("$build_dir/test-output/import/$f.gltf"); fi
+done
+for d in alpha-mask animation limits octree punctual raytracer shaders; do
+    for f in "$build_dir/test-output/$d"/*.gltf; do [ -f "$f" ] && written+=("$f"); done
 done
 node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf "${written[@]}"
