@@ -48,6 +48,6 @@ for t in 3.5 4.5 5.5; do
   "$svogi" render --add assets/demo/mover.gltf --time $t --eye 7,5,0 --target -3,0,0 --size 480x270 \
     --out "$img/sponza-moving-$t.png" --log-level warn >/dev/null
 done
-git status --short "$img"
 # The rebuild's stages against c312465, from the JSON that scripts/bench-rebuild.sh wrote (docs/performance.md).
 python3 scripts/plot-rebuild.py docs/bench/rebuild-2026-12-17-cells "$img/rebuild-stages.svg"
+git status --short "$img"
