@@ -38,8 +38,7 @@ struct FrameOptions {
                 {.key = "trace",
                  .label = "trace resolution",
                  .help = "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half "
-                         "in an "
-                         "interactive window on a software renderer, else full)",
+                         "in an interactive window on a software renderer, else full)",
                  .cli = "trace",
                  .choices = "auto|full|half"}),
             settings::field<&FrameOptions::pose>(

@@ -728,7 +728,8 @@ bool OctreeBuilder::growNodePoolIfFull(const gpu::BuildCounters& c) {
 // again). The misses count fragments, not leaves, so the table grows at least enough, and at least twofold.
 bool OctreeBuilder::growSpillIfFull(const gpu::BuildCounters& c) {
     if (c.spillMisses == 0) return false;
-    const std::size_t maxEntries = maxBlockBytes_ / sizeof(gpu::LeafSpill);
+    // The table's capacity is a power of two (the hash masks with it): the largest one a storage block holds.
+    const std::size_t maxEntries = std::bit_floor(maxBlockBytes_ / sizeof(gpu::LeafSpill));
     const std::size_t wanted = std::max(
         2 * spillCapacity_, std::bit_ceil(2 * (static_cast<std::size_t>(c.spillCount) + c.spillMisses)));
     if (spillCapacity_ >= maxEntries)
@@ -739,7 +740,7 @@ bool OctreeBuilder::growSpillIfFull(const gpu::BuildCounters& c) {
                        std::to_string(std::min(wanted, maxEntries)) + " entries";
     spdlog::info("octree: {}", stats_.lastEvent);
     ++stats_.spillGrows;
-    ensureSpillCapacity(std::min(wanted, std::bit_floor(maxEntries)));
+    ensureSpillCapacity(std::min(wanted, maxEntries));
     return true;
 }
 

@@ -454,6 +454,20 @@ TEST_F(Octree, TheNodeCheckBoundsTheTreeFromBelow) {
     cases.push_back({scene::loadScene(kAssets / "scenes/cornell-sun.gltf"), 6, true, "cornell-sun 64^3"});
     cases.push_back({test::sponza(), 7, false, "sponza 128^3, alpha test off"});
     cases.push_back({test::sponza(), 7, true, "sponza 128^3"});
+    {
+        // A floor, and a wall that the alpha test cuts away whole (alpha 0 under a cutoff of 0.5): the check
+        // must not count the wall's voxels, which the tree does not have.
+        test::GltfWriter w;
+        const int floor = w.addMaterial({});
+        test::TestMaterial clear;
+        clear.baseColor = {0.8f, 0.8f, 0.8f, 0.0f};
+        clear.alphaMask = true;
+        const int wall = w.addMaterial(clear);
+        w.addQuad({-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}, floor);
+        w.addQuad({-1, 0, 0}, {1, 0, 0}, {1, 1.5f, 0}, {-1, 1.5f, 0}, wall);
+        cases.push_back({scene::loadScene(w.write(test::testOutputDir("octree"), "cut-wall")), 6, true,
+                         "a wall the alpha test cuts away"});
+    }
     for (auto& c : cases) {
         OctreeRig rig(c.scene, c.levels);
         rig.builder.settings.alphaTest = c.alphaTest;
