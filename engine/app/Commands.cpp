@@ -409,6 +409,7 @@ int runBench(const BenchOptions& o) {
                       {"full_octree", mem.fullOctree},
                       {"fragment_list", mem.fragmentList},
                       {"svo", mem.svo},
+                      {"top_map", mem.topMap},
                       {"working", mem.working}};
     for (const auto& part : renderer.octree().workingSet())
         j["memory_mb"]["working_parts"][part.name] = static_cast<double>(part.bytes) / (1 << 20);

@@ -16,6 +16,7 @@ namespace {
 constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                                  GL_TEXTURE_FETCH_BARRIER_BIT | GL_COMMAND_BARRIER_BIT;
 constexpr float kPi = 3.14159265358979f;
+constexpr std::uint32_t kDefaultTreeSteps = 8u - gpu::topMapLevel(8u);
 }  // namespace
 
 void GiPass::drawUi() {
@@ -30,18 +31,35 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
     : registry_(programs),
       inject_({{GL_COMPUTE_SHADER, "gi/inject.comp"}}),
       radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
-      trace_({{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}),
       upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}),
       reproject_({{GL_COMPUTE_SHADER, "gi/reproject.comp"}}),
       fillHoles_({{GL_COMPUTE_SHADER, "gi/fill_holes.comp"}}) {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_, &fillHoles_})
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
         registry_.add(p);
+    // Built now, so that a shader error shows at start: the steps of every tree up to 256^3.
+    traceProgram(static_cast<int>(kDefaultTreeSteps), false);
+}
+
+gl::Program& GiPass::traceProgram(int steps, bool counting) {
+    TraceVariant& v = trace_[counting ? 1 : 0];
+    if (!v.program || v.steps != steps) {
+        std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps)};
+        if (counting) defines.push_back("SVOGI_COUNT=1");
+        auto program = std::make_unique<gl::Program>(
+            std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}, defines);
+        if (v.program) registry_.remove(v.program.get());
+        v.program = std::move(program);
+        v.steps = steps;
+        registry_.add(v.program.get());
+    }
+    return *v.program;
 }
 
 GiPass::~GiPass() {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &trace_, &upsample_, &reproject_, &fillHoles_})
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
         registry_.remove(p);
-    if (traceCounting_) registry_.remove(traceCounting_.get());
+    for (TraceVariant& v : trace_)
+        if (v.program) registry_.remove(v.program.get());
 }
 
 void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
@@ -235,19 +253,14 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         coneParams_.bind(gpu::kUboPassExtra);
         tree.bindForReading();
         gbuffer.bindForReading();
-        gl::Program* program = &trace_;
+        const std::uint32_t levels = static_cast<std::uint32_t>(tree.levels());
+        gl::Program* program = &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_);
         if (counting_) {
-            if (!traceCounting_) {
-                traceCounting_ = std::make_unique<gl::Program>(
-                    std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}},
-                    std::vector<std::string>{"SVOGI_COUNT=1"});
-                registry_.add(traceCounting_.get());
+            if (!counts_)
                 counts_ = gl::Buffer(2 * gpu::kCountSlots * sizeof(std::uint32_t), nullptr,
                                      GL_DYNAMIC_STORAGE_BIT, "gi.traceCounts");
-            }
             counts_.clearToZero();
             counts_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceCounts);
-            program = traceCounting_.get();
         }
         glBindImageTexture(gpu::kImageDiffuseOut, diffuseTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);

@@ -232,13 +232,21 @@ class GiPass {
 
   private:
     void readCosts();
+    // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with or without the
+    // cost counters; rebuilt when the tree's depth asks for other steps.
+    gl::Program& traceProgram(int steps, bool counting);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
                           int treeLevels, const glm::mat4& viewProj, platform::Profiler& profiler);
 
     gl::ProgramRegistry& registry_;
-    gl::Program inject_, radianceMipmap_, trace_, upsample_, reproject_, fillHoles_;
+    gl::Program inject_, radianceMipmap_, upsample_, reproject_, fillHoles_;
+    struct TraceVariant {
+        int steps = 0;
+        std::unique_ptr<gl::Program> program;
+    };
+    TraceVariant trace_[2];                            // [counting]
     gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;
@@ -260,7 +268,6 @@ class GiPass {
     std::uint32_t spreadFrame_ = 0;
     bool historyValid_ = false;
     bool counting_ = false;
-    std::unique_ptr<gl::Program> traceCounting_;  // made on first use
     gl::Buffer counts_;
     TraceCosts costs_;
 };

@@ -26,7 +26,9 @@ MemoryReport memoryReport(const OctreeStats& s, std::size_t workingBytes) {
     m.fullOctree = (fullNodes * kResidentBytesPerNode + fullInterior * kTileRecordBytes) / MB;
     m.fragmentList = static_cast<double>(s.fragments) * kFragmentBytes / MB;
     const double interior = s.nodes > 0 ? static_cast<double>(s.nodes - 1) / 8.0 : 0.0;  // one tile each
-    m.svo = (static_cast<double>(s.nodes) * kResidentBytesPerNode + interior * kTileRecordBytes) / MB;
+    m.topMap = static_cast<double>(s.topMapEntries) * sizeof(std::uint32_t) / MB;
+    m.svo =
+        (static_cast<double>(s.nodes) * kResidentBytesPerNode + interior * kTileRecordBytes) / MB + m.topMap;
     m.working = static_cast<double>(workingBytes) / MB;
     return m;
 }

@@ -38,6 +38,7 @@ struct OctreeStats {
     const char* voxelizer = "";       // the voxelizer that made the fragments (compute | raster)
     std::uint64_t voxelizeTiles = 0;  // compute voxelizer: work tiles cut from large triangles
     int workGrows = 0;                // compute voxelizer: work-list grows this build
+    std::uint64_t topMapEntries = 0;  // words of the top map (gpu::topMapEntries), resident with the tree
     std::string lastEvent;            // human-readable note of the last grow/split, for the log and the UI
 };
 
@@ -46,7 +47,8 @@ struct MemoryReport {
     double denseTexture = 0;  // res^3 x bytes per leaf payload
     double fullOctree = 0;    // (8^(L+1) - 1) / 7 nodes x bytes per node
     double fragmentList = 0;  // fragments x bytes per fragment
-    double svo = 0;           // allocated nodes x resident bytes per node (what the tracer reads)
+    double svo = 0;           // everything the tracer reads: the nodes' resident bytes and the top map
+    double topMap = 0;        // of which the top map (the look-ups' index of the top levels)
     double working = 0;       // every other buffer the build holds (capacity, not use)
 };
 

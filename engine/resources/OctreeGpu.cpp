@@ -8,7 +8,8 @@ void OctreeGpu::bindForReading() const {
         {gpu::kSsboNodeChild, child},       {gpu::kSsboTilePos, tilePos},
         {gpu::kSsboLevelInfo, ranges},      {gpu::kSsboNodeAlbedo, albedo},
         {gpu::kSsboNodeNormal, normal},     {gpu::kSsboNodeEmission, emission},
-        {gpu::kSsboNodeRadiance, radiance}, {gpu::kSsboTileData, tileData}};
+        {gpu::kSsboNodeRadiance, radiance}, {gpu::kSsboTileData, tileData},
+        {gpu::kSsboTopMap, topMap}};
     for (const auto& [binding, buffer] : buffers) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer);
 }
 

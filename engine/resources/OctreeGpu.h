@@ -25,7 +25,7 @@ struct OctreeGpu {
     gpu::OctreeParams params{};       // the build's grid, dims and emission scale; batch.maxGroupsX
     GLuint paramsBlock = 0;           // a UBO holding `params`
     GLuint child = 0, tilePos = 0, ranges = 0, albedo = 0, normal = 0, emission = 0, radiance = 0,
-           tileData = 0;
+           tileData = 0, topMap = 0;
     GLuint fragments = 0;
     GLuint dispatchArgs = 0;  // glDispatchComputeIndirect records: gpu::slotNodes(range) per level range
     GLuint drawArgs = 0;      // glDrawArraysIndirect records, one per level range

@@ -67,13 +67,15 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       listCells_(compute("voxel/list_cells.comp")),
       mapCells_(compute("voxel/map_cells.comp")),
       takeCellNodes_(compute("voxel/take_cell_nodes.comp")),
+      topMap_(compute("voxel/top_map.comp")),
       maxEmission_(octree::maxEmission(scene)),
       emissive_(octree::emits(scene)),
       projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
-    for (gl::Program* p : {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_,
-                           &prepare_, &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_,
-                           &leafFinalize_, &mipmap_, &markCells_, &listCells_, &mapCells_, &takeCellNodes_})
+    for (gl::Program* p :
+         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
+          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
+          &listCells_, &mapCells_, &takeCellNodes_, &topMap_})
         registry_.add(p);
     GLint64 block = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
@@ -91,10 +93,26 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p :
-         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
-          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
-          &listCells_, &mapCells_, &takeCellNodes_, occupancyTriangles_.get(), occupancyTiles_.get()})
+    for (gl::Program* p : {&voxelize_,
+                           &voxelizeTriangles_,
+                           &voxelizeTiles_,
+                           &voxelizeTileArgs_,
+                           &reset_,
+                           &prepare_,
+                           &record_,
+                           &tag_,
+                           &allocate_,
+                           &initTiles_,
+                           &leafAccumulate_,
+                           &leafFinalize_,
+                           &mipmap_,
+                           &markCells_,
+                           &listCells_,
+                           &mapCells_,
+                           &takeCellNodes_,
+                           &topMap_,
+                           occupancyTriangles_.get(),
+                           occupancyTiles_.get()})
         if (p) registry_.remove(p);
 }
 
@@ -231,6 +249,7 @@ void OctreeBuilder::publishTree() {
     tree_.emission = emission_.id();
     tree_.radiance = radiance_.id();
     tree_.tileData = tileData_.id();
+    tree_.topMap = topMapBuffer_.id();
     tree_.fragments = fragments_.id();
     tree_.dispatchArgs = dispatch_.id();
     tree_.drawArgs = drawArgs_.id();
@@ -305,6 +324,10 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     // levels above them; the fragments tag the last two (docs/performance.md has the measurements).
     paramValues_.cellLevel =
         L >= 3 ? std::min<std::uint32_t>(static_cast<std::uint32_t>(L) - 2, gpu::kMaxCellLevel) : 0;
+    paramValues_.topMapLevel = gpu::topMapLevel(static_cast<std::uint32_t>(L));
+    const std::size_t topMapBytes = gpu::topMapEntries(static_cast<std::uint32_t>(L)) * sizeof(std::uint32_t);
+    if (topMapBuffer_.size() != topMapBytes)
+        topMapBuffer_ = gl::Buffer(topMapBytes, nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.topMap");
     refuseIfNodesCannotFit(scene);
 
     for (int attempt = 0; attempt < 16; ++attempt) {
@@ -458,6 +481,10 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
     const bool poolGrew = growNodePoolIfFull(counters);  // both may grow before the one rebuild
     if (growSpillIfFull(counters) || poolGrew) return false;
     stats_.spilledLeaves = counters.spillCount;
+    {
+        platform::Profiler::Scope scope(profiler, kStageBuild);
+        writeTopMap();
+    }
     {
         platform::Profiler::Scope scope(profiler, kStageLeaves);
         finalizeLeaves();
@@ -745,6 +772,24 @@ bool OctreeBuilder::growSpillIfFull(const gpu::BuildCounters& c) {
 }
 
 // Leaf sums to rounded means, over every batch's leaves.
+// The top map from the finished node graph: a thread per position of its levels.
+void OctreeBuilder::writeTopMap() {
+    bindBuild();
+    setParams(0, 0, 0);
+    topMapBuffer_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTopMap);
+    const std::uint32_t entries = gpu::topMapEntries(static_cast<std::uint32_t>(settings.levels));
+    stats_.topMapEntries = entries;
+    topMap_.use();
+    glDispatchCompute(gl::groupCount(static_cast<int>(entries), gpu::kGroupSize), 1, 1);
+    glMemoryBarrier(res::kOctreeBarriers);
+}
+
+std::vector<std::uint32_t> OctreeBuilder::readTopMap() const {
+    std::vector<std::uint32_t> map(topMapBuffer_.size() / sizeof(std::uint32_t));
+    topMapBuffer_.download(0, topMapBuffer_.size(), map.data());
+    return map;
+}
+
 void OctreeBuilder::finalizeLeaves() {
     bindBuild();
     dispatchLevel(leafFinalize_, static_cast<std::uint32_t>(settings.levels));
@@ -869,6 +914,7 @@ void OctreeBuilder::drawUi() {
         row("full octree", m.fullOctree);
         row("voxel fragment list", m.fragmentList);
         row("SVO (resident)", m.svo);
+        row("  of which the top map", m.topMap);
         row("build working set", m.working);
         for (const auto& part : workingSet())
             row(("  " + std::string(part.name)).c_str(), static_cast<double>(part.bytes) / (1 << 20));

@@ -1,8 +1,8 @@
 #pragma once
 // The sparse voxel octree, rebuilt on the GPU every frame (Crassin & Green 2012), in named steps:
 //   reset the tree -> for each triangle batch: voxelize it into the fragment list, subdivide each level (tag,
-//   allocate, initialize), add its fragments to the leaves' sums -> turn the sums into leaf values ->
-//   mipmap to the interior nodes -> statistics.
+//   allocate, initialize), add its fragments to the leaves' sums -> index the top levels' nodes (the top
+//   map) -> turn the sums into leaf values -> mipmap to the interior nodes -> statistics.
 // Work sizes flow between levels through indirect dispatch; the CPU reads the fragment count after each
 // batch's voxelization and the tile count at the end, to detect overflow. An overflowing fragment list grows
 // (up to the storage-block limit, then the triangles are split into batches that share one tree), an
@@ -144,6 +144,7 @@ class OctreeBuilder {
     // For tests and tools (synchronous read-backs).
     octree::OctreeSnapshot readBack() const;
     std::vector<gpu::VoxelFragment> readFragments() const;  // the last batch's list
+    std::vector<std::uint32_t> readTopMap() const;          // gpu::topMapEntries words
     std::uint32_t readFragmentCount() const;                // fragments in the list (the last batch)
     const std::optional<NodeCheck>& nodeCheck() const { return nodeCheck_; }  // the last one run
 
@@ -179,6 +180,7 @@ class OctreeBuilder {
     bool growNodePoolIfFull(const gpu::BuildCounters& c);
     bool growSpillIfFull(const gpu::BuildCounters& c);
     void ensureSpillCapacity(std::size_t entries);
+    void writeTopMap();
     void finalizeLeaves();
     void mipmap();
     void collectStatistics();
@@ -186,7 +188,7 @@ class OctreeBuilder {
     gl::ProgramRegistry& registry_;
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
         tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_, markCells_, listCells_,
-        mapCells_, takeCellNodes_;
+        mapCells_, takeCellNodes_, topMap_;
     float maxEmission_ = 1.0f;
     bool emissive_ = false;
     double projectedArea_ = 0.0;  // octree::projectedArea of the scene
@@ -202,8 +204,9 @@ class OctreeBuilder {
     gl::Buffer work_;  // the compute voxelizer's work tiles
     std::size_t workCapacity_ = 0;
     gl::Buffer child_, tilePos_, albedo_, normal_, emission_;
-    gl::Buffer radiance_;  // resident with child_: leaf radiance from light injection
-    gl::Buffer tileData_;  // resident: interior nodes' directional opacity and radiance, per child tile
+    gl::Buffer radiance_;      // resident with child_: leaf radiance from light injection
+    gl::Buffer tileData_;      // resident: interior nodes' directional opacity and radiance, per child tile
+    gl::Buffer topMapBuffer_;  // resident: the top levels' nodes by position (shared/interop.h)
     std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
     gl::Buffer spill_;  // LeafSpill entries
     // The top levels' cells (subdivideTopLevels): the grid's bits, the list and its nodes, the parents'

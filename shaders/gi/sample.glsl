@@ -20,27 +20,54 @@ layout(std430, binding = kSsboNodeChild) readonly buffer ChildBlockR { uint node
 layout(std430, binding = kSsboNodeRadiance) readonly buffer RadianceBlockR { uint nodeRadiance[]; };
 layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint tileData[]; };
 #endif
+layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[]; };
+
+// Levels a look-up descends below the top map: the program that knows its tree's levels says how many
+// (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree.
+#ifndef SVOGI_DESCENT_STEPS
+#define SVOGI_DESCENT_STEPS 5
+#endif
 
 // The node at `level` that contains level-local coordinate q, or kInvalidNode when that space is empty;
-// `reached`: the level of the deepest node on the way (the parent of the empty slot). The descent is written
-// out rather than looped: llvmpipe gives all the loops of one shader invocation a single budget of 65535
+// `reached`: the level of the deepest node on the way (the parent of the empty slot). One word of the top map
+// gives the node at min(level, topMapLevel); the levels below are descended. The descent is written out
+// rather than looped: llvmpipe gives all the loops of one shader invocation a single budget of 65535
 // iterations and then quietly ends every loop, so descents inside the cone march would spend it and cut the
-// later cones short (darker pixels with many or narrow cones). Levels 1 .. 11: kMaxLevels - 1.
-#define SVOGI_DESCEND(l)                                                  \
-    if (level >= l) {                                                     \
+// later cones short (darker pixels with many or narrow cones). And llvmpipe runs every written-out step,
+// needed or not, so there are only as many as the tree has levels below the map.
+#define SVOGI_DESCEND(i)                                                  \
+    if (level >= top + i) {                                               \
         SVOGI_TALLY(kCountLevels, 1);                                     \
         SVOGI_TALLY(kCountWords, 1);                                      \
         uint tile = childTile(nodeChild[node]);                           \
         if (tile == 0u) return kInvalidNode;                              \
-        node = tile * 8u + octantOf(q >> (level - l));                    \
-        reached = l;                                                      \
+        node = tile * 8u + octantOf(q >> (level - top - i));              \
+        reached = top + i;                                                \
     }
 uint descend(uvec3 q, uint level, out uint reached) {
     SVOGI_TALLY(kCountDescents, 1);
-    uint node = 0u;
-    reached = 0u;
-    SVOGI_DESCEND(1u) SVOGI_DESCEND(2u) SVOGI_DESCEND(3u) SVOGI_DESCEND(4u) SVOGI_DESCEND(5u) SVOGI_DESCEND(6u)
-    SVOGI_DESCEND(7u) SVOGI_DESCEND(8u) SVOGI_DESCEND(9u) SVOGI_DESCEND(10u) SVOGI_DESCEND(11u)
+    SVOGI_TALLY(kCountWords, 1);
+    uint top = min(level, octree.topMapLevel);
+    uvec3 t = q >> (level - top);
+    uint node = topMap[topMapOffset(top) + t.x + (t.y << top) + (t.z << (2u * top))];
+    if ((node & kTopMapEmpty) != 0u) {
+        reached = node & kTopMapReachedMask;
+        return kInvalidNode;
+    }
+    reached = top;
+    SVOGI_DESCEND(1u)
+#if SVOGI_DESCENT_STEPS >= 2
+    SVOGI_DESCEND(2u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 3
+    SVOGI_DESCEND(3u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 4
+    SVOGI_DESCEND(4u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 5
+    SVOGI_DESCEND(5u)
+#endif
     return node;
 }
 #undef SVOGI_DESCEND

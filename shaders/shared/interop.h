@@ -17,7 +17,7 @@ using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
 using uvec3 = glm::uvec3;
 #define SVOGI_CONST(type, name, value) inline constexpr type name = value
-#define SVOGI_FN inline  // a helper written once in the common subset of C++ and GLSL
+#define SVOGI_FN constexpr  // a helper written once in the common subset of C++ and GLSL
 #else
 #define SVOGI_CONST(type, name, value) const type name = value
 #define SVOGI_FN
@@ -299,6 +299,27 @@ SVOGI_CONST(uint, kMaxCellLevel, 7u);    // 128^3 cells: a 256 KB grid, a 1 MB n
 SVOGI_CONST(uint, kTileDataWords, 7u);
 SVOGI_CONST(uint, kTileOpacityWord, 6u);
 
+// The top map (kSsboTopMap): the node at every position of levels 0 .. topMapLevel, dense, level after level
+// (level l from topMapOffset(l) on, position x + y 2^l + z 4^l). A look-up reads one word there and descends
+// only the levels below topMapLevel, instead of every level from the root: a cone step's 64 look-ups were
+// half of the trace (docs/performance.md). Where a position has no node (an ancestor has no children), the
+// word is kTopMapEmpty | the deepest level on its way that has one. Built after the tree, read by the tracer.
+SVOGI_CONST(uint, kSsboTopMap, 22u);
+SVOGI_CONST(uint, kMaxTopMapLevel, 6u);  // 64^3 positions at the deepest: 1.1 MB over the levels
+SVOGI_CONST(uint, kTopMapEmpty, 0x80000000u);
+SVOGI_CONST(uint, kTopMapReachedMask, 0xFFu);
+// Two levels above the leaves, at most kMaxTopMapLevel: the descents below it are what the tracer unrolls.
+SVOGI_FN uint topMapLevel(uint levels) {
+    uint k = levels > 2u ? levels - 2u : 0u;
+    return k < kMaxTopMapLevel ? k : kMaxTopMapLevel;
+}
+SVOGI_FN uint topMapOffset(uint level) {
+    return ((1u << (3u * level)) - 1u) / 7u;
+}
+SVOGI_FN uint topMapEntries(uint levels) {
+    return topMapOffset(topMapLevel(levels) + 1u);
+}
+
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
 
@@ -382,7 +403,7 @@ struct OctreeParams {
     uint maxGroupsX;    // work groups per dimension (larger dispatches wrap into y)
     uint emissive;      // 0/1: some material emits (else the emission sums are not allocated)
     uint cellLevel;     // the levels above it are built from the batch's occupied cells there (0: none)
-    uint _pad1;         // std140 rounds the struct to 16 bytes
+    uint topMapLevel;   // the top map's deepest level (topMapLevel(levels))
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------

@@ -340,6 +340,66 @@ TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
     std::printf("\n");
 }
 
+// The top map against the tree read back: a position holds a node exactly where its parent has children,
+// in the octant the position says; elsewhere the level of the deepest node on its way. One tree of one
+// batch, one of several (the tiles of later batches lie elsewhere in the pool).
+void expectTopMapMatchesTree(const voxel::OctreeBuilder& builder, const char* what) {
+    const octree::OctreeSnapshot s = builder.readBack();
+    const std::uint32_t levels = static_cast<std::uint32_t>(s.levels);
+    const std::uint32_t top = gpu::topMapLevel(levels);
+    const std::vector<std::uint32_t> map = builder.readTopMap();
+    ASSERT_EQ(map.size(), gpu::topMapEntries(levels)) << what;
+    auto interior = [&](std::uint32_t level, glm::uvec3 p) {
+        const auto it = s.nodes[level].find(octree::OctreeSnapshot::key(p));
+        return it != s.nodes[level].end() && it->second.interior;
+    };
+    auto exists = [&](std::uint32_t level, glm::uvec3 p) {
+        return level == 0 || interior(level - 1, p >> 1u);
+    };
+    std::unordered_set<std::uint32_t> seen;
+    std::uint64_t nodes = 0, empty = 0, wrong = 0;
+    for (std::uint32_t level = 0; level <= top; ++level) {
+        const std::uint32_t n = 1u << level;
+        for (std::uint32_t z = 0; z < n; ++z)
+            for (std::uint32_t y = 0; y < n; ++y)
+                for (std::uint32_t x = 0; x < n; ++x) {
+                    const glm::uvec3 p(x, y, z);
+                    const std::uint32_t word =
+                        map[gpu::topMapOffset(level) + x + (y << level) + (z << (2 * level))];
+                    if (exists(level, p)) {
+                        ++nodes;
+                        const bool ok = (word & gpu::kTopMapEmpty) == 0 &&
+                                        (word & 7u) == ((x & 1u) | ((y & 1u) << 1) | ((z & 1u) << 2)) &&
+                                        seen.insert(word).second && (level > 0 || word == 0);
+                        wrong += ok ? 0 : 1;
+                        continue;
+                    }
+                    ++empty;
+                    std::uint32_t reached = level - 1;
+                    while (!exists(reached, p >> (level - reached))) --reached;
+                    wrong += word == (gpu::kTopMapEmpty | reached) ? 0 : 1;
+                }
+    }
+    std::printf("%s: top map to level %u: %llu nodes, %llu empty positions\n", what, top,
+                static_cast<unsigned long long>(nodes), static_cast<unsigned long long>(empty));
+    EXPECT_EQ(wrong, 0u) << what;
+    EXPECT_GT(nodes, 0u) << what;
+    EXPECT_GT(empty, 0u) << what;
+}
+
+TEST_F(Octree, TheTopMapHoldsTheTopLevelsNodes) {
+    OctreeRig rig(test::sponza(), 7);
+    rig.build();
+    expectTopMapMatchesTree(rig.builder, "sponza 128^3");
+    const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-emissive.gltf");
+    OctreeRig batched(s, 6);
+    batched.builder.settings.maxFragmentCapacity = 8192;
+    batched.build();
+    EXPECT_GT(batched.builder.stats().batches, 1);
+    expectTopMapMatchesTree(batched.builder, "cornell-emissive 64^3 in batches");
+    EXPECT_NEAR(batched.builder.memory().topMap, gpu::topMapEntries(6) * 4.0 / (1 << 20), 1e-12);
+}
+
 TEST_F(Octree, RebuildsAreIdentical) {
     OctreeRig rig(test::sponza(), 7);
     rig.build();

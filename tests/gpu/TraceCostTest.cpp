@@ -16,7 +16,8 @@ struct Traced {
 };
 
 Traced trace(gi::Footprint footprint, bool counting) {
-    const scene::Scene s = scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    const scene::Scene s =
+        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
     r.gi().settings.footprint = footprint;
@@ -42,8 +43,11 @@ TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
     for (const auto* k : {&c.diffuse, &c.specular}) {
         EXPECT_GT(k->steps, 1.0);
         EXPECT_GE(k->descents, k->steps);  // a step looks up 8 nodes (or skips empty ones in the axis march)
-        EXPECT_GT(k->levels, k->descents);  // look-ups below the root go down levels
-        EXPECT_GE(k->words, k->levels);     // each level read one child word, then the node's values
+        // A look-up reads a word of the top map, then goes down at most the levels below it (a child word
+        // each), then reads the node's values.
+        EXPECT_GT(k->levels, 0.0);
+        EXPECT_LE(k->levels, k->descents * (6 - gpu::topMapLevel(6)));
+        EXPECT_GT(k->words, k->descents + k->levels);
     }
     EXPECT_DOUBLE_EQ(c.diffuse.fetches, 4.0);  // depth, normal, albedo, material
     EXPECT_DOUBLE_EQ(c.specular.fetches, 0.0);
