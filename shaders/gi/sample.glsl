@@ -91,18 +91,23 @@ struct Sample {
 // (|dir_axis| / max |dir|): a ray meets a wall it crosses whatever its angle, and a ray that runs along a
 // floor does not. The squared-component blend of opacities made a wall seen at 45 degrees half transparent,
 // which let light through walls into closed rooms.
-Sample nodeSample(uint node, vec3 dir, uint level) {
+// Leaves and interior nodes apart (nodeSample picks): a trilinear sum, whose 8 nodes share a level, runs one
+// of them; llvmpipe would run both for every node where the choice is made per node (11 % of the trace).
+Sample leafSample(uint node, vec3 dir) {
     Sample s = Sample(vec3(0.0), 0.0);
     if (node == kInvalidNode) return s;
     SVOGI_TALLY(kCountWords, 1);
     uint word = nodeChild[node];
-    uint tile = childTile(word);
-    if (level == octree.levels) {
-        float a = float(nodeOpacity(word)) / 255.0;
-        SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
-        if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
-        return s;
-    }
+    float a = float(nodeOpacity(word)) / 255.0;
+    SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
+    if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
+    return s;
+}
+Sample interiorSample(uint node, vec3 dir) {
+    Sample s = Sample(vec3(0.0), 0.0);
+    if (node == kInvalidNode) return s;
+    SVOGI_TALLY(kCountWords, 1);
+    uint tile = childTile(nodeChild[node]);
     if (tile == 0u) return s;  // an empty interior slot
     uint base = tile * kTileDataWords;
     SVOGI_TALLY(kCountWords, 1);
@@ -121,6 +126,9 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     s.opacity = max(crossing.x, max(crossing.y, crossing.z));
     s.radiance *= s.opacity / weight;  // premultiplied by the opacity along dir
     return s;
+}
+Sample nodeSample(uint node, vec3 dir, uint level) {
+    return level == octree.levels ? leafSample(node, dir) : interiorSample(node, dir);
 }
 
 // Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
@@ -162,19 +170,26 @@ Sample sampleLevel(vec3 p, uint level, vec3 apex) {
     float used = 0.0;
     // How far a node reaches from its centre along the plane's normal.
     float reach = 0.5 * size * (abs(gPlaneNormal.x) + abs(gPlaneNormal.y) + abs(gPlaneNormal.z));
-    for (uint i = 0u; i < 8u; ++i) {
-        ivec3 o = ivec3(octantOffset(i));
-        float w = trilinearWeight(f, o);
-        if (w <= 0.0) continue;
-        vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;
-        if (gClipBehind && dot(centre - gPlanePoint, gPlaneNormal) < reach) continue;
-        used += w;
-        vec3 seen = centre - apex;
-        float len = length(seen);
-        Sample s = nodeSample(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0), level);
-        acc.radiance += w * s.radiance;
-        acc.opacity += w * s.opacity;
+#define SVOGI_TRILINEAR(sampleFn)                                                                           \
+    for (uint i = 0u; i < 8u; ++i) {                                                                       \
+        ivec3 o = ivec3(octantOffset(i));                                                                  \
+        float w = trilinearWeight(f, o);                                                                   \
+        if (w <= 0.0) continue;                                                                            \
+        vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;                                          \
+        if (gClipBehind && dot(centre - gPlanePoint, gPlaneNormal) < reach) continue;                      \
+        used += w;                                                                                         \
+        vec3 seen = centre - apex;                                                                         \
+        float len = length(seen);                                                                          \
+        Sample s = sampleFn(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0));       \
+        acc.radiance += w * s.radiance;                                                                    \
+        acc.opacity += w * s.opacity;                                                                      \
     }
+    if (level == octree.levels) {  // the same for all 8: a loop of either kind
+        SVOGI_TRILINEAR(leafSample)
+    } else {
+        SVOGI_TRILINEAR(interiorSample)
+    }
+#undef SVOGI_TRILINEAR
     if (gClipBehind && used > 0.0) {
         acc.radiance /= used;
         acc.opacity /= used;
@@ -242,7 +257,7 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
         if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) continue;
         // Seen along the ray, not from sp: at this range the node's centre says little about where its
         // surface lies.
-        Sample s = nodeSample(node, dir, level);
+        Sample s = leafSample(node, dir);
         acc.radiance += w * s.radiance;
         acc.opacity += w * s.opacity;
     }
@@ -307,7 +322,7 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
             k = max(k, ceil((tExit - startDist) / stride) - 1.0);
             continue;
         }
-        transmit *= 1.0 - nodeSample(node, dir, level).opacity;
+        transmit *= 1.0 - interiorSample(node, dir).opacity;  // level < L
         if (transmit < wallTransmittance) return t;
     }
     return maxDist;
