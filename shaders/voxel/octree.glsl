@@ -88,6 +88,9 @@ uint packRgb9e5(vec3 rgb) {
 }
 
 vec3 unpackRgb9e5(uint v) {
-    int e = int(v >> 27) - 15 - 9;
-    return vec3(float(v & 511u), float((v >> 9) & 511u), float((v >> 18) & 511u)) * exp2(float(e));
+    int e = int(v >> 27) - 15 - 9;  // -24 .. 7
+    // 2^e built from its bits: the same value, but llvmpipe computes exp2 with a polynomial for the fraction
+    // even where there is none (4 % of the trace, which decodes three of these per interior node).
+    float scale = uintBitsToFloat(uint(e + 127) << 23);
+    return vec3(float(v & 511u), float((v >> 9) & 511u), float((v >> 18) & 511u)) * scale;
 }
