@@ -93,26 +93,12 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p : {&voxelize_,
-                           &voxelizeTriangles_,
-                           &voxelizeTiles_,
-                           &voxelizeTileArgs_,
-                           &reset_,
-                           &prepare_,
-                           &record_,
-                           &tag_,
-                           &allocate_,
-                           &initTiles_,
-                           &leafAccumulate_,
-                           &leafFinalize_,
-                           &mipmap_,
-                           &markCells_,
-                           &listCells_,
-                           &mapCells_,
-                           &takeCellNodes_,
-                           &topMap_,
-                           occupancyTriangles_.get(),
-                           occupancyTiles_.get()})
+    for (gl::Program* p :
+         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
+          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
+          &listCells_, &mapCells_, &takeCellNodes_, &topMap_})
+        registry_.remove(p);
+    for (gl::Program* p : {occupancyTriangles_.get(), occupancyTiles_.get()})
         if (p) registry_.remove(p);
 }
 
@@ -771,7 +757,6 @@ bool OctreeBuilder::growSpillIfFull(const gpu::BuildCounters& c) {
     return true;
 }
 
-// Leaf sums to rounded means, over every batch's leaves.
 // The top map from the finished node graph: a thread per position of its levels.
 void OctreeBuilder::writeTopMap() {
     bindBuild();
@@ -790,6 +775,7 @@ std::vector<std::uint32_t> OctreeBuilder::readTopMap() const {
     return map;
 }
 
+// Leaf sums to rounded means, over every batch's leaves.
 void OctreeBuilder::finalizeLeaves() {
     bindBuild();
     dispatchLevel(leafFinalize_, static_cast<std::uint32_t>(settings.levels));
