@@ -103,12 +103,10 @@ Sample leafSample(uint node, vec3 dir) {
     if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
     return s;
 }
-Sample interiorSample(uint node, vec3 dir) {
+// An interior node by its child tile (0: an empty slot, or no node), whose record holds its values.
+Sample interiorSampleOfTile(uint tile, vec3 dir) {
     Sample s = Sample(vec3(0.0), 0.0);
-    if (node == kInvalidNode) return s;
-    SVOGI_TALLY(kCountWords, 1);
-    uint tile = childTile(nodeChild[node]);
-    if (tile == 0u) return s;  // an empty interior slot
+    if (tile == 0u) return s;
     uint base = tile * kTileDataWords;
     SVOGI_TALLY(kCountWords, 1);
     vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
@@ -127,6 +125,12 @@ Sample interiorSample(uint node, vec3 dir) {
     s.radiance *= s.opacity / weight;  // premultiplied by the opacity along dir
     return s;
 }
+uint childTileOf(uint node) {
+    if (node == kInvalidNode) return 0u;
+    SVOGI_TALLY(kCountWords, 1);
+    return childTile(nodeChild[node]);
+}
+Sample interiorSample(uint node, vec3 dir) { return interiorSampleOfTile(childTileOf(node), dir); }
 Sample nodeSample(uint node, vec3 dir, uint level) {
     return level == octree.levels ? leafSample(node, dir) : interiorSample(node, dir);
 }
@@ -161,18 +165,20 @@ float trilinearWeight(vec3 f, ivec3 o) {
 vec3 gPlanePoint = vec3(0.0), gPlaneNormal = vec3(0.0);
 bool gClipBehind = false;
 
-Sample sampleLevel(vec3 p, uint level, vec3 apex) {
-    float size = octree.side / float(1u << level);
-    ivec3 b;
-    vec3 f;
-    trilinearCell(p, level, b, f);
-    Sample acc = Sample(vec3(0.0), 0.0);
-    float used = 0.0;
-    // How far a node reaches from its centre along the plane's normal.
-    float reach = 0.5 * size * (abs(gPlaneNormal.x) + abs(gPlaneNormal.y) + abs(gPlaneNormal.z));
-#define SVOGI_TRILINEAR(sampleFn)                                                                           \
+// The trilinear sum of `level` around p. SVOGI_TRILINEAR(NODE, SAMPLE, KEEP) is its loop: NODE finds node i
+// (at offset o from the lowest, b), SAMPLE reads it, KEEP runs for every i before any is skipped.
+#define SVOGI_TRILINEAR(NODE, SAMPLE, KEEP)                                                                \
+    float size = octree.side / float(1u << level);                                                         \
+    vec3 f;                                                                                                \
+    trilinearCell(p, level, b, f);                                                                         \
+    Sample acc = Sample(vec3(0.0), 0.0);                                                                   \
+    float used = 0.0;                                                                                      \
+    /* How far a node reaches from its centre along the plane's normal. */                                 \
+    float reach = 0.5 * size * (abs(gPlaneNormal.x) + abs(gPlaneNormal.y) + abs(gPlaneNormal.z));          \
     for (uint i = 0u; i < 8u; ++i) {                                                                       \
         ivec3 o = ivec3(octantOffset(i));                                                                  \
+        uint node = NODE;                                                                                  \
+        KEEP;                                                                                              \
         float w = trilinearWeight(f, o);                                                                   \
         if (w <= 0.0) continue;                                                                            \
         vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;                                          \
@@ -180,31 +186,68 @@ Sample sampleLevel(vec3 p, uint level, vec3 apex) {
         used += w;                                                                                         \
         vec3 seen = centre - apex;                                                                         \
         float len = length(seen);                                                                          \
-        Sample s = sampleFn(lookupNode(b + o, level), len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0));       \
+        Sample s = SAMPLE(node, len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0));                             \
         acc.radiance += w * s.radiance;                                                                    \
         acc.opacity += w * s.opacity;                                                                      \
-    }
-    if (level == octree.levels) {  // the same for all 8: a loop of either kind
-        SVOGI_TRILINEAR(leafSample)
-    } else {
-        SVOGI_TRILINEAR(interiorSample)
-    }
-#undef SVOGI_TRILINEAR
-    if (gClipBehind && used > 0.0) {
-        acc.radiance /= used;
-        acc.opacity /= used;
-    }
+    }                                                                                                      \
+    if (gClipBehind && used > 0.0) {                                                                       \
+        acc.radiance /= used;                                                                              \
+        acc.opacity /= used;                                                                               \
+    }                                                                                                      \
     return acc;
+
+// The node at b + o from the child tiles of the 8 nodes one level up around the same point (lowest at
+// `up`): they hold every parent of these 8 (the finer cell's lowest corner, 2 u + 1/2 in the coarser cell's
+// units, lies within half a node of the coarser cell's own), inside the cube's clamp too.
+#define SVOGI_FROM_PARENTS                                                                                 \
+    fromParent(parentTiles[parentIndex(b + o, up)], b + o)
+uint parentIndex(ivec3 c, ivec3 up) {
+    ivec3 d = clamp((c >> 1) - up, ivec3(0), ivec3(1));
+    return uint(d.x + 2 * d.y + 4 * d.z);
+}
+uint fromParent(uint tile, ivec3 c) {
+    return tile == 0u ? kInvalidNode : tile * 8u + octantOf(uvec3(c));
 }
 
-// Quadrilinear: `level` is continuous (0 root .. L leaves).
+// Leaves, looked up.
+Sample leafLevel(vec3 p, vec3 apex) {
+    uint level = octree.levels;
+    ivec3 b;
+    SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample, )
+}
+// Interior nodes, looked up; `tiles` their child tiles (0: none), for the level below.
+#define SVOGI_OWN_TILE(node, dir) interiorSampleOfTile(tiles[i], dir)
+Sample interiorLevel(vec3 p, uint level, vec3 apex, out ivec3 b, out uint tiles[8]) {
+    SVOGI_TRILINEAR(lookupNode(b + o, level), SVOGI_OWN_TILE, tiles[i] = childTileOf(node))
+}
+#undef SVOGI_OWN_TILE
+// The level below an interior one, from its tiles.
+Sample leafLevelBelow(vec3 p, vec3 apex, ivec3 up, uint parentTiles[8]) {
+    uint level = octree.levels;
+    ivec3 b;
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, leafSample, )
+}
+Sample interiorLevelBelow(vec3 p, uint level, vec3 apex, ivec3 up, uint parentTiles[8]) {
+    ivec3 b;
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, interiorSample, )
+}
+#undef SVOGI_TRILINEAR
+#undef SVOGI_FROM_PARENTS
+
+// Quadrilinear: `level` is continuous (0 root .. L leaves). The finer level's nodes come from the coarser's
+// child tiles, not from look-ups. Each kind of level is a loop: llvmpipe runs what is written, and a loop no
+// lane enters costs little.
 Sample sampleOctree(vec3 p, float level, vec3 apex) {
     float l = clamp(level, 0.0, float(octree.levels));
     uint l0 = uint(floor(l));
     float t = l - float(l0);
-    Sample a = sampleLevel(p, l0, apex);
-    if (t <= 0.001 || l0 >= octree.levels) return a;
-    Sample b = sampleLevel(p, l0 + 1u, apex);
+    if (l0 >= octree.levels) return leafLevel(p, apex);
+    ivec3 up;
+    uint tiles[8];
+    Sample a = interiorLevel(p, l0, apex, up, tiles);
+    Sample b = l0 + 1u == octree.levels ? leafLevelBelow(p, apex, up, tiles)
+                                        : interiorLevelBelow(p, l0 + 1u, apex, up, tiles);
+    if (t <= 0.001) return a;
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
 }
 
