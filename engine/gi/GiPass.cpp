@@ -17,6 +17,12 @@ constexpr GLbitfield kBarriers = GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE
                                  GL_TEXTURE_FETCH_BARRIER_BIT | GL_COMMAND_BARRIER_BIT;
 constexpr float kPi = 3.14159265358979f;
 constexpr std::uint32_t kDefaultTreeSteps = 8u - gpu::topMapLevel(8u);
+constexpr bool descentStepsSuffice() {
+    for (std::uint32_t levels = 1; levels < gpu::kMaxLevels; ++levels)
+        if (levels - gpu::topMapLevel(levels) > gpu::kMaxDescentSteps) return false;
+    return true;
+}
+static_assert(descentStepsSuffice(), "shaders/gi/sample.glsl writes out kMaxDescentSteps descent steps");
 }  // namespace
 
 void GiPass::drawUi() {

@@ -72,11 +72,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       emissive_(octree::emits(scene)),
       projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
-    for (gl::Program* p :
-         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
-          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
-          &listCells_, &mapCells_, &takeCellNodes_, &topMap_})
-        registry_.add(p);
+    for (gl::Program* p : ownPrograms()) registry_.add(p);
     GLint64 block = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
     maxBlockBytes_ = static_cast<std::size_t>(block);
@@ -93,13 +89,15 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
 }
 
 OctreeBuilder::~OctreeBuilder() {
-    for (gl::Program* p :
-         {&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_, &record_,
-          &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_, &markCells_,
-          &listCells_, &mapCells_, &takeCellNodes_, &topMap_})
-        registry_.remove(p);
+    for (gl::Program* p : ownPrograms()) registry_.remove(p);
     for (gl::Program* p : {occupancyTriangles_.get(), occupancyTiles_.get()})
         if (p) registry_.remove(p);
+}
+
+std::array<gl::Program*, 18> OctreeBuilder::ownPrograms() {
+    return {{&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_,
+             &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_,
+             &markCells_, &listCells_, &mapCells_, &takeCellNodes_, &topMap_}};
 }
 
 std::size_t OctreeBuilder::maxFragmentCapacity() const {

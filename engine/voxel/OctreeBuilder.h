@@ -149,7 +149,8 @@ class OctreeBuilder {
     const std::optional<NodeCheck>& nodeCheck() const { return nodeCheck_; }  // the last one run
 
   private:
-    std::size_t maxFragmentCapacity() const;  // the setting's cap, or what one storage block holds
+    std::array<gl::Program*, 18> ownPrograms();  // the programs made at construction (the registry's)
+    std::size_t maxFragmentCapacity() const;     // the setting's cap, or what one storage block holds
     std::size_t maxNodeCapacity() const;
     void ensureFragmentCapacity(std::size_t fragments);
     void ensureNodeCapacity(std::size_t nodes);

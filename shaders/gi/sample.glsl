@@ -23,7 +23,7 @@ layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint ti
 layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[]; };
 
 // Levels a look-up descends below the top map: the program that knows its tree's levels says how many
-// (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree.
+// (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree (kMaxDescentSteps).
 #ifndef SVOGI_DESCENT_STEPS
 #define SVOGI_DESCENT_STEPS 5
 #endif
@@ -135,9 +135,6 @@ Sample nodeSample(uint node, vec3 dir, uint level) {
     return level == octree.levels ? leafSample(node, dir) : interiorSample(node, dir);
 }
 
-// Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
-// cone's apex to its centre rather than along the cone's axis: a wide cone sees the floor below its axis from
-// above, even where the axis runs parallel to the floor.
 // The 2x2x2 nodes of `level` around p for trilinear weights: the lowest one's coordinate, and p's place
 // between their centres (0..1 per axis). Inside the cube, the nodes beyond its faces repeat the outermost
 // ones: a wall lying on a face of the cube would otherwise fade into the empty outside, and a cone crossing
@@ -165,9 +162,11 @@ float trilinearWeight(vec3 f, ivec3 o) {
 vec3 gPlanePoint = vec3(0.0), gPlaneNormal = vec3(0.0);
 bool gClipBehind = false;
 
-// The trilinear sum of `level` around p. SVOGI_TRILINEAR(NODE, SAMPLE, KEEP) is its loop: NODE finds node i
-// (at offset o from the lowest, b), SAMPLE reads it, KEEP runs for every i before any is skipped.
-#define SVOGI_TRILINEAR(NODE, SAMPLE, KEEP)                                                                \
+// Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
+// cone's apex to its centre rather than along the cone's axis: a wide cone sees the floor below its axis from
+// above, even where the axis runs parallel to the floor. SVOGI_TRILINEAR(NODE, SAMPLE) is the loop: NODE
+// finds node i (at offset o from the lowest, b) before any node is skipped, SAMPLE reads it.
+#define SVOGI_TRILINEAR(NODE, SAMPLE)                                                                      \
     float size = octree.side / float(1u << level);                                                         \
     vec3 f;                                                                                                \
     trilinearCell(p, level, b, f);                                                                         \
@@ -178,7 +177,6 @@ bool gClipBehind = false;
     for (uint i = 0u; i < 8u; ++i) {                                                                       \
         ivec3 o = ivec3(octantOffset(i));                                                                  \
         uint node = NODE;                                                                                  \
-        KEEP;                                                                                              \
         float w = trilinearWeight(f, o);                                                                   \
         if (w <= 0.0) continue;                                                                            \
         vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;                                          \
@@ -213,23 +211,28 @@ uint fromParent(uint tile, ivec3 c) {
 Sample leafLevel(vec3 p, vec3 apex) {
     uint level = octree.levels;
     ivec3 b;
-    SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample, )
+    SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample)
 }
 // Interior nodes, looked up; `tiles` their child tiles (0: none), for the level below.
-#define SVOGI_OWN_TILE(node, dir) interiorSampleOfTile(tiles[i], dir)
+uint lookupKeepingTile(ivec3 c, uint level, out uint tile) {
+    uint node = lookupNode(c, level);
+    tile = childTileOf(node);
+    return node;
+}
+#define SVOGI_OWN_TILE(node, dir) interiorSampleOfTile(tiles[i], dir)  // node i's tile, kept by the look-up
 Sample interiorLevel(vec3 p, uint level, vec3 apex, out ivec3 b, out uint tiles[8]) {
-    SVOGI_TRILINEAR(lookupNode(b + o, level), SVOGI_OWN_TILE, tiles[i] = childTileOf(node))
+    SVOGI_TRILINEAR(lookupKeepingTile(b + o, level, tiles[i]), SVOGI_OWN_TILE)
 }
 #undef SVOGI_OWN_TILE
 // The level below an interior one, from its tiles.
 Sample leafLevelBelow(vec3 p, vec3 apex, ivec3 up, uint parentTiles[8]) {
     uint level = octree.levels;
     ivec3 b;
-    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, leafSample, )
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, leafSample)
 }
 Sample interiorLevelBelow(vec3 p, uint level, vec3 apex, ivec3 up, uint parentTiles[8]) {
     ivec3 b;
-    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, interiorSample, )
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, interiorSample)
 }
 #undef SVOGI_TRILINEAR
 #undef SVOGI_FROM_PARENTS

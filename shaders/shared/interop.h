@@ -319,6 +319,8 @@ SVOGI_FN uint topMapOffset(uint level) {
 SVOGI_FN uint topMapEntries(uint levels) {
     return topMapOffset(topMapLevel(levels) + 1u);
 }
+// The most levels any tree has below its map: the steps shaders/gi/sample.glsl writes out.
+SVOGI_CONST(uint, kMaxDescentSteps, 5u);
 
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum

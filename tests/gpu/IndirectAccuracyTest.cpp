@@ -50,10 +50,10 @@ const cpu::ImageF& referenceIndirect(const std::string& file, const std::string&
 }
 
 Comparison compareIndirect(const std::string& file, const std::string& camera, int cones = 0,
-                           float apertureDeg = 0.0f) {
+                           float apertureDeg = 0.0f, int levels = 7 /* 128^3 */) {
     const scene::Scene s = scene::loadScene(kScenes / file);
     frame::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = 7;  // 128^3
+    r.octree().settings.levels = levels;
     if (cones > 0) r.gi().settings.coneCount = cones;
     if (apertureDeg > 0.0f) r.gi().settings.apertureDeg = apertureDeg;
     auto out = test::renderView(r, *s.findCamera(camera), kPixels, kPixels, "indirect-diffuse");
@@ -95,6 +95,17 @@ TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
                 cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1));
     EXPECT_LE(c.mae, kMaeTarget);
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, 0.15) << "indirect energy";
+}
+
+// A 512^3 tree has three levels below its top map, one more than every other test's: the trace compiled for
+// that depth must reach its leaves (with the two steps of a 256^3 tree's program it read interior nodes as
+// leaves).
+TEST_F(IndirectAccuracy, ADeeperTreeIsTracedThroughItsLevels) {
+    const auto c = compareIndirect("cornell-sun.gltf", "front", 0, 0.0f, 9);
+    std::printf("cornell-sun indirect-diffuse at 512^3: relative MAE %.3f, energy %.2f\n", c.mae,
+                cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1));
+    EXPECT_LE(c.mae, kMaeTarget);
+    EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
