@@ -28,8 +28,12 @@ std::size_t withRoom(std::size_t needed) {
     return (needed + needed / 4 + kStep - 1) / kStep * kStep;
 }
 
-gl::Program compute(const char* file) {
-    return gl::Program({{GL_COMPUTE_SHADER, file}});
+gl::Program compute(const char* file, std::vector<std::string> defines = {}) {
+    return gl::Program({{GL_COMPUTE_SHADER, file}}, std::move(defines));
+}
+
+std::string emitsDefine(bool emits) {
+    return std::string("SVOGI_SCENE_EMITS=") + (emits ? "1" : "0");
 }
 
 }  // namespace
@@ -46,32 +50,33 @@ const char* voxelizerName(Voxelizer v) {
     return "?";
 }
 
+std::vector<std::string> OctreeBuilder::voxelizerDefines(VoxelizationMode mode, bool emits) {
+    return {std::string("SVOGI_VOXELIZE_THIN=") + (mode == VoxelizationMode::Thin ? "1" : "0"),
+            emitsDefine(emits)};
+}
+
 OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& scene, bool softwareRenderer)
     : registry_(programs),
-      voxelize_({{GL_VERTEX_SHADER, "voxel/voxelize.vert"},
-                 {GL_GEOMETRY_SHADER, "voxel/voxelize.geom"},
-                 {GL_FRAGMENT_SHADER, "voxel/voxelize.frag"}}),
-      voxelizeTriangles_(compute("voxel/voxelize_triangles.comp")),
-      voxelizeTiles_(compute("voxel/voxelize_tiles.comp")),
+      maxEmission_(octree::maxEmission(scene)),
+      emissive_(octree::emits(scene)),
       voxelizeTileArgs_(compute("voxel/voxelize_tiles_args.comp")),
       reset_(compute("voxel/reset.comp")),
       prepare_(compute("voxel/prepare_fragments.comp")),
       record_(compute("voxel/record_range.comp")),
       tag_(compute("voxel/tag.comp")),
       allocate_(compute("voxel/allocate.comp")),
-      initTiles_(compute("voxel/init_tiles.comp")),
-      leafAccumulate_(compute("voxel/leaf_accumulate.comp")),
-      leafFinalize_(compute("voxel/leaf_finalize.comp")),
+      initTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_)})),
+      leafAccumulate_(compute("voxel/leaf_accumulate.comp", {emitsDefine(emissive_)})),
+      leafFinalize_(compute("voxel/leaf_finalize.comp", {emitsDefine(emissive_)})),
       mipmap_(compute("voxel/mipmap.comp")),
       markCells_(compute("voxel/mark_cells.comp")),
       listCells_(compute("voxel/list_cells.comp")),
       mapCells_(compute("voxel/map_cells.comp")),
       takeCellNodes_(compute("voxel/take_cell_nodes.comp")),
       topMap_(compute("voxel/top_map.comp")),
-      maxEmission_(octree::maxEmission(scene)),
-      emissive_(octree::emits(scene)),
       projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
+    compileVoxelizers(voxelizerMode_);
     for (gl::Program* p : ownPrograms()) registry_.add(p);
     GLint64 block = 0;
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &block);
@@ -98,6 +103,18 @@ std::array<gl::Program*, 18> OctreeBuilder::ownPrograms() {
     return {{&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_,
              &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_,
              &markCells_, &listCells_, &mapCells_, &takeCellNodes_, &topMap_}};
+}
+
+// The programs that make fragments, for `mode` (the registry holds them by address: assigned in place).
+void OctreeBuilder::compileVoxelizers(VoxelizationMode mode) {
+    const std::vector<std::string> defines = voxelizerDefines(mode, emissive_);
+    voxelize_ = gl::Program({{GL_VERTEX_SHADER, "voxel/voxelize.vert"},
+                             {GL_GEOMETRY_SHADER, "voxel/voxelize.geom"},
+                             {GL_FRAGMENT_SHADER, "voxel/voxelize.frag"}},
+                            defines);
+    voxelizeTriangles_ = compute("voxel/voxelize_triangles.comp", defines);
+    voxelizeTiles_ = compute("voxel/voxelize_tiles.comp", defines);
+    voxelizerMode_ = mode;
 }
 
 std::size_t OctreeBuilder::maxFragmentCapacity() const {
@@ -278,6 +295,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
         // The table allows 5.. for users; the tests build tiny trees.
         throw std::invalid_argument("octree levels must be 1.." + std::to_string(gpu::kMaxLevels - 1));
     const int L = settings.levels;
+    if (settings.mode != voxelizerMode_) compileVoxelizers(settings.mode);
     grid_ = octree::Grid::around(scene.bounds(), L);
     if (grid_.resolution() != voxelFboSize_) {
         voxelFbo_ = gl::Framebuffer::empty(grid_.resolution(), grid_.resolution(), "octree.voxelize");
@@ -300,7 +318,6 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.side = grid_.side;
     paramValues_.resolution = static_cast<std::uint32_t>(grid_.resolution());
     paramValues_.levels = static_cast<std::uint32_t>(L);
-    paramValues_.voxelization = static_cast<std::uint32_t>(settings.mode);
     paramValues_.alphaTest = settings.alphaTest ? 1u : 0u;
     paramValues_.maxEmission = maxEmission_;
     paramValues_.emissive = emissive_ ? 1u : 0u;
@@ -375,7 +392,8 @@ void OctreeBuilder::refuseIfNodesCannotFit(const res::SceneGpu& scene) {
     while (c > 1 && (std::size_t(1) << (3 * c - 3)) > std::min(maxBlockBytes_, kMaxGridBytes)) --c;
     const std::size_t bytes = std::max<std::size_t>(4, std::size_t(1) << std::max(3 * c - 3, 0));
     if (!occupancyTriangles_) {
-        const std::vector<std::string> defines{"SVOGI_OCCUPANCY=1"};
+        std::vector<std::string> defines = voxelizerDefines(VoxelizationMode::Conservative, false);
+        defines.push_back("SVOGI_OCCUPANCY=1");  // reads no material
         occupancyTriangles_ = std::make_unique<gl::Program>(
             std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "voxel/voxelize_triangles.comp"}}, defines);
         occupancyTiles_ = std::make_unique<gl::Program>(

@@ -150,7 +150,11 @@ class OctreeBuilder {
 
   private:
     std::array<gl::Program*, 18> ownPrograms();  // the programs made at construction (the registry's)
-    std::size_t maxFragmentCapacity() const;     // the setting's cap, or what one storage block holds
+    // The defines the voxelizer's programs are compiled with: the mode and whether the scene emits (both
+    // compiled in: voxel/voxelize_column.glsl says why).
+    static std::vector<std::string> voxelizerDefines(VoxelizationMode mode, bool emits);
+    void compileVoxelizers(VoxelizationMode mode);
+    std::size_t maxFragmentCapacity() const;  // the setting's cap, or what one storage block holds
     std::size_t maxNodeCapacity() const;
     void ensureFragmentCapacity(std::size_t fragments);
     void ensureNodeCapacity(std::size_t nodes);
@@ -187,11 +191,12 @@ class OctreeBuilder {
     void collectStatistics();
 
     gl::ProgramRegistry& registry_;
+    float maxEmission_ = 1.0f;
+    bool emissive_ = false;  // compiled into the voxelizer and the leaf programs (SVOGI_SCENE_EMITS)
+    VoxelizationMode voxelizerMode_ = VoxelizationMode::Conservative;  // what voxelize*_ are compiled for
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
         tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_, markCells_, listCells_,
         mapCells_, takeCellNodes_, topMap_;
-    float maxEmission_ = 1.0f;
-    bool emissive_ = false;
     double projectedArea_ = 0.0;  // octree::projectedArea of the scene
     bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;

@@ -388,6 +388,9 @@ struct DrawArgs {  // glDrawArraysIndirect
     uint count, instanceCount, first, baseInstance;
 };
 
+// The voxelization modes. The voxelizer's programs are compiled per mode (SVOGI_VOXELIZE_THIN 0/1) and per
+// scene (SVOGI_SCENE_EMITS 0/1: some material emits), as are the build's leaf programs (SVOGI_SCENE_EMITS):
+// OctreeBuilder::voxelizerDefines.
 SVOGI_CONST(uint, kVoxelizeThin, 0u);          // the voxels the rasterizer's pixel centres hit
 SVOGI_CONST(uint, kVoxelizeConservative, 1u);  // every voxel a triangle touches
 
@@ -396,7 +399,6 @@ struct OctreeParams {
     float side;         // the cube's side, world units
     uint resolution;    // leaves per side, 2^levels
     uint levels;        // L: leaves at level L, the root at 0
-    uint voxelization;  // kVoxelize*
     uint alphaTest;     // 0/1: cut out alpha-masked materials while voxelizing
     float maxEmission;  // largest emitted radiance in the scene (the fragments' emission scale)
     uint batch;         // the triangle batch of this dispatch
@@ -406,6 +408,7 @@ struct OctreeParams {
     uint emissive;      // 0/1: some material emits (else the emission sums are not allocated)
     uint cellLevel;     // the levels above it are built from the batch's occupied cells there (0: none)
     uint topMapLevel;   // the top map's deepest level (topMapLevel(levels))
+    uint _pad0;         // std140 rounds the struct to 16 bytes
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------

@@ -1,4 +1,9 @@
 // The leaf accumulator planes and the spill table: integer sums over a leaf's fragments (see shared/interop.h).
+// SVOGI_SCENE_EMITS (OctreeBuilder) says whether the emission planes exist; compiled in, since llvmpipe runs
+// both sides of a branch on a uniform.
+#ifndef SVOGI_SCENE_EMITS
+#error "the build is compiled with SVOGI_SCENE_EMITS (OctreeBuilder)"
+#endif
 layout(std430, binding = kSsboAccumBase + kAccumAlbedoRG) buffer Acc0 { uint accAlbedoRG[]; };
 layout(std430, binding = kSsboAccumBase + kAccumAlbedoBA) buffer Acc1 { uint accAlbedoBA[]; };
 layout(std430, binding = kSsboAccumBase + kAccumNormalXY) buffer Acc2 { uint accNormalXY[]; };

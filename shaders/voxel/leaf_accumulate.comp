@@ -38,7 +38,7 @@ void main() {
             atomicAdd(spill[s].normalZ, uint(n.z));
         }
     }
-    if (octree.emissive != 0u && e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
+    if (SVOGI_SCENE_EMITS != 0 && e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
         atomicAdd(accEmissionR[leaf], e.x);
         atomicAdd(accEmissionG[leaf], e.y);
         atomicAdd(accEmissionB[leaf], e.z);

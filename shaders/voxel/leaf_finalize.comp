@@ -38,9 +38,9 @@ void main() {
     vec3 nrm = nsum / (float(count) * float(kNormalQuant));
     float len = length(nrm);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));
-    vec3 e = octree.emissive != 0u
+    vec3 e = SVOGI_SCENE_EMITS != 0
                  ? vec3(accEmissionR[n], accEmissionG[n], accEmissionB[n]) / (float(count) * float(kEmissionQuant))
                  : vec3(0.0);
-    if (octree.emissive != 0u) nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
+    if (SVOGI_SCENE_EMITS != 0) nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
     nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
 }

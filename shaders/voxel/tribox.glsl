@@ -12,6 +12,7 @@ struct TriangleBoxTest {
     vec4 xyBounds;           // the triangle's xy extent: min.xy, max.xy
     vec2 zRange;             // its z extent
     float size;              // the grown box's side
+    vec2 slope;              // dz/dx, dz/dy of the triangle's plane (|slope| <= 1 when z is dominant)
 };
 
 vec3 edgeFunction(vec2 a, vec2 b, float orient, float size) {
@@ -40,6 +41,8 @@ TriangleBoxTest setupTriangleBoxTest(vec3 a, vec3 b, vec3 c, float slack) {
     t.xyBounds = vec4(min(a.xy, min(b.xy, c.xy)), max(a.xy, max(b.xy, c.xy)));
     t.zRange = vec2(min(a.z, min(b.z, c.z)), max(a.z, max(b.z, c.z)));
     t.size = size;
+    vec3 tn = cross(b - a, c - a);
+    t.slope = -tn.xy / tn.z;
     return t;
 }
 

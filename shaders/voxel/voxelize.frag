@@ -24,5 +24,5 @@ void main() {
     vec2 uvDx = dFdx(gUv), uvDy = dFdy(gUv);
     vec2 pixel = floor(gl_FragCoord.xy);
     if (pixel.x + 1.0 < gBox.x || pixel.y + 1.0 < gBox.y || pixel.x > gBox.z || pixel.y > gBox.w) return;
-    voxelizeColumn(setupTriangleBoxTest(gTri0, gTri1, gTri2, kVoxelSlack), gTri0, gTri1, gTri2, gAxis, pixel, gMaterial, gNormal, gUv, uvDx, uvDy);
+    voxelizeColumn(setupTriangleBoxTest(gTri0, gTri1, gTri2, kVoxelSlack), gTri0, gTri1, gTri2, gAxis, pixel, materials[gMaterial], gNormal, gUv, uvDx, uvDy);
 }

@@ -62,7 +62,7 @@ void main() {
     vec2 lo = min(p2[0], min(p2[1], p2[2])) - 0.501, hi = max(p2[0], max(p2[1], p2[2])) + 0.501;
     gBox = vec4(lo, hi);
 
-    if (octree.voxelization == kVoxelizeThin) {  // thin: plain rasterization, one voxel per covered pixel centre
+    if (SVOGI_VOXELIZE_THIN != 0) {  // thin: plain rasterization, one voxel per covered pixel centre
         for (int i = 0; i < 3; ++i) emitAt(p2[i], area2);
         EndPrimitive();
         return;

@@ -4,6 +4,14 @@
 // a triangle's bounds. Needs the fragment and counter blocks and the materials declared before inclusion.
 // With SVOGI_OCCUPANCY (OctreeBuilder's up-front node check) it sets each touched voxel's bit in `occupancy`
 // instead, and reads no material.
+//
+// The mode and whether the scene emits are compiled in (OctreeBuilder::voxelizerDefines), not read from the
+// parameters: llvmpipe runs both sides of a branch on a uniform, and the emission texture read alone was a
+// fifth of the voxelization of a scene that emits nothing (docs/performance.md).
+#if !defined(SVOGI_VOXELIZE_THIN) || !defined(SVOGI_SCENE_EMITS)
+#error "the voxelizer is compiled with SVOGI_VOXELIZE_THIN and SVOGI_SCENE_EMITS (OctreeBuilder)"
+#endif
+const bool kVoxelizeThinMode = SVOGI_VOXELIZE_THIN != 0;
 #include "tribox.glsl"
 
 uvec3 unswizzle(uvec3 v, uint axis) { return axis == 0u ? v.zxy : (axis == 1u ? v.yzx : v); }
@@ -42,16 +50,16 @@ float pixelCoverage(vec3 t0, vec3 t1, vec3 t2, vec2 pixel) {
 const float kVoxelSlack = 1e-4;
 
 // The column's fragments for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis; `box`
-// its overlap test, set up by setupTriangleBoxTest with kVoxelSlack), with the material's values at the
-// pixel centre (uv and its gradients per pixel of the projected plane).
-void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, uint materialIndex,
+// its overlap test, set up by setupTriangleBoxTest with kVoxelSlack), with its material `m` (read once per
+// triangle by the caller) and the material's values at the pixel centre (uv and its gradients per pixel of the
+// projected plane).
+void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, GpuMaterial m,
                     vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
     float res = float(octree.resolution);
-    vec3 tn = cross(t1 - t0, t2 - t0);
-    vec2 slope = -tn.xy / tn.z;  // dz/dx, dz/dy of the triangle's plane (|slope| <= 1: z is dominant)
+    vec2 slope = box.slope;
     vec2 centre = pixel + 0.5;
     float zc = t0.z + dot(slope, centre - t0.xy);
-    bool thin = octree.voxelization == kVoxelizeThin;
+    const bool thin = kVoxelizeThinMode;
     if (!thin && !columnOverlaps(box, pixel - kVoxelSlack)) return;
     float reach = 0.5 * (abs(slope.x) + abs(slope.y));
     int z0 = thin ? int(floor(zc)) : int(max(floor(zc - reach - 1e-3), 0.0));
@@ -73,15 +81,18 @@ void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, v
             atomicOr(occupancy[bit >> 5], 1u << (bit & 31u));
         }
 #else
-    GpuMaterial m = materials[materialIndex];
     vec4 base = materialBaseColor(m, uv, uvDx, uvDy);
     if (octree.alphaTest != 0u && alphaMasked(m, base.a)) return;
     float coverage = m.alphaMode == kAlphaBlend ? base.a : 1.0;
     uint albedo = packUnorm4x8(vec4(clamp(base.rgb, 0.0, 1.0), coverage));
     uint normal = packSnorm4x8(vec4(normalize(interpolatedNormal), 0.0));
+#if SVOGI_SCENE_EMITS
     vec3 e = clamp(materialEmission(m, uv, uvDx, uvDy) / octree.maxEmission, 0.0, 1.0);
     uvec3 eq = uvec3(e * float(kEmissionQuant) + 0.5);
     uint emission = eq.x | (eq.y << 10) | (eq.z << 20);
+#else
+    const uint emission = 0u;  // every material's emission is 0
+#endif
     if (thin) {
         storeFragment(atomicAdd(counters.fragmentCount, 1u), unswizzle(uvec3(uvec2(pixel), uint(z0)), axis), albedo,
                       normal, emission);

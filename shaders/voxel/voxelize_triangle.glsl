@@ -63,12 +63,17 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
     vec2 dl2 = vec2(-(p1.y - p0.y), p1.x - p0.x) / T.area2;
     vec2 uvDx = (T.uv1 - T.uv0) * dl1.x + (T.uv2 - T.uv0) * dl2.x;
     vec2 uvDy = (T.uv1 - T.uv0) * dl1.y + (T.uv2 - T.uv0) * dl2.y;
-    bool thin = octree.voxelization == kVoxelizeThin;
+    const bool thin = kVoxelizeThinMode;
 #ifdef SVOGI_OCCUPANCY
     // A lower bound on the voxels: an alpha-tested triangle's may all be cut away.
     if (octree.alphaTest != 0u && materials[T.material].alphaMode == kAlphaMask) return;
 #endif
     TriangleBoxTest box = setupTriangleBoxTest(T.t0, T.t1, T.t2, kVoxelSlack);
+#ifdef SVOGI_OCCUPANCY
+    GpuMaterial m;  // not read: the occupancy variant takes no values
+#else
+    GpuMaterial m = materials[T.material];  // once per triangle, not per column
+#endif
     for (int y = lo.y; y <= hi.y; ++y)
         for (int x = lo.x; x <= hi.x; ++x) {
             vec2 q = vec2(x, y) + 0.5;
@@ -78,7 +83,7 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
             if (thin && (l0 < 0.0 || l1 < 0.0 || l2 < 0.0)) continue;  // thin: the centres inside only
             vec3 n = l0 * T.n0 + l1 * T.n1 + l2 * T.n2;
             vec2 uv = l0 * T.uv0 + l1 * T.uv1 + l2 * T.uv2;
-            voxelizeColumn(box, T.t0, T.t1, T.t2, T.axis, vec2(x, y), T.material, n, uv, uvDx, uvDy);
+            voxelizeColumn(box, T.t0, T.t1, T.t2, T.axis, vec2(x, y), m, n, uv, uvDx, uvDy);
         }
 }
 
