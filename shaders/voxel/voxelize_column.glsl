@@ -49,30 +49,44 @@ float pixelCoverage(vec3 t0, vec3 t1, vec3 t2, vec2 pixel) {
 // A hair of slack so that a triangle lying exactly on a voxel face counts for both voxels.
 const float kVoxelSlack = 1e-4;
 
-// The column's fragments for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis; `box`
-// its overlap test, set up by setupTriangleBoxTest with kVoxelSlack), with its material `m` (read once per
-// triangle by the caller) and the material's values at the pixel centre (uv and its gradients per pixel of the
-// projected plane).
-void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, GpuMaterial m,
-                    vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
+// The column's candidate voxels for a triangle t0, t1, t2 in swizzled voxel coordinates (z the dominant axis;
+// `box` its overlap test, set up by setupTriangleBoxTest with kVoxelSlack): z0 + k for k < 3, its depth zc at
+// the pixel centre and the reach of its depth range over the pixel.
+struct ColumnSpan {
+    int z0, z1;  // the candidates (none when z1 < z0)
+    float zc, reach;
+};
+
+ColumnSpan columnSpan(TriangleBoxTest box, vec3 t0, vec2 pixel) {
     float res = float(octree.resolution);
-    vec2 slope = box.slope;
-    vec2 centre = pixel + 0.5;
-    float zc = t0.z + dot(slope, centre - t0.xy);
+    ColumnSpan s;
+    s.zc = t0.z + dot(box.slope, pixel + 0.5 - t0.xy);
+    s.reach = 0.5 * (abs(box.slope.x) + abs(box.slope.y));
+    s.z0 = kVoxelizeThinMode ? int(floor(s.zc)) : int(max(floor(s.zc - s.reach - 1e-3), 0.0));
+    s.z1 = kVoxelizeThinMode ? s.z0 : int(min(floor(s.zc + s.reach + 1e-3), res - 1.0));
+    if (s.z0 < 0 || s.z1 >= int(res)) s.z1 = s.z0 - 1;
+    return s;
+}
+
+// The voxels of the column that the triangle touches: bit k for voxel s.z0 + k (at most 3: |slope| <= 1).
+uint touchedVoxels(TriangleBoxTest box, vec2 pixel, ColumnSpan s) {
+    if (s.z1 < s.z0) return 0u;
+    if (kVoxelizeThinMode) return 1u;
+    if (!columnOverlaps(box, pixel - kVoxelSlack)) return 0u;
+    uint touched = 0u;
+    for (int z = s.z0; z <= s.z1; ++z)
+        if (voxelOverlaps(box, vec3(pixel, float(z)) - kVoxelSlack)) touched |= 1u << (z - s.z0);
+    return touched;
+}
+
+// The fragments of the column's `touched` voxels (touchedVoxels), with the triangle's material `m` (read once
+// per triangle by the caller) and its values at the pixel centre (uv and its gradients per pixel of the
+// projected plane).
+void emitColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, ColumnSpan s, uint touched, GpuMaterial m,
+                vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
     const bool thin = kVoxelizeThinMode;
-    if (!thin && !columnOverlaps(box, pixel - kVoxelSlack)) return;
-    float reach = 0.5 * (abs(slope.x) + abs(slope.y));
-    int z0 = thin ? int(floor(zc)) : int(max(floor(zc - reach - 1e-3), 0.0));
-    int z1 = thin ? z0 : int(min(floor(zc + reach + 1e-3), res - 1.0));
-    if (z0 < 0 || z1 >= int(res) || z1 < z0) return;
-    uint touched = 0u;  // bit k: voxel z0 + k (at most 3 candidates: |slope| <= 1)
-    if (thin)
-        touched = 1u;
-    else
-        for (int z = z0; z <= z1; ++z)
-            if (voxelOverlaps(box, vec3(pixel, float(z)) - kVoxelSlack))
-                touched |= 1u << (z - z0);
-    if (touched == 0u) return;
+    int z0 = s.z0, z1 = s.z1;
+    float zc = s.zc, reach = s.reach;
 #ifdef SVOGI_OCCUPANCY
     for (int z = z0; z <= z1; ++z)
         if ((touched & (1u << (z - z0))) != 0u) {
@@ -114,4 +128,12 @@ void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, v
                           normal, emission);
         }
 #endif
+}
+
+// The column's fragments, as the raster path makes them (one fragment shader invocation per column).
+void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, GpuMaterial m,
+                    vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
+    ColumnSpan s = columnSpan(box, t0, pixel);
+    uint touched = touchedVoxels(box, pixel, s);
+    if (touched != 0u) emitColumn(t0, t1, t2, axis, pixel, s, touched, m, interpolatedNormal, uv, uvDx, uvDy);
 }

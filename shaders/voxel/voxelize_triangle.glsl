@@ -64,26 +64,49 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
     vec2 uvDx = (T.uv1 - T.uv0) * dl1.x + (T.uv2 - T.uv0) * dl2.x;
     vec2 uvDy = (T.uv1 - T.uv0) * dl1.y + (T.uv2 - T.uv0) * dl2.y;
     const bool thin = kVoxelizeThinMode;
+    GpuMaterial m = materials[T.material];  // once per triangle, not per column
 #ifdef SVOGI_OCCUPANCY
     // A lower bound on the voxels: an alpha-tested triangle's may all be cut away.
-    if (octree.alphaTest != 0u && materials[T.material].alphaMode == kAlphaMask) return;
+    if (octree.alphaTest != 0u && m.alphaMode == kAlphaMask) return;
 #endif
     TriangleBoxTest box = setupTriangleBoxTest(T.t0, T.t1, T.t2, kVoxelSlack);
-#ifdef SVOGI_OCCUPANCY
-    GpuMaterial m;  // not read: the occupancy variant takes no values
-#else
-    GpuMaterial m = materials[T.material];  // once per triangle, not per column
-#endif
-    for (int y = lo.y; y <= hi.y; ++y)
-        for (int x = lo.x; x <= hi.x; ++x) {
-            vec2 q = vec2(x, y) + 0.5;
-            float l1 = ((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2;
-            float l2 = ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2;
-            float l0 = 1.0 - l1 - l2;
-            if (thin && (l0 < 0.0 || l1 < 0.0 || l2 < 0.0)) continue;  // thin: the centres inside only
-            vec3 n = l0 * T.n0 + l1 * T.n1 + l2 * T.n2;
-            vec2 uv = l0 * T.uv0 + l1 * T.uv1 + l2 * T.uv2;
-            voxelizeColumn(box, T.t0, T.t1, T.t2, T.axis, vec2(x, y), m, n, uv, uvDx, uvDy);
+    // In blocks of 4 x 4 columns: first the overlap tests, which find the columns with touched voxels, then the
+    // material's values for those alone. llvmpipe runs a loop's body for all its SIMD lanes while any lane is
+    // in it, so that values taken inside the first loop would cost a texture read for every column any lane
+    // visits, touched or not.
+    for (int by = lo.y; by <= hi.y; by += 4)
+        for (int bx = lo.x; bx <= hi.x; bx += 4) {
+            uint found = 0u;        // bit k: column (bx + k % 4, by + k / 4) holds touched voxels
+            uvec2 voxelBits = uvec2(0u);  // its touchedVoxels at bit 3 (k % 8) of word k / 8
+            for (int k = 0; k < 16; ++k) {
+                ivec2 c = ivec2(bx + (k & 3), by + (k >> 2));
+                if (any(greaterThan(c, hi))) continue;
+                if (thin) {  // thin: the centres inside only
+                    vec2 q = vec2(c) + 0.5;
+                    float l1 = ((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2;
+                    float l2 = ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2;
+                    if (1.0 - l1 - l2 < 0.0 || l1 < 0.0 || l2 < 0.0) continue;
+                }
+                uint touched = touchedVoxels(box, vec2(c), columnSpan(box, T.t0, vec2(c)));
+                if (touched == 0u) continue;
+                found |= 1u << k;
+                if (k < 8) voxelBits.x |= touched << (3 * k);
+                else voxelBits.y |= touched << (3 * (k - 8));
+            }
+            while (found != 0u) {
+                int k = findLSB(found);
+                found &= found - 1u;
+                ivec2 c = ivec2(bx + (k & 3), by + (k >> 2));
+                vec2 q = vec2(c) + 0.5;
+                float l1 = ((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2;
+                float l2 = ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2;
+                float l0 = 1.0 - l1 - l2;
+                vec3 n = l0 * T.n0 + l1 * T.n1 + l2 * T.n2;
+                vec2 uv = l0 * T.uv0 + l1 * T.uv1 + l2 * T.uv2;
+                uint touched = ((k < 8 ? voxelBits.x : voxelBits.y) >> (3 * (k & 7))) & 7u;
+                emitColumn(T.t0, T.t1, T.t2, T.axis, vec2(c), columnSpan(box, T.t0, vec2(c)), touched, m, n, uv,
+                           uvDx, uvDy);
+            }
         }
 }
 
