@@ -68,7 +68,8 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       initTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_)})),
       leafAccumulate_(compute("voxel/leaf_accumulate.comp", {emitsDefine(emissive_)})),
       leafFinalize_(compute("voxel/leaf_finalize.comp", {emitsDefine(emissive_)})),
-      mipmap_(compute("voxel/mipmap.comp")),
+      mipmap_(compute("voxel/mipmap.comp", {"SVOGI_CHILDREN_ARE_LEAVES=0"})),
+      mipmapLeafParents_(compute("voxel/mipmap.comp", {"SVOGI_CHILDREN_ARE_LEAVES=1"})),
       markCells_(compute("voxel/mark_cells.comp")),
       listCells_(compute("voxel/list_cells.comp")),
       mapCells_(compute("voxel/map_cells.comp")),
@@ -99,10 +100,10 @@ OctreeBuilder::~OctreeBuilder() {
         if (p) registry_.remove(p);
 }
 
-std::array<gl::Program*, 18> OctreeBuilder::ownPrograms() {
+std::array<gl::Program*, 19> OctreeBuilder::ownPrograms() {
     return {{&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_,
              &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_,
-             &markCells_, &listCells_, &mapCells_, &takeCellNodes_, &topMap_}};
+             &mipmapLeafParents_, &markCells_, &listCells_, &mapCells_, &takeCellNodes_, &topMap_}};
 }
 
 // The programs that make fragments, for `mode` (the registry holds them by address: assigned in place).
@@ -801,7 +802,8 @@ void OctreeBuilder::finalizeLeaves() {
 void OctreeBuilder::mipmap() {
     bindBuild();
     for (int level = settings.levels - 1; level >= 0; --level)
-        dispatchLevel(mipmap_, static_cast<std::uint32_t>(level));
+        dispatchLevel(level == settings.levels - 1 ? mipmapLeafParents_ : mipmap_,
+                      static_cast<std::uint32_t>(level));
 }
 
 // Nodes per level, from the level ranges.

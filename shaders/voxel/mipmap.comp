@@ -1,7 +1,11 @@
 // Mipmap, bottom-up one level at a time: an interior node takes the filtered values of its 8 children.
 // Opacity is directional: along each axis, front to back through each column of two children, averaged over
 // the 4 columns (empty children count as empty). Albedo and normal are means over the children weighted by
-// their opacity. The same bits every build.
+// their opacity. The same bits every build. Compiled twice: SVOGI_CHILDREN_ARE_LEAVES 1 for the level above
+// the leaves, 0 for the others (llvmpipe would run both kinds of child read for every child).
+#ifndef SVOGI_CHILDREN_ARE_LEAVES
+#error "mipmap.comp is compiled with SVOGI_CHILDREN_ARE_LEAVES (OctreeBuilder)"
+#endif
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
 #define SVOGI_NEED_TILEDATA
@@ -19,18 +23,17 @@ void main() {
         return;
     }
     // Children one level down; leaves carry one (isotropic) opacity, interior nodes three.
-    bool childrenAreLeaves = octree.level + 1u == octree.levels;
     uvec3 o[8];
     for (uint c = 0u; c < 8u; ++c) {
         uint child = tile * 8u + c;
         uint word = nodeChild[child];
-        if (childrenAreLeaves) {  // a leaf's low bits hold its facing, not a tile
-            o[c] = leafAxisOpacity(word >> kOpacityShift, nodeNormal[child]);
-            continue;
-        }
+#if SVOGI_CHILDREN_ARE_LEAVES  // a leaf's low bits hold its facing, not a tile
+        o[c] = leafAxisOpacity(word >> kOpacityShift, nodeNormal[child]);
+#else
         uint childTileIndex = childTile(word);
         o[c] = childTileIndex == 0u ? uvec3(word >> kOpacityShift)
                                     : unpackOpacity3(tileData[childTileIndex * kTileDataWords + kTileOpacityWord]);
+#endif
     }
     // Along each axis: front-to-back through the two children of each of the 4 columns, then their mean.
     vec3 dirOpacity = vec3(0.0);
