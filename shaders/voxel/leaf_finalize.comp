@@ -8,7 +8,8 @@
 #include "accum.glsl"
 layout(local_size_x = kGroupSize) in;
 
-uint roundedMean(uint sum, uint count) { return (sum + count / 2u) / count; }
+// Sums stay below 2^31 (a leaf's values are 8-bit, its count below 2^23), as exactDiv needs.
+uint roundedMean(uint sum, uint count) { return exactDiv(sum + count / 2u, count); }
 
 void main() {
     uint r = octree.range;

@@ -61,7 +61,7 @@ void main() {
     // Never 0 for a node that holds something (it would vanish from the tree).
     if (opacitySum > 0u) dq = max(dq, uvec3(1u));
     uint opacity = (dq.x + dq.y + dq.z + 1u) / 3u;
-    uvec3 albedo = opacitySum > 0u ? (albedoSum + opacitySum / 2u) / opacitySum : uvec3(0u);
+    uvec3 albedo = opacitySum > 0u ? exactDiv(albedoSum + opacitySum / 2u, opacitySum) : uvec3(0u);
     nodeAlbedo[n] = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (opacity << 24);
     float len = length(normalSum);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? normalSum / len : vec3(0.0),

@@ -1,5 +1,6 @@
 // Octree storage shared by the build, light injection, tracing and debug passes (layouts: shared/interop.h).
 #include "../shared/interop.h"
+#include "../common/exact_div.glsl"
 
 layout(std140, binding = kUboPass) uniform OctreeBlock { OctreeParams octree; };
 
@@ -57,7 +58,7 @@ uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
     uvec3 m = uvec3(abs(q.xyz));
     uint top = max(m.x, max(m.y, m.z));
     if (top == 0u) return uvec3(opacity);
-    uvec3 share = m * 255u / top;
+    uvec3 share = exactDiv(m * 255u, top);
     uint agreement = uint(clamp(q.w, 0, 127));
     uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
     return (opacity * p + 127u) / 255u;

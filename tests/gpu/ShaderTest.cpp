@@ -76,6 +76,50 @@ TEST_F(Shaders, ReloadKeepsTheLastGoodProgram) {
     test::glContext().debug().resetErrors();
 }
 
+TEST_F(Shaders, ExactDivisionIsIntegerDivision) {
+    // The build's means divide by a float estimate and a correction (shaders/common/exact_div.glsl): every
+    // quotient must be the integer one, also where the estimate rounds across an integer (a = k b - 1).
+    const auto root = test::testOutputDir("shaders/exact_div");
+    std::ifstream in(gl::defaultShaderRoot() / "common/exact_div.glsl");
+    writeFile(root / "exact_div.glsl", std::string(std::istreambuf_iterator<char>(in), {}));
+    writeFile(root / "main.comp",
+              "#include \"exact_div.glsl\"\nlayout(local_size_x = 64) in;\n"
+              "layout(std430, binding = 0) buffer B { uvec4 v[]; };\n"
+              "void main() { uint i = gl_GlobalInvocationID.x; v[i].z = exactDiv(v[i].x, v[i].y); }\n");
+    std::vector<std::uint32_t> words;
+    std::uint32_t seed = 12345;
+    const auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+    const auto add = [&](std::uint32_t a, std::uint32_t b) { words.insert(words.end(), {a, b, ~0u, 0u}); };
+    for (std::uint32_t b = 1; b <= 520; ++b)
+        for (std::uint32_t k : {0u, 1u, 2u, 127u, 255u, 256u, 4095u, 65535u, (1u << 20) - 1})
+            if (std::uint64_t(k) * b + b < (1u << 31)) {
+                add(k * b, b);
+                if (k > 0) add(k * b - 1, b);
+                add(k * b + b - 1, b);
+            }
+    for (int i = 0; i < 100000; ++i) {  // random pairs within the bounds: a < 2^31, a / b < 2^20
+        const std::uint32_t b = 1 + next() % ((1u << 24) - 1);
+        const std::uint64_t maxA = std::min<std::uint64_t>((1u << 31) - 1, std::uint64_t(b) << 20);
+        add(static_cast<std::uint32_t>(next() % maxA), b);
+    }
+    while (words.size() % (4 * 64)) add(0, 1);
+    gl::Buffer buffer(words.size() * 4, words.data(), GL_DYNAMIC_STORAGE_BIT, "test.exactDiv");
+    gl::Program p({{GL_COMPUTE_SHADER, "main.comp"}}, {}, root);
+    p.use();
+    buffer.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    glDispatchCompute(static_cast<GLuint>(words.size() / 4 / 64), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<std::uint32_t> out(words.size());
+    buffer.download(0, out.size() * 4, out.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < out.size(); i += 4)
+        if (out[i + 2] != out[i] / out[i + 1] && wrong++ < 5)
+            ADD_FAILURE() << out[i] << " / " << out[i + 1] << " = " << out[i] / out[i + 1] << ", not "
+                          << out[i + 2];
+    EXPECT_EQ(wrong, 0u) << "of " << out.size() / 4;
+}
+
 TEST_F(Shaders, EveryShippedProgramBuilds) {
     // The renderer compiles its programs on construction and its view variants on first use.
     test::GltfWriter w;
