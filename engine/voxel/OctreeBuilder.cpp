@@ -63,7 +63,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       reset_(compute("voxel/reset.comp")),
       prepare_(compute("voxel/prepare_fragments.comp")),
       record_(compute("voxel/record_range.comp")),
-      tag_(compute("voxel/tag.comp")),
+      tag_(compute("voxel/tag.comp", {"SVOGI_TAG_FROM_CELLS=0"})),
       allocate_(compute("voxel/allocate.comp")),
       initTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_)})),
       leafAccumulate_(compute("voxel/leaf_accumulate.comp", {emitsDefine(emissive_)})),
@@ -73,7 +73,7 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       markCells_(compute("voxel/mark_cells.comp")),
       listCells_(compute("voxel/list_cells.comp")),
       mapCells_(compute("voxel/map_cells.comp")),
-      takeCellNodes_(compute("voxel/take_cell_nodes.comp")),
+      tagFromCells_(compute("voxel/tag.comp", {"SVOGI_TAG_FROM_CELLS=1"})),
       topMap_(compute("voxel/top_map.comp")),
       projectedArea_(octree::projectedArea(scene)),
       softwareRenderer_(softwareRenderer) {
@@ -103,7 +103,7 @@ OctreeBuilder::~OctreeBuilder() {
 std::array<gl::Program*, 19> OctreeBuilder::ownPrograms() {
     return {{&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_,
              &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_,
-             &mipmapLeafParents_, &markCells_, &listCells_, &mapCells_, &takeCellNodes_, &topMap_}};
+             &mipmapLeafParents_, &markCells_, &listCells_, &mapCells_, &tagFromCells_, &topMap_}};
 }
 
 // The programs that make fragments, for `mode` (the registry holds them by address: assigned in place).
@@ -469,8 +469,9 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
             bindBuild();
             setParams(batch, 0, 0);
             dispatchOne(prepare_);
-            for (std::uint32_t level = subdivideTopLevels(batch, count); level < L; ++level)
-                subdivideLevel(batch, level);
+            const std::uint32_t first = subdivideTopLevels(batch, count);  // cellLevel, or 0 without cells
+            for (std::uint32_t level = first; level < L; ++level)
+                subdivideLevel(batch, level, level == first && first != 0 ? tagFromCells_ : tag_);
         }
         {
             platform::Profiler::Scope scope(profiler, kStageLeaves);
@@ -651,9 +652,10 @@ void OctreeBuilder::growOrSplitFragments(std::size_t b, std::uint32_t needed) {
 
 // Tag the nodes of `level` that the batch's fragments reach, give each tagged node a tile of children (in
 // every batch's range of the level: a later batch reaches nodes an earlier one made), initialize the tiles.
-void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level) {
+// `tag` is tag_, or tagFromCells_ for the fragments' first level below the top cells.
+void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level, gl::Program& tag) {
     setParams(batch, level, 0);
-    dispatch(tag_, gpu::kSlotFragments);
+    dispatch(tag, gpu::kSlotFragments);
     record_.use();
     glProgramUniform1ui(record_.id(), gpu::kLocRecordStep, gpu::kRecordBefore);
     dispatchOne(record_);
@@ -677,8 +679,9 @@ void OctreeBuilder::ensureCellCapacity(std::size_t cells) {
     cellListNode_ = gl::Buffer(cells * sizeof(std::uint32_t), nullptr, 0, "octree.cellListNode");
 }
 
-// The levels above cellLevel from the batch's occupied cells there (shaders/voxel/cells.glsl says why), then
-// each fragment's node at cellLevel - 1 from the cells' map. Returns the first level the fragments tag.
+// The levels above cellLevel from the batch's occupied cells there (shaders/voxel/cells.glsl says why), and
+// the map from which the fragments' tag of level cellLevel takes their nodes at cellLevel - 1. Returns the
+// first level the fragments tag (cellLevel, or 0 without cells).
 std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32_t fragments) {
     const std::uint32_t k = paramValues_.cellLevel;
     if (k == 0) return 0;
@@ -712,16 +715,15 @@ std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32
         ensureCellCapacity(withRoom(cells));
     }
     dispatchOne(prepare_);
-    for (std::uint32_t level = 0; level < k; ++level) subdivideLevel(batch, level);
+    for (std::uint32_t level = 0; level < k; ++level) subdivideLevel(batch, level, tag_);
     setParams(batch, k, 0);
     dispatch(mapCells_, gpu::kSlotFragments);
-    // The fragments back, with their nodes at level k - 1.
+    // The fragments back; their nodes at level k - 1 are in the map, bound for the tag of level k.
     const std::uint32_t counts[2] = {fragments, static_cast<std::uint32_t>(fragmentCapacity_)};
     counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(counts), counts);
     bindBuild();
     cellNodes_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCellNodes);
     dispatchOne(prepare_);
-    dispatch(takeCellNodes_, gpu::kSlotFragments);
     stats_.topCells += cells;
     return k;
 }

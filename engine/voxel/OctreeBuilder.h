@@ -178,7 +178,7 @@ class OctreeBuilder {
     void ensureWorkCapacity(std::size_t tiles);
     void refuseIfFragmentsCannotFit(std::size_t maxFragments) const;
     void growOrSplitFragments(std::size_t batch, std::uint32_t needed);
-    void subdivideLevel(std::uint32_t batch, std::uint32_t level);
+    void subdivideLevel(std::uint32_t batch, std::uint32_t level, gl::Program& tag);
     std::uint32_t subdivideTopLevels(std::uint32_t batch, std::uint32_t fragments);
     void ensureCellCapacity(std::size_t cells);
     void accumulateLeaves(std::uint32_t batch);
@@ -196,7 +196,7 @@ class OctreeBuilder {
     VoxelizationMode voxelizerMode_ = VoxelizationMode::Conservative;  // what voxelize*_ are compiled for
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
         tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_, mipmapLeafParents_, markCells_,
-        listCells_, mapCells_, takeCellNodes_, topMap_;
+        listCells_, mapCells_, tagFromCells_, topMap_;
     double projectedArea_ = 0.0;  // octree::projectedArea of the scene
     bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;

@@ -1,5 +1,5 @@
 // Top cells, step 3: a thread per cell writes the node its cell's parent has at level cellLevel - 1 (every cell
-// of a parent writes the same node) into the map the fragments read.
+// of a parent writes the same node) into the map that the fragments' first tag reads (tag.comp).
 #define SVOGI_NEED_COUNTERS
 #define SVOGI_NEED_FRAGMENTS
 #include "build_common.glsl"
