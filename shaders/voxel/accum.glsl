@@ -7,11 +7,10 @@
 layout(std430, binding = kSsboAccumBase + kAccumAlbedoRG) buffer Acc0 { uint accAlbedoRG[]; };
 layout(std430, binding = kSsboAccumBase + kAccumAlbedoBA) buffer Acc1 { uint accAlbedoBA[]; };
 layout(std430, binding = kSsboAccumBase + kAccumNormalXY) buffer Acc2 { uint accNormalXY[]; };
-layout(std430, binding = kSsboAccumBase + kAccumNormalZ) buffer Acc3 { uint accNormalZ[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionR) buffer Acc4 { uint accEmissionR[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionG) buffer Acc5 { uint accEmissionG[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionB) buffer Acc6 { uint accEmissionB[]; };
-layout(std430, binding = kSsboAccumBase + kAccumCount) buffer Acc7 { uint accCount[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionR) buffer Acc3 { uint accEmissionR[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionG) buffer Acc4 { uint accEmissionG[]; };
+layout(std430, binding = kSsboAccumBase + kAccumEmissionB) buffer Acc5 { uint accEmissionB[]; };
+layout(std430, binding = kSsboAccumBase + kAccumCountZ) buffer Acc6 { uint accCountZ[]; };
 
 #ifdef SVOGI_NEED_SPILL  // with SVOGI_NEED_COUNTERS (the table's capacity)
 layout(std430, binding = kSsboLeafSpill) buffer SpillBlock { LeafSpill spill[]; };

@@ -19,16 +19,23 @@ void main() {
     int packedNormal = int(f.normal);
     ivec3 n = ivec3(bitfieldExtract(packedNormal, 0, 8), bitfieldExtract(packedNormal, 8, 8), bitfieldExtract(packedNormal, 16, 8));
     uvec3 e = (uvec3(f.emission) >> uvec3(0u, 10u, 20u)) & 1023u;
-    // The count first: it says whether this fragment's values fit the leaf's packed sums.
-    if (atomicAdd(accCount[leaf], 1u) < kPackedSumFragments) {
-        uvec3 nb = uvec3(n + int(kNormalBias));
+    // The count first, with the normal's z in the same word: the count before this fragment says whether its
+    // values fit the leaf's packed sums. One that does not takes its addition back. The count read is exact
+    // for the leaf's first kPackedSumFragments fragments in atomic order: before them no fragment has been
+    // taken back, and their z sum at most 257 x 255 < 2^16, so nothing carries into the count; every later
+    // fragment reads at least kPackedSumFragments, since only later fragments take anything back. (Exact while
+    // fewer than 2^16 - 257 fragments of one leaf are between their two atomics at once.)
+    uvec3 nb = uvec3(n + int(kNormalBias));
+    uint countZ = (1u << 16) | nb.z;
+    if ((atomicAdd(accCountZ[leaf], countZ) >> 16) < kPackedSumFragments) {
         atomicAdd(accAlbedoRG[leaf], a.x | (a.y << 16));
         atomicAdd(accAlbedoBA[leaf], a.z | (a.w << 16));
         atomicAdd(accNormalXY[leaf], nb.x | (nb.y << 16));
-        atomicAdd(accNormalZ[leaf], nb.z);
     } else {
+        atomicAdd(accCountZ[leaf], 0u - countZ);
         uint s = spillSlot(leaf, true);
         if (s != kNoSpill) {
+            atomicAdd(spill[s].count, 1u);
             atomicAdd(spill[s].albedoR, a.x);
             atomicAdd(spill[s].albedoG, a.y);
             atomicAdd(spill[s].albedoB, a.z);

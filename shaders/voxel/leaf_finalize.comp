@@ -16,18 +16,19 @@ void main() {
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
-    uint count = accCount[n];
+    uint countZ = accCountZ[n];
+    uint count = countZ >> 16;  // of the packed sums: kPackedSumFragments at most
     if (count == 0u) {
         nodeChild[n] = 0u;
         return;
     }
     uint rg = accAlbedoRG[n], ba = accAlbedoBA[n], nxy = accNormalXY[n];
     uvec4 albedoSum = uvec4(rg & 0xFFFFu, rg >> 16, ba & 0xFFFFu, ba >> 16);
-    ivec3 normalSum = ivec3(int(nxy & 0xFFFFu), int(nxy >> 16), int(accNormalZ[n])) -
-                      int(min(count, kPackedSumFragments) * kNormalBias);
-    if (count > kPackedSumFragments) {
-        uint s = spillSlot(n, false);  // none only after a miss, and then the build is redone
+    ivec3 normalSum = ivec3(int(nxy & 0xFFFFu), int(nxy >> 16), int(countZ & 0xFFFFu)) - int(count * kNormalBias);
+    if (count == kPackedSumFragments) {
+        uint s = spillSlot(n, false);  // none for a leaf of exactly kPackedSumFragments, or after a miss (redone)
         if (s != kNoSpill) {
+            count += spill[s].count;
             albedoSum += uvec4(spill[s].albedoR, spill[s].albedoG, spill[s].albedoB, spill[s].coverage);
             normalSum += ivec3(int(spill[s].normalX), int(spill[s].normalY), int(spill[s].normalZ));
         }
