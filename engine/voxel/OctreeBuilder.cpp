@@ -148,14 +148,11 @@ void OctreeBuilder::ensureNodeCapacity(std::size_t nodes) {
     tileData_ =
         gl::Buffer(nodes / 8 * gpu::kTileDataWords * sizeof(std::uint32_t), nullptr, 0, "octree.tileData");
     tilePos_ = gl::Buffer(bytes / 8, nullptr, 0, "octree.tilePos");
-    // A scene that emits nothing has no emission sums and no node emission (leaf_accumulate adds only
-    // non-zero emission; leaf_finalize, init_tiles and inject touch them only when OctreeParams::emissive
-    // says so).
-    for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i) {
-        const bool emission =
-            i == gpu::kAccumEmissionR || i == gpu::kAccumEmissionG || i == gpu::kAccumEmissionB;
-        accum_[i] = gl::Buffer(emission && !emissive_ ? 16 : bytes, nullptr, 0, "octree.accum");
-    }
+    // A scene that emits nothing has no emission sums and no node emission (the leaf programs are compiled
+    // without them, and inject reads node emission only when OctreeParams::emissive says so).
+    leafSums_ = gl::Buffer(nodes * sizeof(gpu::LeafSums), nullptr, 0, "octree.leafSums");
+    leafEmissionSums_ = gl::Buffer(emissive_ ? nodes * sizeof(gpu::LeafEmissionSums) : 16, nullptr, 0,
+                                   "octree.leafEmissionSums");
 }
 
 void OctreeBuilder::ensureSpillCapacity(std::size_t entries) {
@@ -179,9 +176,7 @@ Voxelizer OctreeBuilder::voxelizerInUse() const {
 }
 
 std::vector<WorkingPart> OctreeBuilder::workingSet() const {
-    std::size_t sums = 0;
-    for (const auto& a : accum_) sums += a.size();
-    sums += spill_.size();
+    const std::size_t sums = leafSums_.size() + leafEmissionSums_.size() + spill_.size();
     return {{"fragment_list", fragments_.size() + fragNode_.size()},
             {"leaf_sums", sums},
             {"node_values", albedo_.size() + normal_.size() + emission_.size() + tilePos_.size()},
@@ -266,8 +261,8 @@ void OctreeBuilder::bindBuild() {
     fragNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
     dispatch_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboIndirect);
     drawArgs_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboDrawArgs);
-    for (std::uint32_t i = 0; i < gpu::kAccumPlanes; ++i)
-        accum_[i].bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboAccumBase + i);
+    leafSums_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLeafSums);
+    leafEmissionSums_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLeafEmissionSums);
     spill_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboLeafSpill);
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, dispatch_.id());
 }

@@ -213,8 +213,8 @@ class OctreeBuilder {
     gl::Buffer radiance_;      // resident with child_: leaf radiance from light injection
     gl::Buffer tileData_;      // resident: interior nodes' directional opacity and radiance, per child tile
     gl::Buffer topMapBuffer_;  // resident: the top levels' nodes by position (shared/interop.h)
-    std::array<gl::Buffer, gpu::kAccumPlanes> accum_;
-    gl::Buffer spill_;  // LeafSpill entries
+    gl::Buffer leafSums_, leafEmissionSums_;  // LeafSums, LeafEmissionSums per node
+    gl::Buffer spill_;                        // LeafSpill entries
     // The top levels' cells (subdivideTopLevels): the grid's bits, the list and its nodes, the parents'
     // nodes.
     gl::Buffer cellGrid_, cellList_, cellListNode_, cellNodes_;

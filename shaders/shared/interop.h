@@ -256,24 +256,29 @@ SVOGI_FN uvec3 unpackPos(uint p) {
     return uvec3(p & kPosMask, (p >> kPosBits) & kPosMask, p >> (2u * kPosBits));
 }
 
-// Accumulator planes (one uint per node each): sums over a leaf's fragments. Integer sums make the leaf
-// average independent of the order in which threads add (docs/design-notes.md, determinism). The 8-bit values
-// (albedo, coverage, and the normal biased by kNormalBias to 1..255) are summed two to a word, 16 bits each,
-// over a leaf's first kPackedSumFragments fragments (257 x 255 < 2^16: no carry crosses a half); the count,
-// which shares a word with the normal's z, says which fragments those were, and the rest of a crowded leaf's
-// fragments take their addition to that word back and add full sums to its entry in the spill table
-// (LeafSpill; leaf_accumulate.comp says why the count stays exact). Emission (10 bits) keeps a word per channel.
-SVOGI_CONST(uint, kAccumAlbedoRG, 0u);  // r | g << 16
-SVOGI_CONST(uint, kAccumAlbedoBA, 1u);  // b | coverage << 16
-SVOGI_CONST(uint, kAccumNormalXY, 2u);  // (x + bias) | (y + bias) << 16
-SVOGI_CONST(uint, kAccumEmissionR, 3u);
-SVOGI_CONST(uint, kAccumEmissionG, 4u);
-SVOGI_CONST(uint, kAccumEmissionB, 5u);
-SVOGI_CONST(uint, kAccumCountZ, 6u);  // (z + bias) | count << 16, over the first kPackedSumFragments
-SVOGI_CONST(uint, kAccumPlanes, 7u);
+// Leaf sums (a LeafSums record per node, indexed like the pool): sums over a leaf's fragments. Integer sums
+// make the leaf average independent of the order in which threads add (docs/design-notes.md, determinism).
+// The 8-bit values (albedo, coverage, and the normal biased by kNormalBias to 1..255) are summed two to a
+// word, 16 bits each, over a leaf's first kPackedSumFragments fragments (257 x 255 < 2^16: no carry crosses a
+// half); the count, which shares a word with the normal's z, says which fragments those were, and the rest of
+// a crowded leaf's fragments take their addition to that word back and add full sums to its entry in the
+// spill table (LeafSpill; leaf_accumulate.comp says why the count stays exact). One record of four words, so
+// that a fragment's four atomics touch one cache line rather than four planes. Emission (10 bits per channel)
+// has its own records, only in a scene that emits.
+struct LeafSums {
+    uint albedoRG;  // r | g << 16
+    uint albedoBA;  // b | coverage << 16
+    uint normalXY;  // (x + bias) | (y + bias) << 16
+    uint countZ;    // (z + bias) | count << 16, over the first kPackedSumFragments
+};
+struct LeafEmissionSums {
+    uint r, g, b;
+    uint _pad0;  // std430 rounds the struct to 16 bytes
+};
 SVOGI_CONST(uint, kPackedSumFragments, 257u);
 SVOGI_CONST(uint, kNormalBias, 128u);
-SVOGI_CONST(uint, kSsboAccumBase, 12u);  // planes at bindings 12 .. 18
+SVOGI_CONST(uint, kSsboLeafSums, 12u);          // LeafSums per node
+SVOGI_CONST(uint, kSsboLeafEmissionSums, 13u);  // LeafEmissionSums per node (a scene that emits)
 SVOGI_CONST(uint, kSsboLeafSpill, 20u);  // LeafSpill entries: an open-addressing hash on the leaf's node
 SVOGI_CONST(uint, kSpillProbes, 32u);    // slots a lookup tries before it counts a miss (the table grows)
 SVOGI_CONST(uint, kNoSpill, 0xFFFFFFFFu);
@@ -500,7 +505,8 @@ struct ConeParams {
 
 #ifdef __cplusplus
 static_assert(sizeof(VoxelFragment) == 16);
-static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof(LeafSpill) == 36);
+static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof(LeafSpill) == 36 &&
+              sizeof(LeafSums) == 16 && sizeof(LeafEmissionSums) == 16);
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);

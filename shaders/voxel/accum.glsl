@@ -1,16 +1,13 @@
-// The leaf accumulator planes and the spill table: integer sums over a leaf's fragments (see shared/interop.h).
-// SVOGI_SCENE_EMITS (OctreeBuilder) says whether the emission planes exist; compiled in, since llvmpipe runs
+// The leaf sums and the spill table: integer sums over a leaf's fragments (see shared/interop.h).
+// SVOGI_SCENE_EMITS (OctreeBuilder) says whether the emission sums exist; compiled in, since llvmpipe runs
 // both sides of a branch on a uniform.
 #ifndef SVOGI_SCENE_EMITS
 #error "the build is compiled with SVOGI_SCENE_EMITS (OctreeBuilder)"
 #endif
-layout(std430, binding = kSsboAccumBase + kAccumAlbedoRG) buffer Acc0 { uint accAlbedoRG[]; };
-layout(std430, binding = kSsboAccumBase + kAccumAlbedoBA) buffer Acc1 { uint accAlbedoBA[]; };
-layout(std430, binding = kSsboAccumBase + kAccumNormalXY) buffer Acc2 { uint accNormalXY[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionR) buffer Acc3 { uint accEmissionR[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionG) buffer Acc4 { uint accEmissionG[]; };
-layout(std430, binding = kSsboAccumBase + kAccumEmissionB) buffer Acc5 { uint accEmissionB[]; };
-layout(std430, binding = kSsboAccumBase + kAccumCountZ) buffer Acc6 { uint accCountZ[]; };
+layout(std430, binding = kSsboLeafSums) buffer LeafSumBlock { LeafSums leafSums[]; };
+#if SVOGI_SCENE_EMITS
+layout(std430, binding = kSsboLeafEmissionSums) buffer LeafEmissionBlock { LeafEmissionSums leafEmission[]; };
+#endif
 
 #ifdef SVOGI_NEED_SPILL  // with SVOGI_NEED_COUNTERS (the table's capacity)
 layout(std430, binding = kSsboLeafSpill) buffer SpillBlock { LeafSpill spill[]; };

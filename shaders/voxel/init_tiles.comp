@@ -13,9 +13,9 @@ void main() {
     nodeChild[n] = 0u;
     nodeAlbedo[n] = 0u;
     nodeNormal[n] = 0u;
-    accAlbedoRG[n] = 0u; accAlbedoBA[n] = 0u; accNormalXY[n] = 0u; accCountZ[n] = 0u;
-    if (SVOGI_SCENE_EMITS != 0) {  // else emission is not allocated (OctreeBuilder::ensureNodeCapacity)
-        nodeEmission[n] = 0u;
-        accEmissionR[n] = 0u; accEmissionG[n] = 0u; accEmissionB[n] = 0u;
-    }
+    leafSums[n] = LeafSums(0u, 0u, 0u, 0u);
+#if SVOGI_SCENE_EMITS  // else emission is not allocated (OctreeBuilder::ensureNodeCapacity)
+    nodeEmission[n] = 0u;
+    leafEmission[n] = LeafEmissionSums(0u, 0u, 0u, 0u);
+#endif
 }

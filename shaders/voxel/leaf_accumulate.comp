@@ -27,12 +27,12 @@ void main() {
     // fewer than 2^16 - 257 fragments of one leaf are between their two atomics at once.)
     uvec3 nb = uvec3(n + int(kNormalBias));
     uint countZ = (1u << 16) | nb.z;
-    if ((atomicAdd(accCountZ[leaf], countZ) >> 16) < kPackedSumFragments) {
-        atomicAdd(accAlbedoRG[leaf], a.x | (a.y << 16));
-        atomicAdd(accAlbedoBA[leaf], a.z | (a.w << 16));
-        atomicAdd(accNormalXY[leaf], nb.x | (nb.y << 16));
+    if ((atomicAdd(leafSums[leaf].countZ, countZ) >> 16) < kPackedSumFragments) {
+        atomicAdd(leafSums[leaf].albedoRG, a.x | (a.y << 16));
+        atomicAdd(leafSums[leaf].albedoBA, a.z | (a.w << 16));
+        atomicAdd(leafSums[leaf].normalXY, nb.x | (nb.y << 16));
     } else {
-        atomicAdd(accCountZ[leaf], 0u - countZ);
+        atomicAdd(leafSums[leaf].countZ, 0u - countZ);
         uint s = spillSlot(leaf, true);
         if (s != kNoSpill) {
             atomicAdd(spill[s].count, 1u);
@@ -45,9 +45,11 @@ void main() {
             atomicAdd(spill[s].normalZ, uint(n.z));
         }
     }
-    if (SVOGI_SCENE_EMITS != 0 && e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
-        atomicAdd(accEmissionR[leaf], e.x);
-        atomicAdd(accEmissionG[leaf], e.y);
-        atomicAdd(accEmissionB[leaf], e.z);
+#if SVOGI_SCENE_EMITS
+    if (e.x + e.y + e.z != 0u) {  // most surfaces emit nothing: skip three atomics
+        atomicAdd(leafEmission[leaf].r, e.x);
+        atomicAdd(leafEmission[leaf].g, e.y);
+        atomicAdd(leafEmission[leaf].b, e.z);
     }
+#endif
 }

@@ -16,13 +16,14 @@ void main() {
     uint i = threadIndex();
     if (i >= 8u * ranges[r].tileCount) return;
     uint n = ranges[r].firstTile * 8u + i;
-    uint countZ = accCountZ[n];
+    LeafSums sums = leafSums[n];
+    uint countZ = sums.countZ;
     uint count = countZ >> 16;  // of the packed sums: kPackedSumFragments at most
     if (count == 0u) {
         nodeChild[n] = 0u;
         return;
     }
-    uint rg = accAlbedoRG[n], ba = accAlbedoBA[n], nxy = accNormalXY[n];
+    uint rg = sums.albedoRG, ba = sums.albedoBA, nxy = sums.normalXY;
     uvec4 albedoSum = uvec4(rg & 0xFFFFu, rg >> 16, ba & 0xFFFFu, ba >> 16);
     ivec3 normalSum = ivec3(int(nxy & 0xFFFFu), int(nxy >> 16), int(countZ & 0xFFFFu)) - int(count * kNormalBias);
     if (count == kPackedSumFragments) {
@@ -40,9 +41,10 @@ void main() {
     vec3 nrm = nsum / (float(count) * float(kNormalQuant));
     float len = length(nrm);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));
-    vec3 e = SVOGI_SCENE_EMITS != 0
-                 ? vec3(accEmissionR[n], accEmissionG[n], accEmissionB[n]) / (float(count) * float(kEmissionQuant))
-                 : vec3(0.0);
-    if (SVOGI_SCENE_EMITS != 0) nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
+#if SVOGI_SCENE_EMITS
+    LeafEmissionSums es = leafEmission[n];
+    vec3 e = vec3(es.r, es.g, es.b) / (float(count) * float(kEmissionQuant));
+    nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
+#endif
     nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
 }

@@ -60,7 +60,7 @@ TEST_F(Limits, EveryBindingInTheSharedHeaderFitsTheDevice) {
     std::printf("storage-buffer bindings %d, image units %d\n", ssbo, images);
     for (const GLuint b :
          {gpu::kSsboOccupancy, gpu::kSsboTraceList, gpu::kSsboVoxelizeWork, gpu::kSsboTraceCounts,
-          gpu::kSsboTileData, gpu::kSsboAccumBase + gpu::kAccumPlanes - 1, gpu::kSsboPoseWeights})
+          gpu::kSsboTileData, gpu::kSsboLeafEmissionSums, gpu::kSsboPoseWeights})
         EXPECT_LT(static_cast<GLint>(b), ssbo) << b;
     EXPECT_LE(static_cast<GLint>(gpu::kImageUnits), images);
 }
