@@ -65,7 +65,8 @@ OctreeBuilder::OctreeBuilder(gl::ProgramRegistry& programs, const scene::Scene& 
       record_(compute("voxel/record_range.comp")),
       tag_(compute("voxel/tag.comp", {"SVOGI_TAG_FROM_CELLS=0"})),
       allocate_(compute("voxel/allocate.comp")),
-      initTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_)})),
+      initTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_), "SVOGI_INIT_LEAVES=0"})),
+      initLeafTiles_(compute("voxel/init_tiles.comp", {emitsDefine(emissive_), "SVOGI_INIT_LEAVES=1"})),
       leafAccumulate_(compute("voxel/leaf_accumulate.comp", {emitsDefine(emissive_)})),
       leafFinalize_(compute("voxel/leaf_finalize.comp", {emitsDefine(emissive_)})),
       mipmap_(compute("voxel/mipmap.comp", {"SVOGI_CHILDREN_ARE_LEAVES=0"})),
@@ -100,10 +101,27 @@ OctreeBuilder::~OctreeBuilder() {
         if (p) registry_.remove(p);
 }
 
-std::array<gl::Program*, 19> OctreeBuilder::ownPrograms() {
-    return {{&voxelize_, &voxelizeTriangles_, &voxelizeTiles_, &voxelizeTileArgs_, &reset_, &prepare_,
-             &record_, &tag_, &allocate_, &initTiles_, &leafAccumulate_, &leafFinalize_, &mipmap_,
-             &mipmapLeafParents_, &markCells_, &listCells_, &mapCells_, &tagFromCells_, &topMap_}};
+std::array<gl::Program*, 20> OctreeBuilder::ownPrograms() {
+    return {{&voxelize_,
+             &voxelizeTriangles_,
+             &voxelizeTiles_,
+             &voxelizeTileArgs_,
+             &reset_,
+             &prepare_,
+             &record_,
+             &tag_,
+             &allocate_,
+             &initTiles_,
+             &initLeafTiles_,
+             &leafAccumulate_,
+             &leafFinalize_,
+             &mipmap_,
+             &mipmapLeafParents_,
+             &markCells_,
+             &listCells_,
+             &mapCells_,
+             &tagFromCells_,
+             &topMap_}};
 }
 
 // The programs that make fragments, for `mode` (the registry holds them by address: assigned in place).
@@ -664,7 +682,9 @@ void OctreeBuilder::subdivideLevel(std::uint32_t batch, std::uint32_t level, gl:
     dispatchOne(record_);
     const std::uint32_t next = gpu::rangeIndex(batch, level + 1);
     setParams(batch, level + 1, next);
-    dispatch(initTiles_, gpu::slotNodes(next));  // a thread per node of the new tiles
+    // A thread per node of the new tiles.
+    dispatch(level + 1 == static_cast<std::uint32_t>(settings.levels) ? initLeafTiles_ : initTiles_,
+             gpu::slotNodes(next));
 }
 
 void OctreeBuilder::ensureCellCapacity(std::size_t cells) {

@@ -149,7 +149,7 @@ class OctreeBuilder {
     const std::optional<NodeCheck>& nodeCheck() const { return nodeCheck_; }  // the last one run
 
   private:
-    std::array<gl::Program*, 19> ownPrograms();  // the programs made at construction (the registry's)
+    std::array<gl::Program*, 20> ownPrograms();  // the programs made at construction (the registry's)
     // The defines the voxelizer's programs are compiled with: the mode and whether the scene emits (both
     // compiled in: voxel/voxelize_column.glsl says why).
     static std::vector<std::string> voxelizerDefines(VoxelizationMode mode, bool emits);
@@ -195,8 +195,8 @@ class OctreeBuilder {
     bool emissive_ = false;  // compiled into the voxelizer and the leaf programs (SVOGI_SCENE_EMITS)
     VoxelizationMode voxelizerMode_ = VoxelizationMode::Conservative;  // what voxelize*_ are compiled for
     gl::Program voxelize_, voxelizeTriangles_, voxelizeTiles_, voxelizeTileArgs_, reset_, prepare_, record_,
-        tag_, allocate_, initTiles_, leafAccumulate_, leafFinalize_, mipmap_, mipmapLeafParents_, markCells_,
-        listCells_, mapCells_, tagFromCells_, topMap_;
+        tag_, allocate_, initTiles_, initLeafTiles_, leafAccumulate_, leafFinalize_, mipmap_,
+        mipmapLeafParents_, markCells_, listCells_, mapCells_, tagFromCells_, topMap_;
     double projectedArea_ = 0.0;  // octree::projectedArea of the scene
     bool softwareRenderer_ = true;
     std::size_t maxBlockBytes_ = 0;

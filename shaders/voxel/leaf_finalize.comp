@@ -19,8 +19,13 @@ void main() {
     LeafSums sums = leafSums[n];
     uint countZ = sums.countZ;
     uint count = countZ >> 16;  // of the packed sums: kPackedSumFragments at most
-    if (count == 0u) {
+    if (count == 0u) {  // an empty leaf of the tile (init_tiles left its values to this pass)
         nodeChild[n] = 0u;
+        nodeAlbedo[n] = 0u;
+        nodeNormal[n] = 0u;
+#if SVOGI_SCENE_EMITS
+        nodeEmission[n] = 0u;
+#endif
         return;
     }
     uint rg = sums.albedoRG, ba = sums.albedoBA, nxy = sums.normalXY;
