@@ -54,6 +54,13 @@ bool loadTriangle(uint triangle, out VoxelTriangle T) {
     return true;
 }
 
+// The barycentric coordinates l1, l2 of column c's centre in the projected triangle (l0 = 1 - l1 - l2).
+vec2 columnBarycentrics(VoxelTriangle T, ivec2 c) {
+    vec2 q = vec2(c) + 0.5, p0 = T.t0.xy, p1 = T.t1.xy, p2 = T.t2.xy;
+    return vec2(((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2,
+                ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2);
+}
+
 // Voxelizes the columns lo..hi (inclusive) of the triangle. Attributes are the triangle's plane interpolants
 // at each column centre (extrapolated outside it, as the raster path's enlarged triangle has them) with their
 // exact per-pixel gradients, which is what the raster path's dFdx/dFdy give for a linear interpolant.
@@ -76,16 +83,14 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
     // visits, touched or not.
     for (int by = lo.y; by <= hi.y; by += 4)
         for (int bx = lo.x; bx <= hi.x; bx += 4) {
-            uint found = 0u;        // bit k: column (bx + k % 4, by + k / 4) holds touched voxels
-            uvec2 voxelBits = uvec2(0u);  // its touchedVoxels at bit 3 (k % 8) of word k / 8
+            uint found = 0u;              // bit k: column (bx + k % 4, by + k / 4) holds touched voxels
+            uvec2 voxelBits = uvec2(0u);  // its touchedVoxels at bit 3 * (k % 8) of word k / 8
             for (int k = 0; k < 16; ++k) {
                 ivec2 c = ivec2(bx + (k & 3), by + (k >> 2));
                 if (any(greaterThan(c, hi))) continue;
                 if (thin) {  // thin: the centres inside only
-                    vec2 q = vec2(c) + 0.5;
-                    float l1 = ((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2;
-                    float l2 = ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2;
-                    if (1.0 - l1 - l2 < 0.0 || l1 < 0.0 || l2 < 0.0) continue;
+                    vec2 l = columnBarycentrics(T, c);
+                    if (1.0 - l.x - l.y < 0.0 || l.x < 0.0 || l.y < 0.0) continue;
                 }
                 uint touched = touchedVoxels(box, vec2(c), columnSpan(box, T.t0, vec2(c)));
                 if (touched == 0u) continue;
@@ -97,12 +102,10 @@ void voxelizeColumns(VoxelTriangle T, ivec2 lo, ivec2 hi) {
                 int k = findLSB(found);
                 found &= found - 1u;
                 ivec2 c = ivec2(bx + (k & 3), by + (k >> 2));
-                vec2 q = vec2(c) + 0.5;
-                float l1 = ((q.x - p0.x) * (p2.y - p0.y) - (q.y - p0.y) * (p2.x - p0.x)) / T.area2;
-                float l2 = ((p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x)) / T.area2;
-                float l0 = 1.0 - l1 - l2;
-                vec3 n = l0 * T.n0 + l1 * T.n1 + l2 * T.n2;
-                vec2 uv = l0 * T.uv0 + l1 * T.uv1 + l2 * T.uv2;
+                vec2 l = columnBarycentrics(T, c);
+                float l0 = 1.0 - l.x - l.y;
+                vec3 n = l0 * T.n0 + l.x * T.n1 + l.y * T.n2;
+                vec2 uv = l0 * T.uv0 + l.x * T.uv1 + l.y * T.uv2;
                 uint touched = ((k < 8 ? voxelBits.x : voxelBits.y) >> (3 * (k & 7))) & 7u;
                 emitColumn(T.t0, T.t1, T.t2, T.axis, vec2(c), columnSpan(box, T.t0, vec2(c)), touched, m, n, uv,
                            uvDx, uvDy);
