@@ -38,6 +38,11 @@ if(NOT SVOGI_SANITIZE)
   target_link_libraries(svogi_suite PRIVATE svogi_engine nlohmann_json::nlohmann_json)
   svogi_target_defaults(svogi_suite)
 
+  # The suite through the command line (scripts/suite-sweep.sh), for measuring any settings on it.
+  add_test(NAME suite_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/suite_sweep_test.sh ${CMAKE_SOURCE_DIR}
+           ${CMAKE_BINARY_DIR})
+  set_tests_properties(suite_sweep PROPERTIES ENVIRONMENT "${SVOGI_TEST_ENV}")
+
   # The command line: help, errors (one line, non-zero exit), headless output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:svogi> ${CMAKE_SOURCE_DIR}
            ${SVOGI_TEST_OUTPUT}/cli)

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The generated room suite (tests/support/RoomSuite.h) measured with any svogi settings: each room's
+# indirect-diffuse view (128x128, 128^3 unless told) against its cached CPU reference, one row per room, then
+# the half's median and maximum relative MAE and median energy, with the ideal cone tracer's figures beside.
+# Only the tuning half (seeds 1-16) unless --held-out is given: try variants on the tuning half, then measure
+# the held-out half once and report it apart (docs/quality.md).
+#   bash scripts/suite-sweep.sh [--build DIR] [--held-out | --all] [--rooms 3,9,...] [-- svogi render options]
+# e.g. bash scripts/suite-sweep.sh -- --footprint narrow;  SVOGI_SHADER_DIR=/tmp/variant bash scripts/suite-sweep.sh
+# The RoomSuiteSweep test gives the same figures from the float images (these pass through .hdr files, whose
+# 8-bit mantissas move a figure by up to about 0.002).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$root/build" half=tuning rooms="" extra=()
+die() { echo "suite-sweep.sh: $*" >&2; exit 2; }
+while [ $# -gt 0 ]; do
+    case "$1" in
+        --build) [ $# -ge 2 ] || die "--build needs a folder"; build=$2; shift 2 ;;
+        --held-out) half=held-out; shift ;;
+        --all) half=all; shift ;;
+        --rooms) [ $# -ge 2 ] || die "--rooms needs a list such as 3,9"; rooms=",$2,"; shift 2 ;;
+        --) shift; extra=("$@"); break ;;
+        *) die "unknown option '$1' (svogi's own options go after --)" ;;
+    esac
+done
+svogi="$build/svogi" suite="$build/tests/svogi_suite"
+[ -x "$svogi" ] || die "$svogi: not built (cmake --build $build)"
+[ -x "$suite" ] || die "$suite: not built (configure with tests on)"
+refs="$root/tests/suite/references"
+resolution=(--resolution 128)
+for a in "${extra[@]+"${extra[@]}"}"; do [ "$a" = --resolution ] && resolution=(); done
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$suite" write "$work" >"$work/rooms.txt"
+
+maes=() energies=() ideals=() ideal_energies=()
+while read -r name which _; do
+    which=${which%:}
+    case "$name" in room-*) ;; *) continue ;; esac
+    [ "$half" = all ] || [ "$which" = "$half" ] || continue
+    n=$((10#${name#room-}))
+    [ -z "$rooms" ] || [[ "$rooms" == *",$n,"* ]] || continue
+    "$svogi" render "$work/$name.gltf" --camera front --size 128x128 "${resolution[@]+"${resolution[@]}"}" \
+        --view indirect-diffuse --log-level warn --out "$work/$name.hdr" "${extra[@]+"${extra[@]}"}" >/dev/null ||
+        die "$name: svogi render failed"
+    read -r mae energy < <("$suite" compare "$name" "$work/$name.hdr" | sed -E 's/.*MAE ([0-9.]+), energy ([0-9.]+)/\1 \2/')
+    read -r imae ienergy < <("$suite" compare "$name" "$refs/$name-ideal.hdr" | sed -E 's/.*MAE ([0-9.]+), energy ([0-9.]+)/\1 \2/')
+    [ ${#maes[@]} -gt 0 ] ||
+        printf '| room | half | relative MAE | energy | ideal cones MAE | ideal energy |\n| --- | --- | ---: | ---: | ---: | ---: |\n'
+    printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$which" "$mae" "$energy" "$imae" "$ienergy"
+    maes+=("$mae") energies+=("$energy") ideals+=("$imae") ideal_energies+=("$ienergy")
+done <"$work/rooms.txt"
+[ ${#maes[@]} -gt 0 ] || die "no room of the $half half among rooms ${rooms:1:-1}"
+
+median() { printf '%s\n' "$@" | sort -g | awk '{v[NR]=$1} END {print (NR%2 ? v[(NR+1)/2] : (v[NR/2]+v[NR/2+1])/2)}'; }
+maximum() { printf '%s\n' "$@" | sort -g | tail -1; }
+printf '%s (%d rooms): median MAE %.3f, max %.3f, median energy %.2f; ideal cones median %.3f, max %.3f\n' \
+    "$half" ${#maes[@]} "$(median "${maes[@]}")" "$(maximum "${maes[@]}")" "$(median "${energies[@]}")" \
+    "$(median "${ideals[@]}")" "$(maximum "${ideals[@]}")"

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# scripts/suite-sweep.sh: the suite measured through the command line. Two rooms, one of each half, within
+# the bounds RoomSuite.HandfulOfRooms holds them to (tests/gpu/RoomSuiteTest.cpp); the held-out half only
+# when asked for; one-line errors.
+set -u
+root=$1; build=$2
+sweep="$root/scripts/suite-sweep.sh"
+fail=0
+check() {  # check "what" condition...
+    local what=$1; shift
+    if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
+}
+
+out=$(bash "$sweep" --build "$build" --all --rooms 9,23 2>&1); rc=$?
+echo "$out"
+check "two rooms measured" test $rc -eq 0 -a "$(grep -c '^| room-' <<<"$out")" -eq 2
+mae() { awk -F'|' -v r="$1" '$2 ~ r {gsub(/ /, "", $4); print $4}' <<<"$out"; }
+within() { awk -v v="$1" -v b="$2" 'BEGIN {exit !(v != "" && v + 0 > 0 && v + 0 <= b)}'; }
+check "room-09 (tuning) within 0.38" within "$(mae room-09)" 0.38
+check "room-23 (held out) within 0.32" within "$(mae room-23)" 0.32
+check "summary line" grep -q '^all (2 rooms): median MAE' <<<"$out"
+
+msg=$(bash "$sweep" --build "$build" --rooms 23 2>&1 >/dev/null); rc=$?
+check "the held-out half only when asked: $msg" test $rc -eq 2 -a "$msg" = "suite-sweep.sh: no room of the tuning half among rooms 23"
+msg=$(bash "$sweep" --build "$build" --bogus 2>&1 >/dev/null); rc=$?
+check "unknown option: $msg" test $rc -eq 2 -a "$(grep -c . <<<"$msg")" -eq 1
+exit $fail
