@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The generated room suite (tests/support/RoomSuite.h) measured with any svogi settings: each room's
 # indirect-diffuse view (128x128, 128^3 unless told) against its cached CPU reference, one row per room, then
-# the half's median and maximum relative MAE and median energy, with the ideal cone tracer's figures beside.
+# the half's median and maximum relative MAE and median energy, with the ideal cone tracer's figures beside;
+# then the leak of the sealed rooms (assets/scenes/sealed-room.gltf and the suite's four): the inside's
+# indirect light over the sunlit outside's direct light.
 # Only the tuning half (seeds 1-16) unless --held-out is given: try variants on the tuning half, then measure
 # the held-out half once and report it apart (docs/quality.md).
 #   bash scripts/suite-sweep.sh [--build DIR] [--held-out | --all] [--rooms 3,9,...] [-- svogi render options]
@@ -57,3 +59,17 @@ maximum() { printf '%s\n' "$@" | sort -g | tail -1; }
 printf '%s (%d rooms): median MAE %.3f, max %.3f, median energy %.2f; ideal cones median %.3f, max %.3f\n' \
     "$half" ${#maes[@]} "$(median "${maes[@]}")" "$(maximum "${maes[@]}")" "$(median "${energies[@]}")" \
     "$(median "${ideals[@]}")" "$(maximum "${ideals[@]}")"
+
+[ -z "$rooms" ] || exit 0
+while read -r name _; do
+    name=${name%:}
+    case "$name" in sealed-*) ;; *) continue ;; esac
+    scene="$work/$name.gltf"
+    [ "$name" != sealed-room ] || scene="$root/assets/scenes/sealed-room.gltf"
+    for side in inside:indirect-diffuse outside:direct-diffuse; do
+        "$svogi" render "$scene" --camera "${side%%:*}" --size 128x128 "${resolution[@]+"${resolution[@]}"}" \
+            --view "${side#*:}" --log-level warn --out "$work/$name-${side%%:*}.hdr" "${extra[@]+"${extra[@]}"}" \
+            >/dev/null || die "$name: svogi render failed"
+    done
+    echo "$name: $("$suite" leak "$work/$name-inside.hdr" "$work/$name-outside.hdr")"
+done < <(echo "sealed-room:"; cat "$work/rooms.txt")

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/suite-sweep.sh: the suite measured through the command line. Two rooms, one of each half, within
 # the bounds RoomSuite.HandfulOfRooms holds them to (tests/gpu/RoomSuiteTest.cpp); the held-out half only
-# when asked for; one-line errors.
+# when asked for; the sealed room's leak; one-line errors.
 set -u
 root=$1; build=$2
 sweep="$root/scripts/suite-sweep.sh"
@@ -19,6 +19,16 @@ within() { awk -v v="$1" -v b="$2" 'BEGIN {exit !(v != "" && v + 0 > 0 && v + 0 
 check "room-09 (tuning) within 0.38" within "$(mae room-09)" 0.38
 check "room-23 (held out) within 0.32" within "$(mae room-23)" 0.32
 check "summary line" grep -q '^all (2 rooms): median MAE' <<<"$out"
+
+# The sealed room's leak through svogi_suite leak, within IndirectAccuracyTest's 2 %.
+sealed="$root/assets/scenes/sealed-room.gltf" tmp=$(mktemp -d)
+"$build/svogi" render "$sealed" --camera inside --size 128x128 --resolution 128 --view indirect-diffuse \
+    --log-level warn --out "$tmp/in.hdr" >/dev/null
+"$build/svogi" render "$sealed" --camera outside --size 128x128 --resolution 128 --view direct-diffuse \
+    --log-level warn --out "$tmp/out.hdr" >/dev/null
+leak=$("$build/tests/svogi_suite" leak "$tmp/in.hdr" "$tmp/out.hdr" | sed -E 's/leak ([0-9.]+) %/\1/')
+rm -rf "$tmp"
+check "sealed room leaks $leak %, within 2 %" within "$leak" 2.0
 
 msg=$(bash "$sweep" --build "$build" --rooms 23 2>&1 >/dev/null); rc=$?
 check "the held-out half only when asked: $msg" test $rc -eq 2 -a "$msg" = "suite-sweep.sh: no room of the tuning half among rooms 23"

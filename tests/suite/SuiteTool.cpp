@@ -4,6 +4,8 @@
 //   svogi_suite compare ROOM IMAGE.hdr    relative MAE and energy of an indirect-diffuse image against ROOM's
 //                                         reference (room-07, or a .hdr file)
 //   svogi_suite reference FILE CAMERA SAMPLES OUT.hdr   one indirect-diffuse reference of any scene, 128x128
+//   svogi_suite leak INSIDE.hdr OUTSIDE.hdr   a sealed room's leak: the mean of its inside's indirect-diffuse
+//                                         view over that of its outside's direct-diffuse view, in percent
 //   svogi_suite show OUT.png EXPOSURE IMAGE.hdr...   linear images x EXPOSURE, gamma 2.2, side by side at 2x
 //   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
@@ -167,6 +169,13 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        if (cmd == "leak" && argc == 4) {  // INSIDE.hdr OUTSIDE.hdr: the inside's mean over the outside's
+            const double inside = cpu::meanValue(cpu::readHdr(argv[2]));
+            const double outside = cpu::meanValue(cpu::readHdr(argv[3]));
+            if (!(outside > 0.0)) throw std::runtime_error(std::string(argv[3]) + ": no light outside");
+            std::printf("leak %.2f %%\n", 100.0 * inside / outside);
+            return 0;
+        }
         if (cmd == "show" && argc >= 5) {  // OUT.png EXPOSURE IMAGE.hdr...: side by side, gamma 2.2, 2x
             std::vector<cpu::Image8> images;
             for (int i = 4; i < argc; ++i)
@@ -205,8 +214,8 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr,
                      "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
-                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | reference FILE CAMERA SAMPLES OUT.hdr | show "
-                     "OUT.png EXPOSURE IMAGE.hdr...\n");
+                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | leak INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
+                     "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr...\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());
