@@ -6,19 +6,23 @@
 # indirect light over the sunlit outside's direct light.
 # Only the tuning half (seeds 1-16) unless --held-out is given: try variants on the tuning half, then measure
 # the held-out half once and report it apart (docs/quality.md).
-#   bash scripts/suite-sweep.sh [--build DIR] [--held-out | --all] [--rooms 3,9,...] [-- svogi render options]
+#   bash scripts/suite-sweep.sh [--build DIR] [--held-out | --all] [--rooms 3,9,...] [--breakdown]
+#                               [-- svogi render options]
+# --breakdown: each room's MAE split by where its receivers face (up: floor and block tops, down: ceiling,
+# +x / -x: the left / right wall, +z: the back wall; `svogi_suite breakdown`), and the half's mean of each part.
 # e.g. bash scripts/suite-sweep.sh -- --footprint narrow;  SVOGI_SHADER_DIR=/tmp/variant bash scripts/suite-sweep.sh
 # The RoomSuiteSweep test gives the same figures from the float images (these pass through .hdr files, whose
 # 8-bit mantissas move a figure by up to about 0.002).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="$root/build" half=tuning rooms="" extra=()
+build="$root/build" half=tuning rooms="" breakdown=0 extra=()
 die() { echo "suite-sweep.sh: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
     case "$1" in
         --build) [ $# -ge 2 ] || die "--build needs a folder"; build=$2; shift 2 ;;
         --held-out) half=held-out; shift ;;
         --all) half=all; shift ;;
+        --breakdown) breakdown=1; shift ;;
         --rooms) [ $# -ge 2 ] || die "--rooms needs a list such as 3,9"; rooms=",$2,"; shift 2 ;;
         --) shift; extra=("$@"); break ;;
         *) die "unknown option '$1' (svogi's own options go after --)" ;;
@@ -50,6 +54,13 @@ while read -r name which _; do
     [ ${#maes[@]} -gt 0 ] ||
         printf '| room | half | relative MAE | energy | ideal cones MAE | ideal energy |\n| --- | --- | ---: | ---: | ---: | ---: |\n'
     printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$which" "$mae" "$energy" "$imae" "$ienergy"
+    if [ $breakdown = 1 ]; then
+        "$svogi" render "$work/$name.gltf" --camera front --size 128x128 "${resolution[@]+"${resolution[@]}"}" \
+            --view normal --log-level warn --out "$work/$name-normal.png" "${extra[@]+"${extra[@]}"}" >/dev/null ||
+            die "$name: svogi render failed"
+        "$suite" breakdown "$name" "$work/$name.hdr" "$work/$name-normal.png" | tee -a "$work/breakdown.txt" |
+            awk '{printf "    MAE parts:"; for (i = 2; i < NF; i += 4) if ($(i+1) > 0) printf " %s %.3f (energy %.2f)", $i, $(i+2), $(i+3); print ""}'
+    fi
     maes+=("$mae") energies+=("$energy") ideals+=("$imae") ideal_energies+=("$ienergy")
 done <"$work/rooms.txt"
 [ ${#maes[@]} -gt 0 ] || die "no room of the $half half among rooms ${rooms:1:-1}"
@@ -59,6 +70,12 @@ maximum() { printf '%s\n' "$@" | sort -g | tail -1; }
 printf '%s (%d rooms): median MAE %.3f, max %.3f, median energy %.2f; ideal cones median %.3f, max %.3f\n' \
     "$half" ${#maes[@]} "$(median "${maes[@]}")" "$(maximum "${maes[@]}")" "$(median "${energies[@]}")" \
     "$(median "${ideals[@]}")" "$(maximum "${ideals[@]}")"
+if [ $breakdown = 1 ]; then
+    awk '{for (i = 2; i < NF; i += 4) {name[i] = $i; px[i] += $(i+1); part[i] += $(i+2)}}
+         END {printf "mean MAE parts:"; for (i = 2; i < NF; i += 4) if (px[i] > 0)
+             printf " %s %.3f (%.0f %% of the pixels)", name[i], part[i] / NR, 100 * px[i] / NR; print ""}' \
+        "$work/breakdown.txt"
+fi
 
 [ -z "$rooms" ] || exit 0
 while read -r name _; do

@@ -20,6 +20,13 @@ check "room-09 (tuning) within 0.38" within "$(mae room-09)" 0.38
 check "room-23 (held out) within 0.32" within "$(mae room-23)" 0.32
 check "summary line" grep -q '^all (2 rooms): median MAE' <<<"$out"
 
+# The breakdown's parts add up to the room's MAE (each part rounded to 0.001).
+out=$(bash "$sweep" --build "$build" --rooms 9 --breakdown 2>&1)
+total=$(awk -F'|' '/^\| room-09/ {print $4 + 0}' <<<"$out")
+parts=$(awk '/^    MAE parts:/ {for (i = 3; i <= NF; i += 4) s += $(i+1)} END {print s + 0}' <<<"$out")
+check "breakdown parts $parts add up to the MAE $total" \
+    awk -v a="$parts" -v b="$total" 'BEGIN {exit !(b > 0 && a - b < 0.004 && b - a < 0.004)}'
+
 # The sealed room's leak through svogi_suite leak, within IndirectAccuracyTest's 2 %.
 sealed="$root/assets/scenes/sealed-room.gltf" tmp=$(mktemp -d)
 "$build/svogi" render "$sealed" --camera inside --size 128x128 --resolution 128 --view indirect-diffuse \

@@ -4,6 +4,9 @@
 //   svogi_suite compare ROOM IMAGE.hdr    relative MAE and energy of an indirect-diffuse image against ROOM's
 //                                         reference (room-07, or a .hdr file)
 //   svogi_suite reference FILE CAMERA SAMPLES OUT.hdr   one indirect-diffuse reference of any scene, 128x128
+//   svogi_suite breakdown ROOM IMAGE.hdr NORMAL.png   the relative MAE split by where the receivers face
+//                                         (the `normal` view): per facing, its share of the pixels, its part
+//                                         of the MAE and its energy
 //   svogi_suite leak INSIDE.hdr OUTSIDE.hdr   a sealed room's leak: the mean of its inside's indirect-diffuse
 //                                         view over that of its outside's direct-diffuse view, in percent
 //   svogi_suite show OUT.png EXPOSURE IMAGE.hdr...   linear images x EXPOSURE, gamma 2.2, side by side at 2x
@@ -56,6 +59,43 @@ cpu::ImageF mean2(const cpu::ImageF& a, const cpu::ImageF& b) {
     cpu::ImageF r = a;
     for (size_t i = 0; i < r.rgba.size(); ++i) r.rgba[i] = 0.5f * (a.rgba[i] + b.rgba[i]);
     return r;
+}
+
+// Which way a pixel's receiver faces, from the `normal` view's PNG (n * 0.5 + 0.5 in 8 bits; the .hdr cannot
+// hold negative values; no surface: not unit length).
+constexpr const char* kFacings[] = {"up", "down", "+x", "-x", "+z", "other", "none"};
+int facingOf(const std::uint8_t* n8) {
+    const glm::vec3 n = glm::vec3(n8[0], n8[1], n8[2]) / 127.5f - 1.0f;
+    if (std::abs(glm::length(n) - 1.0f) > 0.1f) return 6;
+    if (n.y > 0.7f) return 0;
+    if (n.y < -0.7f) return 1;
+    if (n.x > 0.7f) return 2;
+    if (n.x < -0.7f) return 3;
+    if (n.z > 0.7f) return 4;
+    return 5;
+}
+// Per facing: its share of the pixels, its part of the relative MAE (the parts add up to the whole) and its
+// energy (the image's sum over the reference's there). One line, for scripts.
+void printBreakdown(const cpu::ImageF& ref, const cpu::ImageF& img, const cpu::Image8& normals) {
+    double err[7] = {}, sumImg[7] = {}, sumRef[7] = {}, total = 0.0;
+    int pixels[7] = {};
+    for (int y = 0; y < ref.height; ++y)
+        for (int x = 0; x < ref.width; ++x) {
+            const int k = facingOf(normals.at(x, y));
+            ++pixels[k];
+            for (int c = 0; c < 3; ++c) {
+                err[k] += std::abs(img.at(x, y)[c] - ref.at(x, y)[c]);
+                sumImg[k] += img.at(x, y)[c];
+                sumRef[k] += ref.at(x, y)[c];
+                total += ref.at(x, y)[c];
+            }
+        }
+    std::printf("breakdown");
+    for (int k = 0; k < 7; ++k)
+        std::printf(" %s %.3f %.4f %.2f", kFacings[k],
+                    static_cast<double>(pixels[k]) / (ref.width * ref.height),
+                    total > 0.0 ? err[k] / total : 0.0, sumRef[k] > 0.0 ? sumImg[k] / sumRef[k] : 0.0);
+    std::printf("\n");
 }
 
 nlohmann::json readManifest(const std::filesystem::path& file) {
@@ -169,6 +209,20 @@ int main(int argc, char** argv) {
             }
             return 0;
         }
+        if (cmd == "breakdown" && argc == 5) {  // ROOM|REF.hdr IMAGE.hdr NORMAL.png: the error by receiver
+            const std::string what = argv[2];
+            const auto ref =
+                cpu::readHdr(what.ends_with(".hdr") ? std::filesystem::path(what)
+                                                    : test::suiteReferenceDir() / (what + "-indirect.hdr"));
+            const auto img = cpu::readHdr(argv[3]);
+            const auto normals = cpu::readPng(argv[4]);
+            if (img.rgba.size() != ref.rgba.size() || normals.width != ref.width ||
+                normals.height != ref.height)
+                throw std::runtime_error(std::string(argv[3]) +
+                                         ": not the size of the reference and normals");
+            printBreakdown(ref, img, normals);
+            return 0;
+        }
         if (cmd == "leak" && argc == 4) {  // INSIDE.hdr OUTSIDE.hdr: the inside's mean over the outside's
             const double inside = cpu::meanValue(cpu::readHdr(argv[2]));
             const double outside = cpu::meanValue(cpu::readHdr(argv[3]));
@@ -214,7 +268,8 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr,
                      "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
-                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | leak INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
+                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
+                     "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
                      "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr...\n");
         return 2;
     } catch (const std::exception& e) {
