@@ -12,7 +12,7 @@
 # +x / -x: the left / right wall, +z: the back wall; `svogi_suite breakdown`), and the half's mean of each part.
 # e.g. bash scripts/suite-sweep.sh -- --footprint narrow;  SVOGI_SHADER_DIR=/tmp/variant bash scripts/suite-sweep.sh
 # The RoomSuiteSweep test gives the same figures from the float images (these pass through .hdr files, whose
-# 8-bit mantissas move a figure by up to about 0.002).
+# 8-bit mantissas move a figure by up to about 0.003).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build" half=tuning rooms="" breakdown=0 extra=()
@@ -39,7 +39,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$suite" write "$work" >"$work/rooms.txt"
 
-maes=() energies=() ideals=() ideal_energies=()
+maes=() energies=() ideals=()
 while read -r name which _; do
     which=${which%:}
     case "$name" in room-*) ;; *) continue ;; esac
@@ -61,7 +61,7 @@ while read -r name which _; do
         "$suite" breakdown "$name" "$work/$name.hdr" "$work/$name-normal.png" | tee -a "$work/breakdown.txt" |
             awk '{printf "    MAE parts:"; for (i = 2; i < NF; i += 4) if ($(i+1) > 0) printf " %s %.3f (energy %.2f)", $i, $(i+2), $(i+3); print ""}'
     fi
-    maes+=("$mae") energies+=("$energy") ideals+=("$imae") ideal_energies+=("$ienergy")
+    maes+=("$mae") energies+=("$energy") ideals+=("$imae")
 done <"$work/rooms.txt"
 [ ${#maes[@]} -gt 0 ] || die "no room of the $half half among rooms ${rooms:1:-1}"
 
