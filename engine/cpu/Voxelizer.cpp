@@ -106,7 +106,7 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const octre
     return out;
 }
 
-glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal, bool planarLeaves) {
     const auto component = [&](int i) {
         return static_cast<int>(static_cast<std::int8_t>((packedNormal >> (8 * i)) & 0xFF));
     };
@@ -114,13 +114,14 @@ glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
     const std::uint32_t top = std::max({m.x, m.y, m.z});
     if (top == 0) return glm::uvec3(opacity);
     const glm::uvec3 share = m * 255u / top;
-    const std::uint32_t agreement = static_cast<std::uint32_t>(std::clamp(component(3), 0, 127));
+    std::uint32_t agreement = static_cast<std::uint32_t>(std::clamp(component(3), 0, 127));
+    if (planarLeaves && static_cast<float>(agreement) >= gpu::kPlanarAgreement * 127.0f) agreement = 127u;
     const glm::uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
     return (opacity * p + 127u) / 255u;
 }
 
 octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
-                                       float maxEmission) {
+                                       float maxEmission, bool planarLeaves) {
     octree::OctreeSnapshot s;
     s.levels = levels;
     s.nodes.resize(static_cast<std::size_t>(levels) + 1);
@@ -179,7 +180,7 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
                 if (it == below.end()) continue;
                 const auto& cv = it->second;
                 if (childrenAreLeaves)
-                    o[c] = leafAxisOpacity(cv.opacity, cv.normal);
+                    o[c] = leafAxisOpacity(cv.opacity, cv.normal, planarLeaves);
                 else if (!cv.interior)
                     o[c] = glm::uvec3(cv.opacity);
                 else

@@ -1,8 +1,8 @@
 #pragma once
 // CPU references for the octree: the exact set of voxels each triangle touches (triangle/box overlap, the
 // separating-axis test that shaders/voxel/tribox.glsl sets up per triangle, here in double precision) and the
-// octree that the GPU build must produce from a given fragment list (the same integer rules for leaf means and
-// mipmaps).
+// octree that the GPU build must produce from a given fragment list (the same integer rules for leaf means
+// and mipmaps).
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -24,11 +24,12 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const o
                                               bool skipMasked = false, double halfSize = 0.5);
 
 // A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, agreement
-// in w): shaders/voxel/octree.glsl leafAxisOpacity, bit for bit.
-glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal);
+// in w), with the blended or the planar leaf model (gpu::kLeafModelPlanar): shaders/voxel/octree.glsl
+// leafAxisOpacity, bit for bit.
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal, bool planarLeaves = false);
 
 // The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
 octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
-                                       float maxEmission);
+                                       float maxEmission, bool planarLeaves = false);
 
 }  // namespace svogi::cpu

@@ -288,7 +288,8 @@ void OctreeBuilder::bindBuild() {
 void OctreeBuilder::update(const res::SceneGpu& scene, platform::Profiler& profiler) {
     const bool changed = !tree_.built || builtWith_.levels != settings.levels ||
                          builtWith_.mode != settings.mode || builtWith_.alphaTest != settings.alphaTest ||
-                         builtWith_.voxelizer != settings.voxelizer;
+                         builtWith_.voxelizer != settings.voxelizer ||
+                         builtWith_.leafModel != settings.leafModel;
     if (!settings.rebuildEveryFrame && !changed) return;
     try {
         build(scene, profiler);
@@ -340,6 +341,7 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.cellLevel =
         L >= 3 ? std::min<std::uint32_t>(static_cast<std::uint32_t>(L) - 2, gpu::kMaxCellLevel) : 0;
     paramValues_.topMapLevel = gpu::topMapLevel(static_cast<std::uint32_t>(L));
+    paramValues_.leafModel = static_cast<std::uint32_t>(settings.leafModel);
     const std::size_t topMapBytes = gpu::topMapEntries(static_cast<std::uint32_t>(L)) * sizeof(std::uint32_t);
     if (topMapBuffer_.size() != topMapBytes)
         topMapBuffer_ = gl::Buffer(topMapBytes, nullptr, GL_DYNAMIC_STORAGE_BIT, "octree.topMap");

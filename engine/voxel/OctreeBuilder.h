@@ -39,12 +39,17 @@ enum class Voxelizer : std::uint32_t {
 };
 const char* voxelizerName(Voxelizer v);
 
+// How a leaf faces (shaders/shared/interop.h kLeafModelBlended): blended towards isotropic as its fragments'
+// normals disagree, or the plane of its mean normal unless they nearly cancel.
+enum class LeafModel : std::uint32_t { Blended = gpu::kLeafModelBlended, Planar = gpu::kLeafModelPlanar };
+
 // Defaults here; range, unit and help in fields().
 struct OctreeSettings {
     int levels = 8;
     VoxelizationMode mode = VoxelizationMode::Conservative;
     Voxelizer voxelizer = Voxelizer::Auto;
     bool alphaTest = true;
+    LeafModel leafModel = LeafModel::Blended;
     bool rebuildEveryFrame = true;
     // Pool sizes, for tests of the overflow paths (not user settings): the list and the pool start at these
     // and grow when a counter overflows; a fragment cap of 0 is the GL storage-block limit (past it,
@@ -84,6 +89,15 @@ struct OctreeSettings {
             field<&S::alphaTest>({.key = "alpha_test",
                                   .label = "alpha test",
                                   .help = "cut out alpha-masked materials while voxelizing"}),
+            field<&S::leafModel>(
+                {.key = "leaf_model",
+                 .label = "leaf model",
+                 .help =
+                     "blended: a leaf whose fragments' normals disagree is partly isotropic; planar: the "
+                     "plane of their mean unless they nearly cancel (less sunlight through walls, emitters "
+                     "darker: docs/quality.md)",
+                 .cli = "leaves",
+                 .choices = "blended|planar"}),
             field<&S::rebuildEveryFrame>({.key = "rebuild_every_frame",
                                           .label = "rebuild every frame",
                                           .help = "off freezes the octree at the last build"}),

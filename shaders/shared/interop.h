@@ -329,6 +329,15 @@ SVOGI_FN uint topMapEntries(uint levels) {
 SVOGI_CONST(uint, kMaxDescentSteps, 5u);
 
 SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
+// Leaves and the directions they face (OctreeParams::leafModel). Blended: a leaf's facing and axis opacities
+// blend towards isotropic as its fragments' normals disagree (the length of their mean, 0..1). Planar: a leaf
+// whose normals agree at least kPlanarAgreement is the plane of its mean normal, and only below it (a thin
+// two-sided sheet in one voxel) blends. A box's edge voxel (two faces at right angles: agreement 0.71) is two
+// planes, not a rough surface: blended, it shows its sunlit outside through the wall in coarse nodes
+// (docs/quality.md has both on the room suite).
+SVOGI_CONST(uint, kLeafModelBlended, 0u);
+SVOGI_CONST(uint, kLeafModelPlanar, 1u);
+SVOGI_CONST(float, kPlanarAgreement, 0.25);
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
 
 // One voxel fragment (16 bytes): produced by voxelization, read by the build. Its leaf coordinates take 11
@@ -414,7 +423,7 @@ struct OctreeParams {
     uint emissive;      // 0/1: some material emits (else the emission sums are not allocated)
     uint cellLevel;     // the levels above it are built from the batch's occupied cells there (0: none)
     uint topMapLevel;   // the top map's deepest level (topMapLevel(levels))
-    uint _pad0;         // std140 rounds the struct to 16 bytes
+    uint leafModel;     // kLeafModelBlended or kLeafModelPlanar
 };
 
 // ---- light injection and cone tracing -------------------------------------------------------------

@@ -322,6 +322,29 @@ TEST_F(Octree, ThinVoxelsAreASubsetOfConservativeOnes) {
     EXPECT_LT(thin.size(), conservative.size());
 }
 
+// The planar leaf model (--leaves planar) gives the CPU reference's planar tree, and it is another tree than
+// the blended one: the interior nodes' axis opacities differ where a box's edges and corners are.
+TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes" / "cornell-sun.gltf");
+    OctreeRig rig(s, 7);
+    rig.builder.settings.leafModel = voxel::LeafModel::Planar;
+    rig.build();
+    const auto fragments = rig.builder.readFragments();
+    expectSameTree(rig.builder.readBack(), cpu::referenceOctree(fragments, 7, octree::maxEmission(s), true),
+                   "cornell-sun, planar leaves", /*exactNormals=*/false);
+    const auto planar = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), true);
+    const auto blended = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), false);
+    std::size_t differ = 0, interior = 0;
+    for (int k = 0; k < 7; ++k)
+        for (const auto& [key, v] : planar.nodes[static_cast<std::size_t>(k)]) {
+            ++interior;
+            if (blended.nodes[static_cast<std::size_t>(k)].at(key).opacityXYZ != v.opacityXYZ) ++differ;
+        }
+    std::printf("planar leaves: %zu of %zu interior nodes' axis opacities differ from blended\n", differ,
+                interior);
+    EXPECT_GT(differ, interior / 20);
+}
+
 TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
     for (const char* name : {"cornell-sun", "cornell-emissive"}) {
         const scene::Scene s = scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf"));

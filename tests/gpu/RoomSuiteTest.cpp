@@ -64,7 +64,7 @@ struct RoomResult {
     cpu::ImageF gpu, reference, ideal;
 };
 
-RoomResult measureRoom(std::uint32_t seed) {
+RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended) {
     const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const auto& entry = manifest().at(room.name);
     if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
@@ -81,6 +81,7 @@ RoomResult measureRoom(std::uint32_t seed) {
     r.ideal = cpu::readHdr(test::suiteReferenceDir() / (room.name + "-ideal.hdr"));
     frame::Renderer renderer(test::glContext().info(), s);
     renderer.octree().settings.levels = kLevels;
+    renderer.octree().settings.leafModel = leaves;
     r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
     const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
     const cpu::RayTracer rt(s);
@@ -167,6 +168,19 @@ TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
                     what.c_str());
         EXPECT_LE(leak, kSealedLeakBound) << what;
     }
+}
+
+// The planar leaf model takes out much of the light that the blended one lets in from a sunlit outside
+// (docs/quality.md: the suite's sunlit rooms, held out too). Tuning room-14, sun through the back wall:
+// 0.782 -> 0.664, energy 1.50 -> 1.30.
+TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
+    const RoomResult blended = measureRoom(14);
+    const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar);
+    printRow(blended);
+    printRow(planar);
+    EXPECT_LT(planar.mae, blended.mae - 0.08);
+    EXPECT_LT(planar.energy, blended.energy - 0.1);
+    EXPECT_GT(planar.energy, 1.0);
 }
 
 TEST(RoomSuiteSweep, DISABLED_AllRooms) {
