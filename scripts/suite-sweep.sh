@@ -39,6 +39,12 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$suite" write "$work" >"$work/rooms.txt"
 
+# "MAE ENERGY" of an image against a room's reference; empty when the tool fails (it says why).
+figures() {
+    local line
+    line=$("$suite" compare "$1" "$2") || return 0
+    sed -E 's/.*MAE ([0-9.]+), energy ([0-9.]+)/\1 \2/' <<<"$line"
+}
 maes=() energies=() ideals=()
 while read -r name which _; do
     which=${which%:}
@@ -49,8 +55,9 @@ while read -r name which _; do
     "$svogi" render "$work/$name.gltf" --camera front --size 128x128 "${resolution[@]+"${resolution[@]}"}" \
         --view indirect-diffuse --log-level warn --out "$work/$name.hdr" "${extra[@]+"${extra[@]}"}" >/dev/null ||
         die "$name: svogi render failed"
-    read -r mae energy < <("$suite" compare "$name" "$work/$name.hdr" | sed -E 's/.*MAE ([0-9.]+), energy ([0-9.]+)/\1 \2/')
-    read -r imae ienergy < <("$suite" compare "$name" "$refs/$name-ideal.hdr" | sed -E 's/.*MAE ([0-9.]+), energy ([0-9.]+)/\1 \2/')
+    read -r mae energy <<<"$(figures "$name" "$work/$name.hdr")"
+    read -r imae ienergy <<<"$(figures "$name" "$refs/$name-ideal.hdr")"
+    if [ -z "$mae" ] || [ -z "$imae" ]; then die "$name: no figures"; fi
     [ ${#maes[@]} -gt 0 ] ||
         printf '| room | half | relative MAE | energy | ideal cones MAE | ideal energy |\n| --- | --- | ---: | ---: | ---: | ---: |\n'
     printf '| %s | %s | %s | %s | %s | %s |\n' "$name" "$which" "$mae" "$energy" "$imae" "$ienergy"
@@ -88,5 +95,6 @@ while read -r name _; do
             --view "${side#*:}" --log-level warn --out "$work/$name-${side%%:*}.hdr" "${extra[@]+"${extra[@]}"}" \
             >/dev/null || die "$name: svogi render failed"
     done
-    echo "$name: $("$suite" leak "$work/$name-inside.hdr" "$work/$name-outside.hdr")"
+    leak=$("$suite" leak "$work/$name-inside.hdr" "$work/$name-outside.hdr") || die "$name: svogi_suite leak failed"
+    echo "$name: $leak"
 done < <(echo "sealed-room:"; cat "$work/rooms.txt")

@@ -26,6 +26,10 @@ total=$(awk -F'|' '/^\| room-09/ {print $4 + 0}' <<<"$out")
 parts=$(awk '/^    MAE parts:/ {for (i = 3; i <= NF; i += 4) s += $(i+1)} END {print s + 0}' <<<"$out")
 check "breakdown parts $parts add up to the MAE $total" \
     awk -v a="$parts" -v b="$total" 'BEGIN {exit !(b > 0 && a - b < 0.004 && b - a < 0.004)}'
+# ... and the normals were read: the back wall is a part of its own, and no pixel is left without a surface.
+line=$(grep '^    MAE parts:' <<<"$out")
+check "breakdown finds the back wall: $line" grep -q ' +z [0-9.]* (energy' <<<"$line"
+check "breakdown leaves no pixel without a surface" test "$(grep -c ' none ' <<<"$line")" -eq 0
 
 # The sealed room's leak through svogi_suite leak, within IndirectAccuracyTest's 2 %.
 sealed="$root/assets/scenes/sealed-room.gltf" tmp=$(mktemp -d)

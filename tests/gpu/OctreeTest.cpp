@@ -330,9 +330,8 @@ TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
     rig.builder.settings.leafModel = voxel::LeafModel::Planar;
     rig.build();
     const auto fragments = rig.builder.readFragments();
-    expectSameTree(rig.builder.readBack(), cpu::referenceOctree(fragments, 7, octree::maxEmission(s), true),
-                   "cornell-sun, planar leaves", /*exactNormals=*/false);
     const auto planar = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), true);
+    expectSameTree(rig.builder.readBack(), planar, "cornell-sun, planar leaves", /*exactNormals=*/false);
     const auto blended = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), false);
     std::size_t differ = 0, interior = 0;
     for (int k = 0; k < 7; ++k)
