@@ -214,11 +214,22 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
                 opacitySum += w;
             }
             if (opacitySum > 0) dq = glm::max(dq, glm::uvec3(1));
+            // Per face: the near layer of children holds most of its alpha (shared/interop.h).
+            std::uint32_t nearBits = 0;
+            for (std::uint32_t face = 0; face < 6; ++face) {
+                const std::uint32_t axis = face / 2, bit = 1u << axis;
+                const bool positive = (face & 1) == 0;
+                std::uint32_t nearSum = 0;
+                for (std::uint32_t c = 0; c < 8; ++c)
+                    if (((c & bit) == 0) == positive) nearSum += o[c][axis];
+                if (dq[axis] > 0 && 100 * nearSum >= 4 * gpu::kNearLayerPercent * dq[axis])
+                    nearBits |= 1u << face;
+            }
             octree::NodeValue v;
             v.interior = true;
             const std::uint32_t isoOpacity = iso(dq);
             v.opacity = isoOpacity;
-            v.opacityXYZ = dq.x | (dq.y << 8) | (dq.z << 16);
+            v.opacityXYZ = dq.x | (dq.y << 8) | (dq.z << 16) | (nearBits << gpu::kNearLayerShift);
             const glm::uvec3 albedo = opacitySum ? (albedoSum + opacitySum / 2) / opacitySum : glm::uvec3(0);
             v.albedo = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (isoOpacity << 24);
             const float len = glm::length(normalSum);

@@ -43,19 +43,23 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
     for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
         registry_.add(p);
     // Built now, so that a shader error shows at start: the steps of every tree up to 256^3.
-    traceProgram(static_cast<int>(kDefaultTreeSteps), false);
+    traceProgram(static_cast<int>(kDefaultTreeSteps), false, GiSettings{}.entrySide);
 }
 
-gl::Program& GiPass::traceProgram(int steps, bool counting) {
+gl::Program& GiPass::traceProgram(int steps, bool counting, bool entrySide) {
     TraceVariant& v = trace_[counting ? 1 : 0];
-    if (!v.program || v.steps != steps) {
-        std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps)};
+    if (!v.program || v.steps != steps || v.entrySide != entrySide) {
+        // The entry-side test compiled in or out: llvmpipe would run it for every node whatever a uniform
+        // said.
+        std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps),
+                                         std::string("SVOGI_ENTRY_SIDE=") + (entrySide ? "1" : "0")};
         if (counting) defines.push_back("SVOGI_COUNT=1");
         auto program = std::make_unique<gl::Program>(
             std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}, defines);
         if (v.program) registry_.remove(v.program.get());
         v.program = std::move(program);
         v.steps = steps;
+        v.entrySide = entrySide;
         registry_.add(v.program.get());
     }
     return *v.program;
@@ -260,7 +264,8 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         tree.bindForReading();
         gbuffer.bindForReading();
         const std::uint32_t levels = static_cast<std::uint32_t>(tree.levels());
-        gl::Program* program = &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_);
+        gl::Program* program =
+            &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_, settings.entrySide);
         if (counting_) {
             if (!counts_)
                 counts_ = gl::Buffer(2 * gpu::kCountSlots * sizeof(std::uint32_t), nullptr,

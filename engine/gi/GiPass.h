@@ -34,6 +34,7 @@ struct GiSettings {
     Footprint footprint = Footprint::Wide;
     bool nearField = true;
     bool clipBehind = true;
+    bool entrySide = true;
     bool stopAtWall = true;
     float wallTransmittance = 0.5f;
     float wallMargin = 1.25f;
@@ -138,6 +139,13 @@ struct GiSettings {
                  .help = "leave out the nodes that reach behind the receiving surface (what lies beyond its "
                          "wall, such as a sunlit roof)",
                  .cli = "clip-behind"}),
+            field<&S::entrySide>(
+                {.key = "entry_side",
+                 .label = "faces from their entry side",
+                 .help = "leave out a node's face where the cone starts inside the node's extent along that "
+                         "axis and what the face shows lies mostly in the half it enters by (a coarse node's "
+                         "view of a wall's sunlit outside, from inside the room)",
+                 .cli = "entry-side"}),
             field<&S::stopAtWall>(
                 {.key = "stop_at_wall",
                  .label = "stop cones at walls",
@@ -234,7 +242,7 @@ class GiPass {
     void readCosts();
     // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with or without the
     // cost counters; rebuilt when the tree's depth asks for other steps.
-    gl::Program& traceProgram(int steps, bool counting);
+    gl::Program& traceProgram(int steps, bool counting, bool entrySide);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
@@ -244,6 +252,7 @@ class GiPass {
     gl::Program inject_, radianceMipmap_, upsample_, reproject_, fillHoles_;
     struct TraceVariant {
         int steps = 0;
+        bool entrySide = false;
         std::unique_ptr<gl::Program> program;
     };
     TraceVariant trace_[2];                            // [counting]

@@ -64,7 +64,7 @@ struct NodeValue {
     std::uint32_t normal = 0;      // snorm RGBA8, a = length of the mean normal
     std::uint32_t emission = 0;    // RGB9E5 (leaves)
     std::uint32_t opacity = 0;     // 0..255: a leaf's coverage, an interior node's mean directional opacity
-    std::uint32_t opacityXYZ = 0;  // interior nodes: along x | y << 8 | z << 16 (leaves: 0)
+    std::uint32_t opacityXYZ = 0;  // interior nodes: along x | y << 8 | z << 16, near-layer bits (leaves: 0)
     bool interior = false;         // has a child tile
     bool operator==(const NodeValue&) const = default;
 };

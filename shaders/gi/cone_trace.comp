@@ -3,6 +3,9 @@
 // roughness, and ambient occlusion from the opacity the diffuse cones gather near the surface.
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
+#ifndef SVOGI_ENTRY_SIDE
+#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE (GiPass::traceProgram)"
+#endif
 #include "sample.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform ConeBlock { ConeParams cone; };

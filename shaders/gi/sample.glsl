@@ -22,6 +22,12 @@ layout(std430, binding = kSsboTileData) readonly buffer TileDataBlockR { uint ti
 #endif
 layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[]; };
 
+// The entry-side test (GiSettings::entrySide, below): compiled in or out by the program (the cone trace says;
+// other readers, such as the injection's shadow rays, go without).
+#ifndef SVOGI_ENTRY_SIDE
+#define SVOGI_ENTRY_SIDE 0
+#endif
+
 // Levels a look-up descends below the top map: the program that knows its tree's levels says how many
 // (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree (kMaxDescentSteps).
 #ifndef SVOGI_DESCENT_STEPS
@@ -103,16 +109,32 @@ Sample leafSample(uint node, vec3 dir) {
     if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
     return s;
 }
+// The entry-side test (SVOGI_ENTRY_SIDE). gBehind, set by the trilinear sum for the node it samples: how far
+// the node reaches behind the cone's apex along each axis (world; <= 0 where it does not, and outside a
+// cone's march). A face's value is what a ray entering through that face meets first; where the apex lies
+// inside the node's extent along the axis and the face's near-layer bit says that this lies mostly in the
+// entry half, it is likely behind the apex (from inside a room, a coarse node's view of a wall's sunlit outer
+// face), and the axis is left out. gLeftOut: no axis with opacity was left, so the sum leaves out the node.
+vec3 gBehind = vec3(-1.0);
+bool gLeftOut = false;
+
 // An interior node by its child tile (0: an empty slot, or no node), whose record holds its values.
 Sample interiorSampleOfTile(uint tile, vec3 dir) {
     Sample s = Sample(vec3(0.0), 0.0);
     if (tile == 0u) return s;
     uint base = tile * kTileDataWords;
     SVOGI_TALLY(kCountWords, 1);
-    vec3 o = vec3(unpackOpacity3(tileData[base + kTileOpacityWord])) / 255.0;
+    uint opacityWord = tileData[base + kTileOpacityWord];
+    vec3 o = vec3(unpackOpacity3(opacityWord)) / 255.0;
+    uvec3 face = uvec3(0u, 2u, 4u) + uvec3(lessThan(dir, vec3(0.0)));
+#if SVOGI_ENTRY_SIDE
+    vec3 nearLayer = vec3((uvec3(opacityWord >> kNearLayerShift) >> face) & 1u);
+    vec3 kept = 1.0 - vec3(greaterThan(gBehind, vec3(0.0))) * nearLayer;
+    gLeftOut = o != vec3(0.0) && o * kept == vec3(0.0);
+    o *= kept;
+#endif
     // Per axis without a loop: loops count against llvmpipe's iteration budget (see descend).
     vec3 wa = dir * dir * o;
-    uvec3 face = uvec3(0u, 2u, 4u) + uvec3(lessThan(dir, vec3(0.0)));
     if (wa.x > 0.0) s.radiance += wa.x * unpackRgb9e5(tileData[base + face.x]);
     if (wa.y > 0.0) s.radiance += wa.y * unpackRgb9e5(tileData[base + face.y]);
     if (wa.z > 0.0) s.radiance += wa.z * unpackRgb9e5(tileData[base + face.z]);
@@ -153,20 +175,22 @@ float trilinearWeight(vec3 f, ivec3 o) {
     return w.x * w.y * w.z;
 }
 
-// The receiver's plane while a cone marches (gClipBehind): a node that reaches behind it holds the receiver's
-// own wall and whatever lies on the wall's far side, and its directional values show that far side first
-// (a ray travelling down through a ceiling's node sees the sunlit roof above the ceiling before the ceiling
-// itself). Such nodes are left out of the trilinear sum and the others' weights renormalized, so the sample
-// is what lies in front of the receiver. Without this, sunlit outer walls and roofs lit their rooms'
-// insides (the suite's sunlit rooms carried 1.3-3.7 times the reference's indirect light).
+// The receiver's plane while a cone marches (gClipBehind): a node that reaches behind it
+// holds the receiver's own wall and whatever lies on the wall's far side, and its directional values show that
+// far side first (a ray travelling down through a ceiling's node sees the sunlit roof above the ceiling before
+// the ceiling itself). Such nodes are left out of the trilinear sum and the others' weights renormalized, so
+// the sample is what lies in front of the receiver. The entry-side test (gEntrySide, above) does the same for
+// the faces of every node that reaches behind the apex, not only those of the receiver's wall, and
+// renormalizes likewise. Both are on by default (docs/quality.md has them apart and together on the suite).
 vec3 gPlanePoint = vec3(0.0), gPlaneNormal = vec3(0.0);
-bool gClipBehind = false;
+bool gClipBehind = false, gEntrySide = false;  // gEntrySide: in a cone's march, with SVOGI_ENTRY_SIDE
 
 // Trilinear over the 8 nodes of `level` around world position p. Each node is seen along the line from the
 // cone's apex to its centre rather than along the cone's axis: a wide cone sees the floor below its axis from
-// above, even where the axis runs parallel to the floor. SVOGI_TRILINEAR(NODE, SAMPLE) is the loop: NODE
-// finds node i (at offset o from the lowest, b) before any node is skipped, SAMPLE reads it.
-#define SVOGI_TRILINEAR(NODE, SAMPLE)                                                                      \
+// above, even where the axis runs parallel to the floor. SVOGI_TRILINEAR(NODE, SAMPLE, FACES) is the loop:
+// NODE finds node i (at offset o from the lowest, b) before any node is skipped, SAMPLE reads it; FACES (a
+// constant) says that the nodes are interior ones, whose faces the entry-side test reads.
+#define SVOGI_TRILINEAR(NODE, SAMPLE, FACES)                                                               \
     float size = octree.side / float(1u << level);                                                         \
     vec3 f;                                                                                                \
     trilinearCell(p, level, b, f);                                                                         \
@@ -181,14 +205,20 @@ bool gClipBehind = false;
         if (w <= 0.0) continue;                                                                            \
         vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;                                          \
         if (gClipBehind && dot(centre - gPlanePoint, gPlaneNormal) < reach) continue;                      \
-        used += w;                                                                                         \
         vec3 seen = centre - apex;                                                                         \
+        if (SVOGI_ENTRY_SIDE != 0 && FACES) gBehind = gEntrySide ? 0.5 * size - abs(seen) : vec3(-1.0);    \
         float len = length(seen);                                                                          \
         Sample s = SAMPLE(node, len > 0.0 ? seen / len : vec3(0.0, 0.0, 1.0));                             \
+        if (SVOGI_ENTRY_SIDE != 0 && FACES) gBehind = vec3(-1.0);                                          \
+        if (SVOGI_ENTRY_SIDE != 0 && FACES && gLeftOut) {                                                  \
+            gLeftOut = false;                                                                              \
+            continue;                                                                                      \
+        }                                                                                                  \
+        used += w;                                                                                         \
         acc.radiance += w * s.radiance;                                                                    \
         acc.opacity += w * s.opacity;                                                                      \
     }                                                                                                      \
-    if (gClipBehind && used > 0.0) {                                                                       \
+    if ((gClipBehind || gEntrySide) && used > 0.0) {                                                       \
         acc.radiance /= used;                                                                              \
         acc.opacity /= used;                                                                               \
     }                                                                                                      \
@@ -211,7 +241,7 @@ uint fromParent(uint tile, ivec3 c) {
 Sample leafLevel(vec3 p, vec3 apex) {
     uint level = octree.levels;
     ivec3 b;
-    SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample)
+    SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample, false)
 }
 // Interior nodes, looked up; `tiles` their child tiles (0: none), for the level below.
 uint lookupKeepingTile(ivec3 c, uint level, out uint tile) {
@@ -221,18 +251,18 @@ uint lookupKeepingTile(ivec3 c, uint level, out uint tile) {
 }
 #define SVOGI_OWN_TILE(node, dir) interiorSampleOfTile(tiles[i], dir)  // node i's tile, kept by the look-up
 Sample interiorLevel(vec3 p, uint level, vec3 apex, out ivec3 b, out uint tiles[8]) {
-    SVOGI_TRILINEAR(lookupKeepingTile(b + o, level, tiles[i]), SVOGI_OWN_TILE)
+    SVOGI_TRILINEAR(lookupKeepingTile(b + o, level, tiles[i]), SVOGI_OWN_TILE, true)
 }
 #undef SVOGI_OWN_TILE
 // The level below an interior one, from its tiles.
 Sample leafLevelBelow(vec3 p, vec3 apex, ivec3 up, uint parentTiles[8]) {
     uint level = octree.levels;
     ivec3 b;
-    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, leafSample)
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, leafSample, false)
 }
 Sample interiorLevelBelow(vec3 p, uint level, vec3 apex, ivec3 up, uint parentTiles[8]) {
     ivec3 b;
-    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, interiorSample)
+    SVOGI_TRILINEAR(SVOGI_FROM_PARENTS, interiorSample, true)
 }
 #undef SVOGI_TRILINEAR
 #undef SVOGI_FROM_PARENTS
@@ -385,7 +415,7 @@ struct ConeMarch {
     float wallMargin;         // how far past the hit the cone still gathers, x the hit's distance
     bool wideFootprint;       // four samples across wide cones
     bool nearField;           // probe the first voxel from the surface point itself
-    bool clipBehind;          // leave out nodes that reach behind the receiver's plane (sampleLevel)
+    bool clipBehind;          // leave out nodes that reach behind the receiver's plane (SVOGI_TRILINEAR)
 };
 
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
@@ -414,6 +444,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         maxDist = min(maxDist, hit * m.wallMargin + leaf);
     }
     gClipBehind = m.clipBehind;
+    gEntrySide = SVOGI_ENTRY_SIDE != 0;
     for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
         float diameter = max(leaf, 2.0 * tanHalf * dist);
         // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)
@@ -433,7 +464,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         if (dist < aoDist) aoAlpha = alpha;
         dist += step;
     }
-    gClipBehind = false;
+    gClipBehind = gEntrySide = false;
     // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit are
     // what the whole cone sees. The march, which starts off the surface, misses such walls (a ceiling
     // right beside an emitter's edge).

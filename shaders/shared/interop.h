@@ -301,9 +301,16 @@ SVOGI_CONST(uint, kSsboOccupancy, 31u);  // a bit per voxel of a coarser grid: t
 SVOGI_CONST(uint, kSsboCellNodes, 21u);  // the top cells' parents' nodes, a word per cell of cellLevel - 1
 SVOGI_CONST(uint, kMaxCellLevel, 7u);    // 128^3 cells: a 256 KB grid, a 1 MB node map
 // Tile record: words 0..5 RGB9E5 radiance seen travelling along +x, -x, +y, -y, +z, -z; word 6 the opacity
-// along x | y << 8 | z << 16 (the same both ways along an axis).
+// along x | y << 8 | z << 16 (the same both ways along an axis), and from bit kNearLayerShift a bit per face
+// (in the words' order): set where the layer of 4 children that a ray travelling that way meets first gives
+// at least kNearLayerPercent % of the node's alpha along that axis (their mean opacity against the quantized
+// column mean), i.e. what the face shows lies mostly in the node's entry half. Integer, so that the CPU twin
+// sets the same bits. The tracer's entry-side test (GiSettings::entrySide, SVOGI_ENTRY_SIDE) reads them.
 SVOGI_CONST(uint, kTileDataWords, 7u);
 SVOGI_CONST(uint, kTileOpacityWord, 6u);
+SVOGI_CONST(uint, kNearLayerShift, 24u);
+SVOGI_CONST(uint, kNearLayerPercent, 50u);
+SVOGI_CONST(uint, kNearLayerMask, 63u);
 
 // The top map (kSsboTopMap): the node at every position of levels 0 .. topMapLevel, dense, level after level
 // (level l from topMapOffset(l) on, position x + y 2^l + z 4^l). A look-up reads one word there and descends

@@ -1,6 +1,7 @@
 // Mipmap, bottom-up one level at a time: an interior node takes the filtered values of its 8 children.
 // Opacity is directional: along each axis, front to back through each column of two children, averaged over
-// the 4 columns (empty children count as empty). Albedo and normal are means over the children weighted by
+// the 4 columns (empty children count as empty), with a bit per face for where along it that opacity lies.
+// Albedo and normal are means over the children weighted by
 // their opacity. The same bits every build. Compiled twice: SVOGI_CHILDREN_ARE_LEAVES 1 for the level above
 // the leaves, 0 for the others (llvmpipe would run both kinds of child read for every child).
 #ifndef SVOGI_CHILDREN_ARE_LEAVES
@@ -60,12 +61,24 @@ void main() {
     }
     // Never 0 for a node that holds something (it would vanish from the tree).
     if (opacitySum > 0u) dq = max(dq, uvec3(1u));
+    // Per face, whether the layer of children a ray travelling that way meets first holds most of its alpha
+    // (shared/interop.h, kNearLayerShift).
+    uint nearBits = 0u;
+    for (uint face = 0u; face < 6u; ++face) {
+        uint axis = face / 2u, bit = 1u << axis;
+        bool positive = (face & 1u) == 0u;
+        uint nearSum = 0u;
+        for (uint c = 0u; c < 8u; ++c)
+            if (((c & bit) == 0u) == positive) nearSum += o[c][axis];
+        if (dq[axis] > 0u && 100u * nearSum >= 4u * kNearLayerPercent * dq[axis]) nearBits |= 1u << face;
+    }
     uint opacity = (dq.x + dq.y + dq.z + 1u) / 3u;
     uvec3 albedo = opacitySum > 0u ? exactDiv(albedoSum + opacitySum / 2u, opacitySum) : uvec3(0u);
     nodeAlbedo[n] = albedo.x | (albedo.y << 8) | (albedo.z << 16) | (opacity << 24);
     float len = length(normalSum);
     nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? normalSum / len : vec3(0.0),
                                       opacitySum > 0u ? min(len / float(opacitySum), 1.0) : 0.0));
-    tileData[tile * kTileDataWords + kTileOpacityWord] = dq.x | (dq.y << 8) | (dq.z << 16);
+    tileData[tile * kTileDataWords + kTileOpacityWord] =
+        dq.x | (dq.y << 8) | (dq.z << 16) | (nearBits << kNearLayerShift);
     nodeChild[n] = tile | (opacity << kOpacityShift);
 }

@@ -64,7 +64,9 @@ struct RoomResult {
     cpu::ImageF gpu, reference, ideal;
 };
 
-RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended) {
+// The room at the default settings, or with the leaf model and the entry-side test as given.
+RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended,
+                       bool entrySide = gi::GiSettings{}.entrySide) {
     const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const auto& entry = manifest().at(room.name);
     if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
@@ -82,6 +84,7 @@ RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::Leaf
     frame::Renderer renderer(test::glContext().info(), s);
     renderer.octree().settings.levels = kLevels;
     renderer.octree().settings.leafModel = leaves;
+    renderer.gi().settings.entrySide = entrySide;
     r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
     const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
     const cpu::RayTracer rt(s);
@@ -172,15 +175,31 @@ TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
 
 // The planar leaf model takes out much of the light that the blended one lets in from a sunlit outside
 // (docs/quality.md: the suite's sunlit rooms, held out too). Tuning room-14, sun through the back wall:
-// 0.782 -> 0.664, energy 1.50 -> 1.30.
+// 0.447 -> 0.362, energy 1.15 -> 0.93 (before the entry-side test: 0.782 -> 0.664, 1.50 -> 1.30).
 TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
     const RoomResult blended = measureRoom(14);
     const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar);
     printRow(blended);
     printRow(planar);
-    EXPECT_LT(planar.mae, blended.mae - 0.08);
+    EXPECT_LT(planar.mae, blended.mae - 0.05);
     EXPECT_LT(planar.energy, blended.energy - 0.1);
-    EXPECT_GT(planar.energy, 1.0);
+    EXPECT_GT(planar.energy, 0.85);
+}
+
+// The entry-side test keeps out the sunlit roof and outer walls that coarse nodes showed to the room's
+// inside (docs/quality.md, "Where the light goes"): room-14, sun through the back wall, 0.782 -> 0.447,
+// energy 1.50 -> 1.15; room-07, sun through the ceiling, 0.504 -> 0.409, energy 1.28 -> 1.18 (measured
+// 2026-12-17). It fails when the mipmap's near-layer bits or the tracer's use of them are wrong.
+TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
+    for (const std::uint32_t seed : {14u, 7u}) {
+        const RoomResult without = measureRoom(seed, voxel::LeafModel::Blended, false);
+        const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, true);
+        printRow(without);
+        printRow(with);
+        EXPECT_LT(with.mae, without.mae - 0.07) << with.name;
+        EXPECT_LT(with.energy, without.energy - 0.08) << with.name;
+        EXPECT_GT(with.energy, 0.9) << with.name;
+    }
 }
 
 TEST(RoomSuiteSweep, DISABLED_AllRooms) {
