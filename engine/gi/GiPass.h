@@ -159,9 +159,11 @@ struct GiSettings {
             field<&S::wallMargin>(
                 {.key = "wall_margin",
                  .label = "wall margin",
-                 .help = "how far past the axis' hit a cone still gathers, as a factor of the hit's distance",
+                 .help = "how far past the axis' hit a cone still gathers, as a factor of the hit's distance "
+                         "(1: the sealed rooms leak under 1.5 %, the suite is darker: docs/quality.md)",
                  .min = 1,
-                 .max = 4}),
+                 .max = 4,
+                 .cli = "wall-margin"}),
             field<&S::minSpecularApertureDeg>({.key = "min_specular_aperture_deg",
                                                .label = "min specular aperture",
                                                .help = "narrowest specular cone",

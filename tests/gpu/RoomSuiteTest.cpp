@@ -106,12 +106,14 @@ RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::Leaf
 }
 
 // Inside the sealed room over the sun-lit outside, as tests/gpu/IndirectAccuracyTest's sealed room.
-double sealedLeak(std::uint32_t seed, std::string* description = nullptr) {
+double sealedLeak(std::uint32_t seed, std::string* description = nullptr,
+                  float wallMargin = gi::GiSettings{}.wallMargin) {
     const test::SuiteRoom room = test::writeSealedRoom(seed, roomsDir());
     if (description) *description = room.description;
     const scene::Scene s = scene::loadScene(room.gltf);
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = kLevels;
+    r.gi().settings.wallMargin = wallMargin;
     const auto in = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
     const auto out = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
     return cpu::meanValue(in.hdr) / cpu::meanValue(out.hdr);
@@ -170,6 +172,19 @@ TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
         std::printf("sealed-%u leak %.2f %% (%s)\n", test::kSuiteFirstSealedSeed + k, 100.0 * leak,
                     what.c_str());
         EXPECT_LE(leak, kSealedLeakBound) << what;
+    }
+}
+
+// Cones that end where their axis meets a wall, without the default margin past it, meet the leak
+// target in every sealed variant (docs/quality.md: 0.37-1.36 % against 0.75-2.31 %, the suite's tuning half
+// darker, median 0.425 against 0.398), so the margin is a setting (--wall-margin).
+TEST_F(RoomSuite, NoWallMarginMeetsTheLeakTarget) {
+    for (int k = 0; k < test::kSuiteSealedRooms; ++k) {
+        std::string what;
+        const std::uint32_t seed = test::kSuiteFirstSealedSeed + static_cast<std::uint32_t>(k);
+        const double leak = sealedLeak(seed, &what, 1.0f);
+        std::printf("sealed-%u leak %.2f %% with wall margin 1 (%s)\n", seed, 100.0 * leak, what.c_str());
+        EXPECT_LE(leak, 0.015) << what;
     }
 }
 
