@@ -175,6 +175,27 @@ TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
     }
 }
 
+// The setting switches the trace program's variant (SVOGI_ENTRY_SIDE) in a running renderer, as the panel
+// does: off and back on give the images of renderers started that way.
+TEST_F(RoomSuite, TheEntrySideTestSwitchesInARunningRenderer) {
+    const test::SuiteRoom room = test::writeSuiteRoom(14, roomsDir());
+    const scene::Scene s = scene::loadScene(room.gltf);
+    const scene::Camera& cam = *s.findCamera("front");
+    const auto render = [&](frame::Renderer& r) {
+        return test::renderView(r, cam, 64, 64, "indirect-diffuse").hdr.rgba;
+    };
+    frame::Renderer fresh(test::glContext().info(), s), switched(test::glContext().info(), s);
+    for (frame::Renderer* r : {&fresh, &switched}) r->octree().settings.levels = kLevels;
+    const auto on = render(switched);
+    switched.gi().settings.entrySide = false;
+    const auto off = render(switched);
+    switched.gi().settings.entrySide = true;
+    EXPECT_EQ(render(switched), on);
+    fresh.gi().settings.entrySide = false;
+    EXPECT_EQ(render(fresh), off);
+    EXPECT_NE(on, off);
+}
+
 // Cones that end where their axis meets a wall, without the default margin past it, meet the leak
 // target in every sealed variant (docs/quality.md: 0.37-1.36 % against 0.75-2.31 %, the suite's tuning half
 // darker, median 0.425 against 0.398), so the margin is a setting (--wall-margin).
