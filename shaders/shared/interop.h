@@ -335,7 +335,7 @@ SVOGI_FN uint topMapEntries(uint levels) {
 // The most levels any tree has below its map: the steps shaders/gi/sample.glsl writes out.
 SVOGI_CONST(uint, kMaxDescentSteps, 5u);
 
-SVOGI_CONST(uint, kNormalQuant, 127u);     // fragment normal components as signed 8-bit
+SVOGI_CONST(uint, kNormalQuant, 127u);  // fragment normal components as signed 8-bit
 // Leaves and the directions they face (OctreeParams::leafModel). Blended: a leaf's facing and axis opacities
 // blend towards isotropic as its fragments' normals disagree (the length of their mean, 0..1). Planar: a leaf
 // whose normals agree at least kPlanarAgreement is the plane of its mean normal, and only below it (a thin
