@@ -1,9 +1,9 @@
 // Mipmap, bottom-up one level at a time: an interior node takes the filtered values of its 8 children.
 // Opacity is directional: along each axis, front to back through each column of two children, averaged over
 // the 4 columns (empty children count as empty), with a bit per face for where along it that opacity lies.
-// Albedo and normal are means over the children weighted by
-// their opacity. The same bits every build. Compiled twice: SVOGI_CHILDREN_ARE_LEAVES 1 for the level above
-// the leaves, 0 for the others (llvmpipe would run both kinds of child read for every child).
+// Albedo and normal are means over the children weighted by their opacity. The same bits every build.
+// Compiled twice: SVOGI_CHILDREN_ARE_LEAVES 1 for the level above the leaves, 0 for the others (llvmpipe
+// would run both kinds of child read for every child).
 #ifndef SVOGI_CHILDREN_ARE_LEAVES
 #error "mipmap.comp is compiled with SVOGI_CHILDREN_ARE_LEAVES (OctreeBuilder)"
 #endif

@@ -134,7 +134,7 @@ void expectSameTree(const octree::OctreeSnapshot& a, const octree::OctreeSnapsho
         const auto& la = a.nodes[static_cast<std::size_t>(k)];
         const auto& lb = b.nodes[static_cast<std::size_t>(k)];
         ASSERT_EQ(la.size(), lb.size()) << what << " level " << k;
-        std::size_t differ = 0;
+        std::size_t differ = 0, nearDiffer = 0, interior = 0;
         int worstOpacity = 0;
         for (const auto& [key, va] : la) {
             auto it = lb.find(key);
@@ -167,11 +167,21 @@ void expectSameTree(const octree::OctreeSnapshot& a, const octree::OctreeSnapsho
                 same = same && (va.emission >> 27) == (vb.emission >> 27)
                            ? same && std::abs(int(va.emission & 511) - int(vb.emission & 511)) <= 1
                            : same;
+                // The near-layer bits compare sums of those opacities with a threshold: a step of rounding
+                // may flip one, so they are counted apart.
+                interior += va.interior;
+                nearDiffer +=
+                    (va.opacityXYZ >> gpu::kNearLayerShift) != (vb.opacityXYZ >> gpu::kNearLayerShift);
             }
             differ += !same;
         }
         EXPECT_EQ(differ, 0u) << what << ": " << differ << " nodes differ at level " << k
                               << " (largest directional opacity difference " << worstOpacity << ")";
+        EXPECT_LE(nearDiffer, interior / 100) << what << ": " << nearDiffer << " of " << interior
+                                              << " interior nodes' near-layer bits differ at level " << k;
+        if (nearDiffer > 0 && nearDiffer <= interior / 100)
+            std::printf("%s: near-layer bits of %zu of %zu interior nodes differ at level %d\n", what.c_str(),
+                        nearDiffer, interior, k);
     }
 }
 

@@ -223,7 +223,7 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
 }
 
 // The entry-side test keeps out the sunlit roof and outer walls that coarse nodes showed to the room's
-// inside (docs/quality.md, "Where the light goes"): room-14, sun through the back wall, 0.782 -> 0.447,
+// inside (docs/quality.md, "The entry-side test"): room-14, sun through the back wall, 0.782 -> 0.447,
 // energy 1.50 -> 1.15; room-07, sun through the ceiling, 0.504 -> 0.409, energy 1.28 -> 1.18 (measured
 // 2026-12-17). It fails when the mipmap's near-layer bits or the tracer's use of them are wrong.
 TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
