@@ -72,6 +72,10 @@ grep -q '"stage_ms"' "$out/bench.json" || { echo "FAIL bench json"; fail=1; }
 grep -q '"voxelizer": "compute"' "$out/bench.json" || { echo "FAIL bench json: llvmpipe's auto voxelizer is not compute"; fail=1; }
 grep -q '"spilled_leaves": ' "$out/bench.json" || { echo "FAIL bench json: no spilled_leaves"; fail=1; }
 grep -q '"leaf_sums"' "$out/bench.json" || { echo "FAIL bench json has no working-set parts"; fail=1; }
+! grep -q '"rebuild_dispatch_ms"' "$out/bench.json" || { echo "FAIL bench timed the dispatches unasked"; fail=1; }
+"$svogi" bench "$scene" --size 32x32 --frames 1 --warmup 0 --dispatch-times 2 --json "$out/bench-dispatch.json" --log-level warn >/dev/null &&
+grep -q '"rebuild_dispatch_ms"' "$out/bench-dispatch.json" && grep -q '"voxel/leaf_accumulate.comp"' "$out/bench-dispatch.json" ||
+    { echo "FAIL bench --dispatch-times: no per-program times"; fail=1; }
 "$svogi" bench "$scene" --size 32x32 --frames 1 --warmup 0 --voxelizer raster --json "$out/bench-raster.json" --log-level warn >/dev/null || { echo "FAIL bench --voxelizer raster"; fail=1; }
 grep -q '"voxelizer": "raster"' "$out/bench-raster.json" || { echo "FAIL --voxelizer raster did not reach the build"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }

@@ -9,12 +9,14 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "app/FlyCamera.h"
 #include "app/Panel.h"
+#include "platform/DispatchTimer.h"
 #include "platform/HeadlessContext.h"
 #include "platform/Window.h"
 #include "gl/Readback.h"
@@ -360,6 +362,10 @@ int runBench(const BenchOptions& o) {
         renderer.render(in);
     }
     renderer.profiler().clearHistory();
+    const auto isRebuildStage = [](const std::string& stage) {  // the octree's stages
+        return std::find(voxel::kRebuildStages.begin(), voxel::kRebuildStages.end(), stage) !=
+               voxel::kRebuildStages.end();
+    };
     std::vector<double> frameMs, rebuildMs, animateMs;
     for (int f = 0; f < o.frames; ++f) {
         const double posed = animate();
@@ -368,9 +374,7 @@ int runBench(const BenchOptions& o) {
         double total = posed, rebuild = 0.0;
         for (const auto& [n, ms] : renderer.profiler().lastFrame()) {
             total += ms;
-            if (std::find(voxel::kRebuildStages.begin(), voxel::kRebuildStages.end(), n) !=
-                voxel::kRebuildStages.end())
-                rebuild += ms;  // the octree
+            if (isRebuildStage(n)) rebuild += ms;
         }
         frameMs.push_back(total);
         rebuildMs.push_back(rebuild);
@@ -385,6 +389,27 @@ int runBench(const BenchOptions& o) {
         renderer.render(in);
         renderer.gi().setCounting(false);
         costs = renderer.gi().lastCosts();
+    }
+    // Per program of the rebuild: the median over these frames of its dispatches' summed time.
+    std::map<std::string, std::vector<double>> dispatchMs;
+    std::map<std::string, int> dispatchCalls;
+    std::vector<double> timedRebuildMs;
+    if (o.dispatchFrames > 0) {
+        platform::DispatchTimer& timer = renderer.octree().dispatchTimer();
+        timer.enabled = true;
+        for (int f = 0; f < o.dispatchFrames; ++f) {
+            animate();
+            renderer.render(in);
+            double rebuild = 0.0;
+            for (const auto& [n, ms] : renderer.profiler().lastFrame())
+                if (isRebuildStage(n)) rebuild += ms;
+            timedRebuildMs.push_back(rebuild);
+            for (const auto& [program, e] : timer.last()) {
+                dispatchMs[program].push_back(e.ms);
+                dispatchCalls[program] = e.calls;
+            }
+        }
+        timer.enabled = false;
     }
     checkGlErrors(ctx.debug());
 
@@ -450,6 +475,23 @@ int runBench(const BenchOptions& o) {
     row("rebuild", statsOf(rebuildMs));
     row("frame", statsOf(frameMs));
     j["animated"] = o.animate && !s.rig.empty();
+    if (!dispatchMs.empty()) {
+        std::vector<std::pair<double, std::string>> order;
+        for (const auto& [program, ms] : dispatchMs) order.emplace_back(statsOf(ms).median, program);
+        std::sort(order.rbegin(), order.rend());
+        const double rebuild = statsOf(timedRebuildMs).median;
+        j["rebuild_dispatch_ms"]["frames"] = o.dispatchFrames;
+        j["rebuild_dispatch_ms"]["rebuild"] = rebuild;  // the same frames' rebuild stages, dispatches timed
+        if (!o.common.quiet)
+            std::printf("rebuild by program (%d frames, each dispatch timed; their rebuild %.1f ms)\n",
+                        o.dispatchFrames, rebuild);
+        for (const auto& [median, program] : order) {
+            j["rebuild_dispatch_ms"]["programs"][program] = {{"median", median},
+                                                             {"calls", dispatchCalls[program]}};
+            if (!o.common.quiet)
+                std::printf("  %-44s %10.2f ms %5d calls\n", program.c_str(), median, dispatchCalls[program]);
+        }
+    }
     if (o.count && costs.pixels > 0) {
         auto kind = [](const gi::TraceCosts::Kind& k) {
             return nlohmann::json{{"steps", k.steps},

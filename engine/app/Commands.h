@@ -45,6 +45,7 @@ struct BenchOptions {
     int warmup = 3;
     std::string json;
     bool count = false;    // one more frame with the trace's cost counters (not timed)
+    int dispatchFrames = 0;  // then this many frames with the rebuild's dispatches timed one by one
     bool animate = false;  // the scene clock runs 1/30 s per frame
 };
 

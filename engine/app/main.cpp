@@ -144,6 +144,12 @@ int main(int argc, char** argv) {
         "--count", bench.count,
         "after the timed frames, one frame with the trace's hardware-independent cost counters "
         "(per traced pixel: steps, descents, levels descended, octree words, texture fetches)");
+    benchCmd
+        ->add_option(
+            "--dispatch-times", bench.dispatchFrames,
+            "after the timed frames, this many frames with each of the octree rebuild's dispatches timed "
+            "(glFinish before and after each), summed per program (rebuild_dispatch_ms)")
+        ->check(CLI::Range(1, 1000));
     benchCmd->add_flag(
         "--animate", bench.animate,
         "advance the scene clock 1/30 s per frame, so that every frame rebuilds a moving scene "

@@ -45,6 +45,7 @@ class Program {
 
     GLuint id() const { return program_.id(); }
     void use() const { glUseProgram(program_.id()); }
+    const std::string& label() const { return label_; }  // its files, "a.vert+a.frag"
 
   private:
     ProgramName build() const;

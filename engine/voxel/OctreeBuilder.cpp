@@ -223,13 +223,15 @@ void OctreeBuilder::setParams(std::uint32_t batch, std::uint32_t level, std::uin
 
 void OctreeBuilder::dispatch(gl::Program& p, std::uint32_t slot) {
     p.use();
-    glDispatchComputeIndirect(static_cast<GLintptr>(slot * sizeof(gpu::DispatchArgs)));
+    dispatchTimer_.run(p.label(), [&] {
+        glDispatchComputeIndirect(static_cast<GLintptr>(slot * sizeof(gpu::DispatchArgs)));
+    });
     glMemoryBarrier(res::kOctreeBarriers);
 }
 
 void OctreeBuilder::dispatchOne(gl::Program& p) {
     p.use();
-    glDispatchCompute(1, 1, 1);
+    dispatchTimer_.run(p.label(), [] { glDispatchCompute(1, 1, 1); });
     glMemoryBarrier(res::kOctreeBarriers);
 }
 
@@ -456,6 +458,7 @@ void OctreeBuilder::refuseIfNodesCannotFit(const res::SceneGpu& scene) {
 // One attempt; returns false when the node pool overflowed (it has been grown: build again).
 bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& profiler) {
     const std::uint32_t L = static_cast<std::uint32_t>(settings.levels);
+    dispatchTimer_.begin();
     {
         platform::Profiler::Scope scope(profiler, kStageBuild);
         resetTree();
@@ -513,6 +516,7 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
         mipmap();
     }
     collectStatistics();
+    dispatchTimer_.end();
     return true;
 }
 
@@ -578,7 +582,7 @@ gpu::BuildCounters OctreeBuilder::computeVoxelize(const res::SceneGpu& scene, co
         glProgramUniform1ui(triangles.id(), gpu::kLocVoxelizeTriangleCount, count);
         const GLuint groups = gl::groupCount(static_cast<int>(count), gpu::kGroupSize);
         const GLuint x = std::min<GLuint>(std::max<GLuint>(groups, 1), maxGroupsX_);
-        glDispatchCompute(x, (groups + x - 1) / x, 1);
+        dispatchTimer_.run(triangles.label(), [&] { glDispatchCompute(x, (groups + x - 1) / x, 1); });
         glMemoryBarrier(res::kOctreeBarriers);
         dispatchOne(voxelizeTileArgs_);
         dispatch(tiles, gpu::kSlotVoxelizeTiles);
@@ -614,7 +618,7 @@ void OctreeBuilder::rasterizeBatch(const res::SceneGpu& scene, std::uint32_t bat
     scene.bind();
     bindBuild();
     voxelize_.use();
-    scene.draw(batches_[batch]);
+    dispatchTimer_.run(voxelize_.label(), [&] { scene.draw(batches_[batch]); });
     glMemoryBarrier(res::kOctreeBarriers);
 }
 
@@ -725,7 +729,10 @@ std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32
         cellList_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragments);
         cellListNode_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboFragNode);
         listCells_.use();
-        glDispatchCompute(std::min<GLuint>(groups, maxGroupsX_), (groups + maxGroupsX_ - 1) / maxGroupsX_, 1);
+        dispatchTimer_.run(listCells_.label(), [&] {
+            glDispatchCompute(std::min<GLuint>(groups, maxGroupsX_), (groups + maxGroupsX_ - 1) / maxGroupsX_,
+                              1);
+        });
         glMemoryBarrier(res::kOctreeBarriers);
         cells = readCounter(offsetof(gpu::BuildCounters, fragmentCount));
         if (cells <= cellCapacity_) break;
@@ -801,7 +808,9 @@ void OctreeBuilder::writeTopMap() {
     const std::uint32_t entries = gpu::topMapEntries(static_cast<std::uint32_t>(settings.levels));
     stats_.topMapEntries = entries;
     topMap_.use();
-    glDispatchCompute(gl::groupCount(static_cast<int>(entries), gpu::kGroupSize), 1, 1);
+    dispatchTimer_.run(topMap_.label(), [&] {
+        glDispatchCompute(gl::groupCount(static_cast<int>(entries), gpu::kGroupSize), 1, 1);
+    });
     glMemoryBarrier(res::kOctreeBarriers);
 }
 

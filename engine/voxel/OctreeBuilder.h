@@ -17,6 +17,7 @@
 #include "gl/Program.h"
 #include "gl/UniformBlock.h"
 #include "octree/Octree.h"
+#include "platform/DispatchTimer.h"
 #include "platform/Profiler.h"
 #include "resources/OctreeGpu.h"
 #include "resources/SceneGpu.h"
@@ -161,6 +162,8 @@ class OctreeBuilder {
     std::vector<std::uint32_t> readTopMap() const;          // gpu::topMapEntries words
     std::uint32_t readFragmentCount() const;                // fragments in the list (the last batch)
     const std::optional<NodeCheck>& nodeCheck() const { return nodeCheck_; }  // the last one run
+    // Per-program times of the last build's dispatches, when enabled (svogi bench --dispatch-times).
+    platform::DispatchTimer& dispatchTimer() { return dispatchTimer_; }
 
   private:
     std::array<gl::Program*, 20> ownPrograms();  // the programs made at construction (the registry's)
@@ -241,6 +244,7 @@ class OctreeBuilder {
     // The compute voxelizer's occupancy variant, compiled when the node check first runs.
     std::unique_ptr<gl::Program> occupancyTriangles_, occupancyTiles_;
     std::optional<NodeCheck> nodeCheck_;
+    platform::DispatchTimer dispatchTimer_;
 
     octree::Grid grid_;
     octree::OctreeStats stats_;

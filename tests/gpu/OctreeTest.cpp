@@ -432,6 +432,43 @@ TEST_F(Octree, TheTopMapHoldsTheTopLevelsNodes) {
     EXPECT_NEAR(batched.builder.memory().topMap, gpu::topMapEntries(6) * 4.0 / (1 << 20), 1e-12);
 }
 
+// svogi bench --dispatch-times: each program of a build, with as many calls as the build makes (a tag, an
+// allocate and a mipmap per level; the leaf sums per batch), and timing them changes nothing in the tree.
+TEST_F(Octree, TheDispatchTimerSeesEveryProgramOfABuild) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes/cornell-emissive.gltf");
+    OctreeRig rig(s, 6, voxel::Voxelizer::Compute);
+    rig.build();
+    EXPECT_TRUE(rig.builder.dispatchTimer().last().empty()) << "timed while off";
+    const auto untimed = rig.builder.readBack();
+    rig.builder.dispatchTimer().enabled = true;
+    rig.build();
+    expectSameTree(untimed, rig.builder.readBack(), "a build with its dispatches timed");
+    const auto& last = rig.builder.dispatchTimer().last();
+    const auto calls = [&](const char* program) {
+        const auto it = last.find(program);
+        return it == last.end() ? 0 : it->second.calls;
+    };
+    EXPECT_EQ(calls("voxel/voxelize_triangles.comp"), 1);
+    EXPECT_EQ(calls("voxel/tag.comp"), 6);
+    EXPECT_EQ(calls("voxel/allocate.comp"), 6);
+    EXPECT_EQ(calls("voxel/mipmap.comp"), 6);
+    EXPECT_EQ(calls("voxel/leaf_accumulate.comp"), 1);
+    EXPECT_EQ(calls("voxel/leaf_finalize.comp"), 1);
+    EXPECT_EQ(calls("voxel/top_map.comp"), 1);
+    for (const auto& [program, e] : last) EXPECT_GE(e.ms, 0.0) << program;
+
+    OctreeRig batched(s, 6, voxel::Voxelizer::Compute);
+    batched.builder.settings.maxFragmentCapacity = 8192;
+    batched.builder.dispatchTimer().enabled = true;
+    batched.build();
+    ASSERT_GT(batched.builder.stats().batches, 1);
+    EXPECT_EQ(batched.builder.dispatchTimer().last().at("voxel/leaf_accumulate.comp").calls,
+              batched.builder.stats().batches);
+    // A batch that overflowed the list is split and voxelized again: at least once per batch.
+    EXPECT_GE(batched.builder.dispatchTimer().last().at("voxel/voxelize_triangles.comp").calls,
+              batched.builder.stats().batches);
+}
+
 TEST_F(Octree, RebuildsAreIdentical) {
     OctreeRig rig(test::sponza(), 7);
     rig.build();
