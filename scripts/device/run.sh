@@ -30,11 +30,11 @@ for r in 256 512; do
     --json "$out/sponza-1080p-$r-count.json" >>"$out/log.txt" 2>&1
 done
 # Issue #11: both voxelizers, so that `auto` can be decided for GPUs from a measurement (rebuild stages only:
-# a small image).
+# a small image), and the rebuild's time per shader program after the timed frames.
 for r in 256 512 1024; do
   for v in compute raster; do
     $svogi bench "$scene" --egl device --resolution $r --size 320x180 --frames 10 --warmup 2 --voxelizer $v \
-      --json "$out/rebuild-$v-$r.json" >>"$out/log.txt" 2>&1
+      --dispatch-times 3 --json "$out/rebuild-$v-$r.json" >>"$out/log.txt" 2>&1
   done
 done
 # Issue #12: a moving scene, the clock 1/30 s per frame.
