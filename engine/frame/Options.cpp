@@ -57,6 +57,10 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
         r.gi().settings.coneCount = kSoftwarePreset.cones;
         chose.push_back(std::to_string(kSoftwarePreset.cones) + " cones (--cones)");
     }
+    if (preset && !o.given.count("level-blend") && r.gi().settings.levelBlend != kSoftwarePreset.levelBlend) {
+        r.gi().settings.levelBlend = kSoftwarePreset.levelBlend;
+        chose.push_back("the nearest level per sample (--level-blend)");
+    }
     if (preset && !o.given.count("spread") && r.gi().settings.spreadFrames < kSoftwarePreset.spreadFrames) {
         r.gi().settings.spreadFrames = kSoftwarePreset.spreadFrames;
         chose.push_back("trace spread over " + std::to_string(kSoftwarePreset.spreadFrames) +

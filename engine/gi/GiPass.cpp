@@ -43,23 +43,25 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
     for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
         registry_.add(p);
     // Built now, so that a shader error shows at start: the steps of every tree up to 256^3.
-    traceProgram(static_cast<int>(kDefaultTreeSteps), false, GiSettings{}.entrySide);
+    traceProgram(static_cast<int>(kDefaultTreeSteps), false, GiSettings{});
 }
 
-gl::Program& GiPass::traceProgram(int steps, bool counting, bool entrySide) {
+gl::Program& GiPass::traceProgram(int steps, bool counting, const GiSettings& s) {
     TraceVariant& v = trace_[counting ? 1 : 0];
-    if (!v.program || v.steps != steps || v.entrySide != entrySide) {
-        // The entry-side test compiled in or out: llvmpipe would run it for every node whatever a uniform
-        // said.
+    if (!v.program || v.steps != steps || v.entrySide != s.entrySide || v.levelBlend != s.levelBlend) {
+        // The entry-side test and the level blend compiled in or out: llvmpipe would run both sides of a
+        // branch on a uniform for every node.
         std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps),
-                                         std::string("SVOGI_ENTRY_SIDE=") + (entrySide ? "1" : "0")};
+                                         std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
+                                         std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0")};
         if (counting) defines.push_back("SVOGI_COUNT=1");
         auto program = std::make_unique<gl::Program>(
             std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}, defines);
         if (v.program) registry_.remove(v.program.get());
         v.program = std::move(program);
         v.steps = steps;
-        v.entrySide = entrySide;
+        v.entrySide = s.entrySide;
+        v.levelBlend = s.levelBlend;
         registry_.add(v.program.get());
     }
     return *v.program;
@@ -265,7 +267,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         gbuffer.bindForReading();
         const std::uint32_t levels = static_cast<std::uint32_t>(tree.levels());
         gl::Program* program =
-            &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_, settings.entrySide);
+            &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_, settings);
         if (counting_) {
             if (!counts_)
                 counts_ = gl::Buffer(2 * gpu::kCountSlots * sizeof(std::uint32_t), nullptr,

@@ -35,6 +35,7 @@ struct GiSettings {
     bool nearField = true;
     bool clipBehind = true;
     bool entrySide = true;
+    bool levelBlend = true;
     bool stopAtWall = true;
     float wallTransmittance = 0.5f;
     float wallMargin = 1.25f;
@@ -146,6 +147,12 @@ struct GiSettings {
                          "axis and what the face shows lies mostly in the half it enters by (a coarse node's "
                          "view of a wall's sunlit outside, from inside the room)",
                  .cli = "entry-side"}),
+            field<&S::levelBlend>(
+                {.key = "level_blend",
+                 .label = "blend two levels per sample",
+                 .help = "each sample blends the two levels around the cone's width (quadrilinear); off: the "
+                         "nearest level alone, about 1.5x faster and a little less accurate",
+                 .cli = "level-blend"}),
             field<&S::stopAtWall>(
                 {.key = "stop_at_wall",
                  .label = "stop cones at walls",
@@ -244,7 +251,7 @@ class GiPass {
     void readCosts();
     // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with or without the
     // cost counters; rebuilt when the tree's depth asks for other steps.
-    gl::Program& traceProgram(int steps, bool counting, bool entrySide);
+    gl::Program& traceProgram(int steps, bool counting, const GiSettings& s);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
@@ -255,6 +262,7 @@ class GiPass {
     struct TraceVariant {
         int steps = 0;
         bool entrySide = false;
+        bool levelBlend = false;
         std::unique_ptr<gl::Program> program;
     };
     TraceVariant trace_[2];                            // [counting]

@@ -3,8 +3,8 @@
 // roughness, and ambient occlusion from the opacity the diffuse cones gather near the surface.
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
-#ifndef SVOGI_ENTRY_SIDE
-#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE (GiPass::traceProgram)"
+#if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND)
+#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE and SVOGI_LEVEL_BLEND (GiPass::traceProgram)"
 #endif
 #include "sample.glsl"
 

@@ -28,6 +28,12 @@ layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[
 #define SVOGI_ENTRY_SIDE 0
 #endif
 
+// Each sample blends the two levels around the cone's width (GiSettings::levelBlend), or reads the nearest
+// alone: compiled in by the cone trace; other readers blend.
+#ifndef SVOGI_LEVEL_BLEND
+#define SVOGI_LEVEL_BLEND 1
+#endif
+
 // Levels a look-up descends below the top map: the program that knows its tree's levels says how many
 // (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree (kMaxDescentSteps).
 #ifndef SVOGI_DESCENT_STEPS
@@ -267,10 +273,20 @@ Sample interiorLevelBelow(vec3 p, uint level, vec3 apex, ivec3 up, uint parentTi
 #undef SVOGI_TRILINEAR
 #undef SVOGI_FROM_PARENTS
 
+// The level a sample reads without the blend: the nearest to `level` (continuous, 0 root .. L leaves).
+uint nearestLevel(float level) { return uint(floor(clamp(level, 0.0, float(octree.levels)) + 0.5)); }
+
 // Quadrilinear: `level` is continuous (0 root .. L leaves). The finer level's nodes come from the coarser's
 // child tiles, not from look-ups. Each kind of level is a loop: llvmpipe runs what is written, and a loop no
-// lane enters costs little.
+// lane enters costs little. Without SVOGI_LEVEL_BLEND, trilinear at the nearest level.
 Sample sampleOctree(vec3 p, float level, vec3 apex) {
+#if !SVOGI_LEVEL_BLEND
+    uint nearest = nearestLevel(level);
+    if (nearest >= octree.levels) return leafLevel(p, apex);
+    ivec3 unusedUp;
+    uint unusedTiles[8];
+    return interiorLevel(p, nearest, apex, unusedUp, unusedTiles);
+#else
     float l = clamp(level, 0.0, float(octree.levels));
     uint l0 = uint(floor(l));
     float t = l - float(l0);
@@ -282,6 +298,7 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
                                         : interiorLevelBelow(p, l0 + 1u, apex, up, tiles);
     if (t <= 0.001) return a;
     return Sample(mix(a.radiance, b.radiance, t), mix(a.opacity, b.opacity, t));
+#endif
 }
 
 // The cone's footprint at one step: one quadrilinear sample, or (wide) four at the diagonals of the cone's
@@ -456,7 +473,11 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
                                    diameter, level, origin, m.wideFootprint);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         SVOGI_TALLY(kCountSteps, 1);
-        // Opacity is that of a node of size nodeSize; a step crosses step/nodeSize of it.
+        // Opacity is that of a node of size nodeSize (without the blend, of the nearest level's node size); a
+        // step crosses step/nodeSize of it.
+#if !SVOGI_LEVEL_BLEND
+        nodeSize = leaf * exp2(L - float(nearestLevel(level)));
+#endif
         float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
         vec3 c = s.opacity > 0.0 ? s.radiance / s.opacity : vec3(0.0);
         color += (1.0 - alpha) * a * c;

@@ -86,6 +86,25 @@ TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
+// The nearest level alone (--level-blend off, the faster setting that `view` takes on llvmpipe): further from
+// the reference than the blend (cornell-sun 0.300 against 0.268, cornell-emissive 0.340 against 0.296,
+// docs/quality.md), within a bound that a broken level choice (a level off by one) would leave.
+TEST_F(IndirectAccuracy, TheNearestLevelAloneStaysNearTheReference) {
+    for (const char* file : {"cornell-sun.gltf", "cornell-emissive.gltf"}) {
+        const scene::Scene s = scene::loadScene(kScenes / file);
+        frame::Renderer r(test::glContext().info(), s);
+        r.octree().settings.levels = 7;
+        r.gi().settings.levelBlend = false;
+        const auto out = test::renderView(r, *s.findCamera("front"), kPixels, kPixels, "indirect-diffuse");
+        const cpu::ImageF& ref = referenceIndirect(file, "front");
+        const double mae = cpu::relativeMeanAbsoluteError(out.hdr, ref);
+        const double energy = cpu::meanValue(out.hdr, 1) / cpu::meanValue(ref, 1);
+        std::printf("%s with the nearest level alone: relative MAE %.3f, energy %.2f\n", file, mae, energy);
+        EXPECT_LE(mae, 0.37) << file;
+        EXPECT_NEAR(energy, 1.0, kEnergyBound) << file;
+    }
+}
+
 // Sixteen 40-degree cones run far more loop iterations per pixel than six wide ones. llvmpipe shares one
 // budget of 65535 iterations among all the loops of a shader invocation and then ends them all early, which
 // once left this image at half its energy (MAE 0.54, when octree descents were loops).

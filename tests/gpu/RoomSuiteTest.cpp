@@ -175,10 +175,10 @@ TEST_F(RoomSuite, SealedVariantsDoNotLeak) {
     }
 }
 
-// The setting switches the trace program's variant (SVOGI_ENTRY_SIDE) in a running renderer, as the panel
-// does: off and back on give the images of renderers started that way.
-TEST_F(RoomSuite, TheEntrySideTestSwitchesInARunningRenderer) {
-    const test::SuiteRoom room = test::writeSuiteRoom(14, roomsDir());
+// A setting compiled into the trace program (SVOGI_ENTRY_SIDE, SVOGI_LEVEL_BLEND) switches its variant in a
+// running renderer, as the panel does: off and back on give the images of renderers started that way.
+static void expectTheTraceVariantSwitches(std::uint32_t seed, bool gi::GiSettings::*setting) {
+    const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const scene::Scene s = scene::loadScene(room.gltf);
     const scene::Camera& cam = *s.findCamera("front");
     const auto render = [&](frame::Renderer& r) {
@@ -187,13 +187,21 @@ TEST_F(RoomSuite, TheEntrySideTestSwitchesInARunningRenderer) {
     frame::Renderer fresh(test::glContext().info(), s), switched(test::glContext().info(), s);
     for (frame::Renderer* r : {&fresh, &switched}) r->octree().settings.levels = kLevels;
     const auto on = render(switched);
-    switched.gi().settings.entrySide = false;
+    switched.gi().settings.*setting = false;
     const auto off = render(switched);
-    switched.gi().settings.entrySide = true;
+    switched.gi().settings.*setting = true;
     EXPECT_EQ(render(switched), on);
-    fresh.gi().settings.entrySide = false;
+    fresh.gi().settings.*setting = false;
     EXPECT_EQ(render(fresh), off);
     EXPECT_NE(on, off);
+}
+
+TEST_F(RoomSuite, TheEntrySideTestSwitchesInARunningRenderer) {
+    expectTheTraceVariantSwitches(14, &gi::GiSettings::entrySide);
+}
+
+TEST_F(RoomSuite, TheLevelBlendSwitchesInARunningRenderer) {
+    expectTheTraceVariantSwitches(3, &gi::GiSettings::levelBlend);
 }
 
 // Cones that end where their axis meets a wall, without the default margin past it, meet the leak

@@ -145,8 +145,11 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.gi().settings.footprint, frame::kSoftwarePreset.footprint);
     EXPECT_EQ(r.gi().settings.coneCount, frame::kSoftwarePreset.cones);
     EXPECT_EQ(r.gi().settings.spreadFrames, frame::kSoftwarePreset.spreadFrames);
+    EXPECT_EQ(r.gi().settings.levelBlend, frame::kSoftwarePreset.levelBlend);
+    EXPECT_FALSE(r.gi().settings.levelBlend);
     EXPECT_TRUE(r.gi().settings.halfResolution);
-    for (const char* option : {"--trace", "--resolution", "--footprint", "--cones", "--spread"})
+    for (const char* option :
+         {"--trace", "--resolution", "--footprint", "--cones", "--level-blend", "--spread"})
         EXPECT_NE(line.find(option), std::string::npos) << line;
 
     o.octree.levels = 8;
@@ -154,8 +157,9 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     o.gi.coneCount = 6;
     o.gi.spreadFrames = 1;
     o.trace = frame::TraceResolution::Full;
-    o.given = {"resolution", "footprint", "cones", "trace", "spread"};
+    o.given = {"resolution", "footprint", "cones", "trace", "spread", "level-blend"};
     line = frame::applyOptions(o, r, true);
+    EXPECT_TRUE(r.gi().settings.levelBlend);
     EXPECT_EQ(r.octree().settings.levels, 8);
     EXPECT_EQ(r.gi().settings.footprint, gi::Footprint::Wide);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
@@ -166,6 +170,7 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     o.given.clear();
     o.trace = frame::TraceResolution::Auto;
     EXPECT_EQ(frame::applyOptions(o, r, false), "");
+    EXPECT_TRUE(r.gi().settings.levelBlend);
     EXPECT_EQ(r.octree().settings.levels, 8);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
     EXPECT_EQ(r.gi().settings.spreadFrames, 1);

@@ -15,12 +15,13 @@ struct Traced {
     gi::TraceCosts costs;
 };
 
-Traced trace(gi::Footprint footprint, bool counting) {
+Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true) {
     const scene::Scene s =
         scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
     r.gi().settings.footprint = footprint;
+    r.gi().settings.levelBlend = levelBlend;
     r.gi().setCounting(counting);
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     return {gl::readRgbaFloat(r.gi().diffuse()), gl::readRgbaFloat(r.gi().specular()), r.gi().lastCosts()};
@@ -56,4 +57,19 @@ TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
     const Traced narrow = trace(gi::Footprint::Narrow, true);
     EXPECT_LT(narrow.costs.diffuse.descents, c.diffuse.descents);
     EXPECT_LT(narrow.costs.diffuse.words, c.diffuse.words);
+}
+
+// Without the level blend (--level-blend off) a sample reads the nodes of one level: the same steps and
+// look-ups (the finer level's nodes came from the coarser one's tiles), fewer words (Sponza 640x360: 6,996 ->
+// 4,822 per traced pixel), and a different image.
+TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
+    const Traced blended = trace(gi::Footprint::Wide, true);
+    const Traced nearest = trace(gi::Footprint::Wide, true, false);
+    EXPECT_NE(blended.diffuse.rgba, nearest.diffuse.rgba);
+    for (const auto& [b, n] : {std::pair{blended.costs.diffuse, nearest.costs.diffuse},
+                               std::pair{blended.costs.specular, nearest.costs.specular}}) {
+        EXPECT_DOUBLE_EQ(n.steps, b.steps) << "the march does not change";
+        EXPECT_NEAR(n.descents, b.descents, 0.1 * b.descents);
+        EXPECT_LT(n.words, 0.85 * b.words);
+    }
 }
