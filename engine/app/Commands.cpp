@@ -397,14 +397,17 @@ int runBench(const BenchOptions& o) {
     if (o.dispatchFrames > 0) {
         platform::DispatchTimer& timer = renderer.octree().dispatchTimer();
         timer.enabled = true;
+        timer.takeLast();
         for (int f = 0; f < o.dispatchFrames; ++f) {
             animate();
             renderer.render(in);
+            const auto programs = timer.takeLast();
+            if (programs.empty()) continue;  // the tree was not rebuilt this frame
             double rebuild = 0.0;
             for (const auto& [n, ms] : renderer.profiler().lastFrame())
                 if (isRebuildStage(n)) rebuild += ms;
             timedRebuildMs.push_back(rebuild);
-            for (const auto& [program, e] : timer.last()) {
+            for (const auto& [program, e] : programs) {
                 dispatchMs[program].push_back(e.ms);
                 dispatchCalls[program] = e.calls;
             }
@@ -480,11 +483,12 @@ int runBench(const BenchOptions& o) {
         for (const auto& [program, ms] : dispatchMs) order.emplace_back(statsOf(ms).median, program);
         std::sort(order.rbegin(), order.rend());
         const double rebuild = statsOf(timedRebuildMs).median;
-        j["rebuild_dispatch_ms"]["frames"] = o.dispatchFrames;
+        const int frames = static_cast<int>(timedRebuildMs.size());  // those that rebuilt the tree
+        j["rebuild_dispatch_ms"]["frames"] = frames;
         j["rebuild_dispatch_ms"]["rebuild"] = rebuild;  // the same frames' rebuild stages, dispatches timed
         if (!o.common.quiet)
             std::printf("rebuild by program (%d frames, each dispatch timed; their rebuild %.1f ms)\n",
-                        o.dispatchFrames, rebuild);
+                        frames, rebuild);
         for (const auto& [median, program] : order) {
             j["rebuild_dispatch_ms"]["programs"][program] = {{"median", median},
                                                              {"calls", dispatchCalls[program]}};

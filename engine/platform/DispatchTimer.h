@@ -8,6 +8,7 @@
 #include <chrono>
 #include <map>
 #include <string>
+#include <utility>
 
 namespace svogi::platform {
 
@@ -39,6 +40,8 @@ class DispatchTimer {
     void begin() { current_.clear(); }           // an attempt at a build starts
     void end() { last_ = std::move(current_); }  // it succeeded: its times become last()
     const std::map<std::string, Entry>& last() const { return last_; }  // per program, the last build
+    // The last build's times, once: empty when no build finished since the last call (a frozen tree).
+    std::map<std::string, Entry> takeLast() { return std::exchange(last_, {}); }
 
   private:
     std::map<std::string, Entry> current_, last_;

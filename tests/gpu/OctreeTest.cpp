@@ -456,6 +456,9 @@ TEST_F(Octree, TheDispatchTimerSeesEveryProgramOfABuild) {
     EXPECT_EQ(calls("voxel/leaf_finalize.comp"), 1);
     EXPECT_EQ(calls("voxel/top_map.comp"), 1);
     for (const auto& [program, e] : last) EXPECT_GE(e.ms, 0.0) << program;
+    const std::size_t programs = last.size();
+    EXPECT_EQ(rig.builder.dispatchTimer().takeLast().size(), programs);
+    EXPECT_TRUE(rig.builder.dispatchTimer().takeLast().empty()) << "a build's times are taken once";
 
     OctreeRig batched(s, 6, voxel::Voxelizer::Compute);
     batched.builder.settings.maxFragmentCapacity = 8192;
