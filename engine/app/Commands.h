@@ -44,9 +44,9 @@ struct BenchOptions {
     int frames = 20;
     int warmup = 3;
     std::string json;
-    bool count = false;    // one more frame with the trace's cost counters (not timed)
+    bool count = false;      // one more frame with the trace's cost counters (not timed)
     int dispatchFrames = 0;  // then this many frames with the rebuild's dispatches timed one by one
-    bool animate = false;  // the scene clock runs 1/30 s per frame
+    bool animate = false;    // the scene clock runs 1/30 s per frame
 };
 
 int runRender(const RenderOptions& o);
