@@ -1,7 +1,7 @@
 #pragma once
 // Per-pass timing. With trustworthy timer queries (real GPUs) each scope is a GL_TIME_ELAPSED query; on
-// llvmpipe, whose queries are wrong (docs/platform.md), each scope is glFinish + a wall clock. Scopes do not nest:
-// the frame is a flat chain of passes and stages. Each scope is also a KHR_debug group for GPU tools.
+// llvmpipe, whose queries are wrong (docs/platform.md), each scope is glFinish + a wall clock. Scopes do not
+// nest: the frame is a flat chain of passes and stages. Each scope is also a KHR_debug group for GPU tools.
 #include <epoxy/gl.h>
 
 #include <deque>
