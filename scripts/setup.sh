@@ -10,7 +10,7 @@ packages=(
   libepoxy-dev libegl-dev libgl1 libgl1-mesa-dri libegl-mesa0
   libcli11-dev libspdlog-dev googletest libgtest-dev
   xvfb xauth
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format
   nodejs
 )
 missing=()

@@ -57,5 +57,8 @@ if(NOT SVOGI_SANITIZE)
   endif()
 endif()
 
+# The house style: clang-format (.clang-format) changes no C++ file.
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${CMAKE_SOURCE_DIR})
+
 # Which folder of engine/ may include which (cmake/Layers.cmake): passes never include each other.
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/CheckLayers.cmake)
