@@ -398,8 +398,8 @@ int runBench(const BenchOptions& o) {
         platform::DispatchTimer& timer = renderer.octree().dispatchTimer();
         timer.enabled = true;
         timer.takeLast();
+        // The scene clock stays where the timed frames left it (scene_time), and the tree is rebuilt anyway.
         for (int f = 0; f < o.dispatchFrames; ++f) {
-            animate();
             renderer.render(in);
             const auto programs = timer.takeLast();
             if (programs.empty()) continue;  // the tree was not rebuilt this frame

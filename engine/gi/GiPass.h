@@ -250,7 +250,8 @@ class GiPass {
   private:
     void readCosts();
     // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with or without the
-    // cost counters; rebuilt when the tree's depth asks for other steps.
+    // cost counters and the settings compiled in (entry side, level blend); rebuilt when any of these
+    // changes.
     gl::Program& traceProgram(int steps, bool counting, const GiSettings& s);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
