@@ -49,5 +49,5 @@ for t in 3.5 4.5 5.5; do
     --out "$img/sponza-moving-$t.png" --log-level warn >/dev/null
 done
 # The rebuild's stages against c312465, from the JSON that scripts/bench-rebuild.sh wrote (docs/performance.md).
-python3 scripts/plot-rebuild.py docs/bench/rebuild-2026-12-17-compiled "$img/rebuild-stages.svg"
+python3 scripts/plot-rebuild.py docs/bench/rebuild-2026-12-17-block "$img/rebuild-stages.svg"
 git status --short "$img"

@@ -339,7 +339,8 @@ void OctreeBuilder::build(const res::SceneGpu& scene, platform::Profiler& profil
     paramValues_.maxEmission = maxEmission_;
     paramValues_.emissive = emissive_ ? 1u : 0u;
     // Cells two levels above the leaves (at most kMaxCellLevel: their node map stays at 1 MB) build the
-    // levels above them; the fragments tag the last two (docs/performance.md has the measurements).
+    // levels down to theirs; the fragments tag the levels below, the one above the leaves up to 1024^3
+    // (docs/performance.md has the measurements).
     paramValues_.cellLevel =
         L >= 3 ? std::min<std::uint32_t>(static_cast<std::uint32_t>(L) - 2, gpu::kMaxCellLevel) : 0;
     paramValues_.topMapLevel = gpu::topMapLevel(static_cast<std::uint32_t>(L));
@@ -487,7 +488,8 @@ bool OctreeBuilder::buildOnce(const res::SceneGpu& scene, platform::Profiler& pr
             bindBuild();
             setParams(batch, 0, 0);
             dispatchOne(prepare_);
-            const std::uint32_t first = subdivideTopLevels(batch, count);  // cellLevel, or 0 without cells
+            const std::uint32_t first =
+                subdivideTopLevels(batch, count);  // cellLevel + 1, or 0 without cells
             for (std::uint32_t level = first; level < L; ++level)
                 subdivideLevel(batch, level, level == first && first != 0 ? tagFromCells_ : tag_);
         }
@@ -700,9 +702,9 @@ void OctreeBuilder::ensureCellCapacity(std::size_t cells) {
     cellListNode_ = gl::Buffer(cells * sizeof(std::uint32_t), nullptr, 0, "octree.cellListNode");
 }
 
-// The levels above cellLevel from the batch's occupied cells there (shaders/voxel/cells.glsl says why), and
-// the map from which the fragments' tag of level cellLevel takes their nodes at cellLevel - 1. Returns the
-// first level the fragments tag (cellLevel, or 0 without cells).
+// The levels down to cellLevel from the batch's occupied cells there (shaders/voxel/cells.glsl says why), and
+// the map from which the fragments' tag of level cellLevel + 1 takes their nodes at cellLevel - 1 (and steps
+// down two levels). Returns the first level the fragments tag (cellLevel + 1, or 0 without cells).
 std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32_t fragments) {
     const std::uint32_t k = paramValues_.cellLevel;
     if (k == 0) return 0;
@@ -742,14 +744,17 @@ std::uint32_t OctreeBuilder::subdivideTopLevels(std::uint32_t batch, std::uint32
     for (std::uint32_t level = 0; level < k; ++level) subdivideLevel(batch, level, tag_);
     setParams(batch, k, 0);
     dispatch(mapCells_, gpu::kSlotFragments);
-    // The fragments back; their nodes at level k - 1 are in the map, bound for the tag of level k.
+    // The cells are the occupied nodes of level k: they tag it too, one pass over thousands of cells instead
+    // of one over millions of fragments (the map keeps level k - 1: an eighth of the memory).
+    subdivideLevel(batch, k, tag_);
+    // The fragments back; their nodes at level k - 1 are in the map, bound for the tag of level k + 1.
     const std::uint32_t counts[2] = {fragments, static_cast<std::uint32_t>(fragmentCapacity_)};
     counters_.upload(offsetof(gpu::BuildCounters, fragmentCount), sizeof(counts), counts);
     bindBuild();
     cellNodes_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboCellNodes);
     dispatchOne(prepare_);
     stats_.topCells += cells;
-    return k;
+    return k + 1;
 }
 
 // Each fragment of the batch adds its values to its leaf's integer sums.

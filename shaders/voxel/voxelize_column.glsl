@@ -79,11 +79,15 @@ uint touchedVoxels(TriangleBoxTest box, vec2 pixel, ColumnSpan s) {
     return touched;
 }
 
+// Where emitColumn writes: `slot`, the next of the places its caller reserved for a block of columns, or
+// kOwnSlots: the column takes its own with one atomic.
+const uint kOwnSlots = 0xFFFFFFFFu;
+
 // The fragments of the column's `touched` voxels (touchedVoxels), with the triangle's material `m` (read once
 // per triangle by the caller) and its values at the pixel centre (uv and its gradients per pixel of the
-// projected plane).
+// projected plane), written from `slot` on (advanced past them), or from slots of their own (kOwnSlots).
 void emitColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, ColumnSpan s, uint touched, GpuMaterial m,
-                vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
+                vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy, inout uint slot) {
     const bool thin = kVoxelizeThinMode;
     int z0 = s.z0, z1 = s.z1;
     float zc = s.zc, reach = s.reach;
@@ -108,8 +112,8 @@ void emitColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, ColumnSpan s, 
     const uint emission = 0u;  // every material's emission is 0
 #endif
     if (thin) {
-        storeFragment(atomicAdd(counters.fragmentCount, 1u), unswizzle(uvec3(uvec2(pixel), uint(z0)), axis), albedo,
-                      normal, emission);
+        uint i = slot == kOwnSlots ? atomicAdd(counters.fragmentCount, 1u) : slot++;
+        storeFragment(i, unswizzle(uvec3(uvec2(pixel), uint(z0)), axis), albedo, normal, emission);
         return;
     }
     // Each voxel's coverage: the triangle's area in the pixel times the share of the triangle's depth range
@@ -117,14 +121,15 @@ void emitColumn(vec3 t0, vec3 t1, vec3 t2, uint axis, vec2 pixel, ColumnSpan s, 
     // conservative voxelization adds around a thin object would count as fully covered, and a 3 cm emitter
     // panel at 1.7 cm voxels would glow from 5 cm of sides.
     float area = pixelCoverage(t0, t1, t2, pixel) * coverage;
-    uint slot = atomicAdd(counters.fragmentCount, uint(bitCount(touched)));  // one atomic per column
+    uint i = slot == kOwnSlots ? atomicAdd(counters.fragmentCount, uint(bitCount(touched))) : slot;
+    if (slot != kOwnSlots) slot += uint(bitCount(touched));
     for (int z = z0; z <= z1; ++z)
         if ((touched & (1u << (z - z0))) != 0u) {
             float share = reach > 1e-3
                               ? clamp((min(zc + reach, float(z + 1)) - max(zc - reach, float(z))) / (2.0 * reach), 0.0, 1.0)
                               : (z == int(floor(zc)) ? 1.0 : 0.0);
             uint q = max(uint(area * share * 255.0 + 0.5), 1u);
-            storeFragment(slot++, unswizzle(uvec3(uvec2(pixel), uint(z)), axis), (albedo & 0xFFFFFFu) | (q << 24),
+            storeFragment(i++, unswizzle(uvec3(uvec2(pixel), uint(z)), axis), (albedo & 0xFFFFFFu) | (q << 24),
                           normal, emission);
         }
 #endif
@@ -135,5 +140,7 @@ void voxelizeColumn(TriangleBoxTest box, vec3 t0, vec3 t1, vec3 t2, uint axis, v
                     vec3 interpolatedNormal, vec2 uv, vec2 uvDx, vec2 uvDy) {
     ColumnSpan s = columnSpan(box, t0, pixel);
     uint touched = touchedVoxels(box, pixel, s);
-    if (touched != 0u) emitColumn(t0, t1, t2, axis, pixel, s, touched, m, interpolatedNormal, uv, uvDx, uvDy);
+    uint slot = kOwnSlots;
+    if (touched != 0u)
+        emitColumn(t0, t1, t2, axis, pixel, s, touched, m, interpolatedNormal, uv, uvDx, uvDy, slot);
 }
