@@ -46,6 +46,7 @@ struct GiSettings {
     bool sunShadowInjection = true;
     bool punctualShadowInjection = true;
     float injectionNormalOffset = 1.0f;
+    bool dropEnclosedEmitters = true;
 
     static constexpr auto fields() {
         using S = GiSettings;
@@ -206,6 +207,14 @@ struct GiSettings {
                                               .unit = "voxels",
                                               .min = 0,
                                               .max = 3}),
+            field<&S::dropEnclosedEmitters>(
+                {.key = "drop_enclosed_emitters",
+                 .label = "drop enclosed emitters",
+                 .help =
+                     "an emitting voxel whose normal's ray meets a surface from behind lies inside a closed "
+                     "object (a floor panel under a block standing on it) and emits nothing, as in the "
+                     "reference; off: it glows through the object's hollow inside",
+                 .cli = "drop-enclosed-emitters"}),
         };
     }
 };

@@ -15,6 +15,40 @@ layout(local_size_x = kGroupSize) in;
 
 #include "../voxel/dispatch.glsl"
 
+// Whether an emitting leaf lies inside a closed object, such as the part of a floor panel that a block
+// standing on it covers: the first surface that a ray along the leaf's normal meets is seen from behind
+// (its leaf's normal points along the ray). No light of it reaches the scene, and the reference sees none;
+// but the object is hollow in the octree, and at coarse levels a wide cone's occlusion, averaged over its
+// footprint, does not line up with what lies right behind the object's faces, so its voxels glowed through
+// (docs/quality.md). A leaf whose fragments' normals disagree (a thin wall's two faces) counts as seen from
+// the front. The ray starts in the leaf itself and passes the leaves right beside it that face the same way
+// (its surface's other voxels); empty nodes are skipped whole, so it costs a few look-ups.
+bool emitterEnclosed(uint self, vec3 centre, vec3 dir) {
+    uint L = octree.levels;
+    float leaf = octree.side / float(octree.resolution);
+    float res = float(octree.resolution);
+    for (float t = 0.5 * leaf; t < octree.side;) {
+        vec3 u = (centre + dir * t - octree.origin) / leaf;
+        if (any(lessThan(u, vec3(0.0))) || any(greaterThanEqual(u, vec3(res)))) return false;
+        uvec3 q = uvec3(u);
+        uint reached;
+        uint node = descend(q, L, reached);
+        if (node == kInvalidNode) {  // past the empty node at level `reached`
+            float size = octree.side / float(1u << reached);
+            vec3 far = octree.origin + (vec3(q >> (L - reached)) + step(vec3(0.0), dir)) * size;
+            vec3 exits = mix(vec3(1e30), (far - centre) / dir, notEqual(dir, vec3(0.0)));
+            t = max(t + 0.5 * leaf, min(exits.x, min(exits.y, exits.z)) + 1e-3 * leaf);
+            continue;
+        }
+        uint word = nodeChild[node];
+        bool ownSurface = node == self || (t < 1.5 * leaf && leafAgreement(word) >= 0.5 && dot(leafNormal(word), dir) > 0.7);
+        if (nodeOpacity(word) != 0u && !ownSurface)
+            return leafAgreement(word) >= 0.5 && dot(leafNormal(word), dir) > 0.25;
+        t += 0.5 * leaf;
+    }
+    return false;
+}
+
 void main() {
     uint r = octree.range;
     uint i = threadIndex();
@@ -53,5 +87,9 @@ void main() {
     }
     // A scene that emits nothing has no node emission (OctreeBuilder::ensureNodeCapacity).
     vec3 emission = octree.emissive != 0u ? unpackRgb9e5(nodeEmission[n]) : vec3(0.0);
+    // Only where the leaf's fragments agree on a normal: a panel's own top, not the leaf it shares with the
+    // floor below it.
+    if (inject.enclosedEmitters != 0u && emission != vec3(0.0) && nrm.w >= 0.5 && emitterEnclosed(n, centre, normal))
+        emission = vec3(0.0);
     nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
 }

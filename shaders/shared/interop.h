@@ -439,10 +439,10 @@ struct OctreeParams {
 SVOGI_CONST(uint, kMaxCones, 16u);
 
 struct InjectParams {
-    uint sunShadows;       // 0/1: the sun through its shadow map (0: unshadowed)
-    uint punctualShadows;  // 0/1: point and spot shadows marched through the octree
-    float normalOffset;    // shadow lookup offset off the voxel centre, leaf voxels
-    uint _pad0;            // std140 rounds the struct to 16 bytes
+    uint sunShadows;        // 0/1: the sun through its shadow map (0: unshadowed)
+    uint punctualShadows;   // 0/1: point and spot shadows marched through the octree
+    float normalOffset;     // shadow lookup offset off the voxel centre, leaf voxels
+    uint enclosedEmitters;  // 0/1: an emitting leaf inside a closed object emits nothing (inject.comp)
 };
 
 // Cone footprint per march step.

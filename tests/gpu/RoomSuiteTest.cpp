@@ -64,9 +64,11 @@ struct RoomResult {
     cpu::ImageF gpu, reference, ideal;
 };
 
-// The room at the default settings, or with the leaf model and the entry-side test as given.
+// The room at the default settings, or with the leaf model, the entry-side test and the enclosed emitters'
+// test as given.
 RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended,
-                       bool entrySide = gi::GiSettings{}.entrySide) {
+                       bool entrySide = gi::GiSettings{}.entrySide,
+                       bool dropEnclosedEmitters = gi::GiSettings{}.dropEnclosedEmitters) {
     const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const auto& entry = manifest().at(room.name);
     if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
@@ -85,6 +87,7 @@ RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::Leaf
     renderer.octree().settings.levels = kLevels;
     renderer.octree().settings.leafModel = leaves;
     renderer.gi().settings.entrySide = entrySide;
+    renderer.gi().settings.dropEnclosedEmitters = dropEnclosedEmitters;
     r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
     const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
     const cpu::RayTracer rt(s);
@@ -244,6 +247,25 @@ TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
         EXPECT_LT(with.energy, without.energy - 0.08) << with.name;
         EXPECT_GT(with.energy, 0.9) << with.name;
     }
+}
+
+// The part of an emitter inside a closed object emits nothing (shaders/gi/inject.comp, docs/quality.md):
+// tuning room-11, whose block stands on the floor panel and covers a third of it, 0.511 -> 0.391, energy
+// 1.29 -> 0.99 (measured 2026-12-17). Room-09, whose ceiling panel lies in the open, renders the same either
+// way: the test finds no enclosed emitter there, its panel's top facing the ceiling 5 mm away included.
+TEST_F(RoomSuite, AnEmitterInsideABlockEmitsNothing) {
+    const auto blended = voxel::LeafModel::Blended;
+    const bool entrySide = gi::GiSettings{}.entrySide;
+    const RoomResult glowing = measureRoom(11, blended, entrySide, false);
+    const RoomResult dropped = measureRoom(11, blended, entrySide, true);
+    printRow(glowing);
+    printRow(dropped);
+    EXPECT_LT(dropped.mae, glowing.mae - 0.08);
+    EXPECT_GT(glowing.energy, 1.2);
+    EXPECT_GT(dropped.energy, 0.9);
+    EXPECT_LT(dropped.energy, 1.1);
+    EXPECT_EQ(measureRoom(9, blended, entrySide, false).gpu.rgba,
+              measureRoom(9, blended, entrySide, true).gpu.rgba);
 }
 
 TEST(RoomSuiteSweep, DISABLED_AllRooms) {
