@@ -35,9 +35,8 @@ bool emitterEnclosed(uint self, vec3 centre, vec3 dir) {
         uint node = descend(q, L, reached);
         if (node == kInvalidNode) {  // past the empty node at level `reached`
             float size = octree.side / float(1u << reached);
-            vec3 far = octree.origin + (vec3(q >> (L - reached)) + step(vec3(0.0), dir)) * size;
-            vec3 exits = mix(vec3(1e30), (far - centre) / dir, notEqual(dir, vec3(0.0)));
-            t = max(t + 0.5 * leaf, min(exits.x, min(exits.y, exits.z)) + 1e-3 * leaf);
+            t = max(t + 0.5 * leaf, exitDistance(centre, dir, octree.origin + vec3(q >> (L - reached)) * size, size) +
+                                        1e-3 * leaf);
             continue;
         }
         uint word = nodeChild[node];

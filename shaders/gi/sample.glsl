@@ -385,15 +385,24 @@ struct ConeResult {
     float aoOcclusion;   // accumulated opacity within aoDistance
 };
 
+// Distance along the ray (origin, dir) to where it leaves the box [lo, lo + size]^3 that holds it. An axis the
+// ray does not move along never ends it: with the division's 0 there, every ray along a wall's normal or in a
+// wall's plane left every box at once, and the empty-space skips below did not skip.
+float exitDistance(vec3 origin, vec3 dir, vec3 lo, float size) {
+    vec3 invDir = 1.0 / max(abs(dir), vec3(1e-8)) * sign(dir);
+    vec3 far = lo + step(vec3(0.0), dir) * size;
+    vec3 t = mix(vec3(1e30), (far - origin) * invDir, notEqual(dir, vec3(0.0)));
+    return min(t.x, min(t.y, t.z));
+}
+
 // Distance along a ray to the first surface that stops it, marched through the nodes one level above the
 // leaves (nearest node per step); maxDist when it meets none. Empty space is skipped: when the descent ends in
 // an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
-// without skipping, minus the empty ones).
+// without skipping, minus the empty ones); outside the cube and moving away from it, nothing is left to meet.
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
     uint level = octree.levels > 0u ? octree.levels - 1u : 0u;
     float size = octree.side / float(1u << level);
     float stride = 0.5 * size;
-    vec3 invDir = 1.0 / max(abs(dir), vec3(1e-8)) * sign(dir);
     float transmit = 1.0;
     for (float k = 0.0; startDist + k * stride < maxDist; k += 1.0) {
         float t = startDist + k * stride;
@@ -401,17 +410,20 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
         vec3 u = (origin + dir * t - octree.origin) / size;
         ivec3 c = ivec3(floor(u));
         int n = 1 << level;
-        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) continue;
+        bvec3 below = lessThan(c, ivec3(0)), above = greaterThanEqual(c, ivec3(n));
+        if (any(below) || any(above)) {
+            if (any(bvec3(uvec3(below) & uvec3(lessThanEqual(dir, vec3(0.0))))) ||
+                any(bvec3(uvec3(above) & uvec3(greaterThanEqual(dir, vec3(0.0))))))
+                return maxDist;
+            continue;
+        }
         // Descend; stop at the first empty slot.
         uvec3 q = uvec3(c);
         uint empty;
         uint node = descend(q, level, empty);
         if (node == kInvalidNode) {
             float esize = octree.side / float(1u << empty);
-            vec3 lo = octree.origin + vec3(q >> (level - empty)) * esize;
-            vec3 far = lo + step(vec3(0.0), dir) * esize;
-            vec3 tAxis = (far - origin) * invDir;
-            float tExit = min(tAxis.x, min(tAxis.y, tAxis.z));
+            float tExit = exitDistance(origin, dir, octree.origin + vec3(q >> (level - empty)) * esize, esize);
             k = max(k, ceil((tExit - startDist) / stride) - 1.0);
             continue;
         }
