@@ -511,6 +511,10 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
 }
 
 // Fraction of light that passes from `from` to `to` through the voxels of `level` (nearest node per step).
+// Empty nodes are passed without a look-up: the steps inside them are only counted on (the same sum of
+// steps as the plain march, so the same sample points and the same result), and a ray outside the cube and
+// moving away from it meets nothing more. A point light's shadow rays, one per leaf, spent most of the
+// injection descending into empty space (Sponza with the demo's light: docs/performance.md).
 float voxelVisibility(vec3 from, vec3 to, uint level) {
     float size = octree.side / float(1u << level);
     vec3 d = to - from;
@@ -518,9 +522,26 @@ float voxelVisibility(vec3 from, vec3 to, uint level) {
     if (len <= 0.0) return 1.0;
     d /= len;
     float transmit = 1.0;
+    int n = 1 << level;
     for (float t = 0.0; t < len && transmit > 0.01; t += size) {
         ivec3 c = ivec3(floor((from + d * t - octree.origin) / size));
-        uint node = lookupNode(c, level);
+        bvec3 below = lessThan(c, ivec3(0)), above = greaterThanEqual(c, ivec3(n));
+        if (any(below) || any(above)) {
+            if (any(bvec3(uvec3(below) & uvec3(lessThanEqual(d, vec3(0.0))))) ||
+                any(bvec3(uvec3(above) & uvec3(greaterThanEqual(d, vec3(0.0))))))
+                break;
+            continue;
+        }
+        uint reached;
+        uint node = descend(uvec3(c), level, reached);
+        if (node == kInvalidNode) {
+            float esize = octree.side / float(1u << reached);
+            float exit = exitDistance(from, d, octree.origin + vec3(uvec3(c) >> (level - reached)) * esize, esize);
+            // Short of the exit by a hair, so that a step that rounds into the next node is still taken;
+            // the loop's own step then lands past it.
+            while (t + size < exit - 1e-3 * size && t + size < len) t += size;
+            continue;
+        }
         transmit *= 1.0 - nodeSample(node, d, level).opacity;
     }
     return transmit;

@@ -182,6 +182,31 @@ TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
     EXPECT_LE(in, kLeakBound * out) << "light leaks into the closed room";
 }
 
+// A point light outside the sealed room, the sun taken away: its light reaches the voxels inside only when
+// the injection's shadow rays (voxelVisibility, which passes empty nodes without looking them up) miss the
+// walls. 0.86 % here (128^3); unshadowed (the rays returning 1) 14.4 %, and with the skip carried 8 steps too
+// far past each empty node 6.0 %.
+TEST_F(IndirectAccuracy, APointLightOutsideTheSealedRoomStaysOutside) {
+    scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
+    scene::Light lamp;
+    lamp.name = "lamp";
+    lamp.type = scene::LightType::Point;
+    lamp.intensity = 30.0f;
+    lamp.position = {0.4f, 1.2f, 2.2f};
+    s.lights = {lamp};
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 7;
+    const auto inside = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
+    const auto outside = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
+    const double in = cpu::meanValue(inside.hdr);
+    const double out = cpu::meanValue(outside.hdr);
+    std::printf(
+        "sealed room, a point light outside: inside mean indirect %.5f, outside mean direct %.4f, %.2f%%\n",
+        in, out, 100.0 * in / out);
+    EXPECT_GT(out, 0.01);
+    EXPECT_LE(in, kLeakBound * out) << "the point light's shadow rays pass through the walls";
+}
+
 TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
     // Traced at half width and height and upsampled by depth and normal, the indirect light stays close to
     // the full-resolution trace; the emissive scene's sharp panel edges cost it most.
