@@ -35,14 +35,15 @@ bool emitterEnclosed(uint self, vec3 centre, vec3 dir) {
         uint node = descend(q, L, reached);
         if (node == kInvalidNode) {  // past the empty node at level `reached`
             float size = octree.side / float(1u << reached);
-            t = max(t + 0.5 * leaf, exitDistance(centre, dir, octree.origin + vec3(q >> (L - reached)) * size, size) +
-                                        1e-3 * leaf);
+            float exit = exitDistance(centre, dir, octree.origin + vec3(q >> (L - reached)) * size, size);
+            t = max(t + 0.5 * leaf, exit + 1e-3 * leaf);
             continue;
         }
         uint word = nodeChild[node];
-        bool ownSurface = node == self || (t < 1.5 * leaf && leafAgreement(word) >= 0.5 && dot(leafNormal(word), dir) > 0.7);
-        if (nodeOpacity(word) != 0u && !ownSurface)
-            return leafAgreement(word) >= 0.5 && dot(leafNormal(word), dir) > 0.25;
+        bool planar = leafAgreement(word) >= 0.5;
+        float facing = dot(leafNormal(word), dir);  // > 0: the ray meets the leaf's surface from behind
+        bool ownSurface = node == self || (t < 1.5 * leaf && planar && facing > 0.7);
+        if (nodeOpacity(word) != 0u && !ownSurface) return planar && facing > 0.25;
         t += 0.5 * leaf;
     }
     return false;
@@ -88,7 +89,7 @@ void main() {
     vec3 emission = octree.emissive != 0u ? unpackRgb9e5(nodeEmission[n]) : vec3(0.0);
     // Only where the leaf's fragments agree on a normal: a panel's own top, not the leaf it shares with the
     // floor below it.
-    if (inject.enclosedEmitters != 0u && emission != vec3(0.0) && nrm.w >= 0.5 && emitterEnclosed(n, centre, normal))
-        emission = vec3(0.0);
+    bool mayBeEnclosed = inject.enclosedEmitters != 0u && emission != vec3(0.0) && nrm.w >= 0.5;
+    if (mayBeEnclosed && emitterEnclosed(n, centre, normal)) emission = vec3(0.0);
     nodeRadiance[n] = packRgb9e5(emission + albedo / PI * irradiance);
 }

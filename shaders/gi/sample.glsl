@@ -395,6 +395,13 @@ float exitDistance(vec3 origin, vec3 dir, vec3 lo, float size) {
     return min(t.x, min(t.y, t.z));
 }
 
+// Whether a ray at cell c, outside the n^3 grid of its level, stays outside while it goes on along dir: it lies
+// beyond a face of the grid on an axis along which it does not move back.
+bool neverEntersGrid(ivec3 c, int n, vec3 dir) {
+    return any(bvec3(uvec3(lessThan(c, ivec3(0))) & uvec3(lessThanEqual(dir, vec3(0.0))))) ||
+           any(bvec3(uvec3(greaterThanEqual(c, ivec3(n))) & uvec3(greaterThanEqual(dir, vec3(0.0)))));
+}
+
 // Distance along a ray to the first surface that stops it, marched through the nodes one level above the
 // leaves (nearest node per step); maxDist when it meets none. Empty space is skipped: when the descent ends in
 // an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
@@ -410,11 +417,8 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
         vec3 u = (origin + dir * t - octree.origin) / size;
         ivec3 c = ivec3(floor(u));
         int n = 1 << level;
-        bvec3 below = lessThan(c, ivec3(0)), above = greaterThanEqual(c, ivec3(n));
-        if (any(below) || any(above)) {
-            if (any(bvec3(uvec3(below) & uvec3(lessThanEqual(dir, vec3(0.0))))) ||
-                any(bvec3(uvec3(above) & uvec3(greaterThanEqual(dir, vec3(0.0))))))
-                return maxDist;
+        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) {
+            if (neverEntersGrid(c, n, dir)) return maxDist;
             continue;
         }
         // Descend; stop at the first empty slot.
@@ -525,11 +529,8 @@ float voxelVisibility(vec3 from, vec3 to, uint level) {
     int n = 1 << level;
     for (float t = 0.0; t < len && transmit > 0.01; t += size) {
         ivec3 c = ivec3(floor((from + d * t - octree.origin) / size));
-        bvec3 below = lessThan(c, ivec3(0)), above = greaterThanEqual(c, ivec3(n));
-        if (any(below) || any(above)) {
-            if (any(bvec3(uvec3(below) & uvec3(lessThanEqual(d, vec3(0.0))))) ||
-                any(bvec3(uvec3(above) & uvec3(greaterThanEqual(d, vec3(0.0))))))
-                break;
+        if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) {
+            if (neverEntersGrid(c, n, d)) break;
             continue;
         }
         uint reached;

@@ -168,18 +168,27 @@ TEST_F(IndirectAccuracy, RedWallTintsTheFloorAndTheTallBlock) {
     EXPECT_GT(blockR / blockG, 1.2) << "the red wall must tint the face of the tall block turned towards it";
 }
 
-TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
-    const scene::Scene s = scene::loadScene(kScenes / "sealed-room.gltf");
+namespace {
+// The sealed room's (or a variant's) light at 128^3: the mean indirect light inside and direct light outside.
+struct InsideOutside {
+    double inside = 0, outside = 0;
+};
+InsideOutside sealedRoomLight(const scene::Scene& s, const char* what) {
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 7;
     const auto inside = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
     const auto outside = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
-    const double in = cpu::meanValue(inside.hdr);
-    const double out = cpu::meanValue(outside.hdr);
-    std::printf("sealed room at 128^3: inside mean indirect %.5f, outside mean direct %.4f, leak %.2f%%\n",
-                in, out, 100.0 * in / out);
-    EXPECT_GT(out, 0.05);
-    EXPECT_LE(in, kLeakBound * out) << "light leaks into the closed room";
+    const InsideOutside l{cpu::meanValue(inside.hdr), cpu::meanValue(outside.hdr)};
+    std::printf("%s at 128^3: inside mean indirect %.5f, outside mean direct %.4f, leak %.2f%%\n", what,
+                l.inside, l.outside, 100.0 * l.inside / l.outside);
+    return l;
+}
+}  // namespace
+
+TEST_F(IndirectAccuracy, SealedRoomDoesNotLeak) {
+    const InsideOutside l = sealedRoomLight(scene::loadScene(kScenes / "sealed-room.gltf"), "sealed room");
+    EXPECT_GT(l.outside, 0.05);
+    EXPECT_LE(l.inside, kLeakBound * l.outside) << "light leaks into the closed room";
 }
 
 // A point light outside the sealed room, the sun taken away: its light reaches the voxels inside only when
@@ -194,17 +203,9 @@ TEST_F(IndirectAccuracy, APointLightOutsideTheSealedRoomStaysOutside) {
     lamp.intensity = 30.0f;
     lamp.position = {0.4f, 1.2f, 2.2f};
     s.lights = {lamp};
-    frame::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = 7;
-    const auto inside = test::renderView(r, *s.findCamera("inside"), kPixels, kPixels, "indirect-diffuse");
-    const auto outside = test::renderView(r, *s.findCamera("outside"), kPixels, kPixels, "direct-diffuse");
-    const double in = cpu::meanValue(inside.hdr);
-    const double out = cpu::meanValue(outside.hdr);
-    std::printf(
-        "sealed room, a point light outside: inside mean indirect %.5f, outside mean direct %.4f, %.2f%%\n",
-        in, out, 100.0 * in / out);
-    EXPECT_GT(out, 0.01);
-    EXPECT_LE(in, kLeakBound * out) << "the point light's shadow rays pass through the walls";
+    const InsideOutside l = sealedRoomLight(s, "sealed room, a point light outside");
+    EXPECT_GT(l.outside, 0.01);
+    EXPECT_LE(l.inside, kLeakBound * l.outside) << "the point light's shadow rays pass through the walls";
 }
 
 TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
