@@ -328,29 +328,34 @@ Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter
     return Sample(acc.radiance / float(taps), acc.opacity / float(taps));
 }
 
-// Leaf nodes around q as seen along `dir` from surface point `sp` (normal `sn`), without the surface's own
-// voxels: those behind its plane, and those just in front of it that face the same way.
-Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
+// The leaf at c as seen along `dir` from surface point `sp` (normal `sn`), or nothing where it is one of the
+// surface's own voxels: behind its plane, or just in front of it and facing the same way.
+Sample nearFieldLeaf(ivec3 c, vec3 dir, vec3 sp, vec3 sn) {
+    Sample none = Sample(vec3(0.0), 0.0);
     uint level = octree.levels;
     float size = octree.side / float(1u << level);
+    float height = dot(octree.origin + (vec3(c) + 0.5) * size - sp, sn);
+    if (height < -0.25 * size) return none;
+    uint node = lookupNode(c, level);
+    if (node == kInvalidNode) return none;
+    SVOGI_TALLY(kCountWords, 1);
+    uint word = nodeChild[node];
+    if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) return none;
+    // Seen along the ray, not from sp: at this range the node's centre says little about where its surface
+    // lies.
+    return leafSample(node, dir);
+}
+// Trilinear over the leaves around q.
+Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
     ivec3 b;
     vec3 f;
-    trilinearCell(q, level, b, f);
+    trilinearCell(q, octree.levels, b, f);
     Sample acc = Sample(vec3(0.0), 0.0);
     for (uint i = 0u; i < 8u; ++i) {
         ivec3 o = ivec3(octantOffset(i));
         float w = trilinearWeight(f, o);
         if (w <= 0.0) continue;
-        float height = dot(octree.origin + (vec3(b + o) + 0.5) * size - sp, sn);
-        if (height < -0.25 * size) continue;
-        uint node = lookupNode(b + o, level);
-        if (node == kInvalidNode) continue;
-        SVOGI_TALLY(kCountWords, 1);
-        uint word = nodeChild[node];
-        if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) continue;
-        // Seen along the ray, not from sp: at this range the node's centre says little about where its
-        // surface lies.
-        Sample s = leafSample(node, dir);
+        Sample s = nearFieldLeaf(b + o, dir, sp, sn);
         acc.radiance += w * s.radiance;
         acc.opacity += w * s.opacity;
     }
@@ -360,20 +365,26 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
 // The ray from the surface point itself through the first `reach` of the cone, at leaf resolution. The cone
 // proper starts off the surface (so that the surface does not occlude itself), which hides what lies right
 // beside the surface point: the ceiling a few millimetres from an emitter's edge sees that edge fill half its
-// hemisphere. Each sample, a quarter voxel apart, counts as a whole crossing of its nodes: this only asks
-// whether a surface is there. True when one is; `radiance` is then what the whole cone sees.
-bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance) {
+// hemisphere. Each sample counts as a whole crossing of its nodes: this only asks whether a surface is there.
+// The samples are a quarter voxel apart through the first voxel and half a voxel apart after it (a quarter
+// throughout met more surfaces than there are: docs/quality.md); trilinear within 1.5 voxels, and beyond them
+// (tilted cones reach further: traceCone) the nearest leaf alone: trilinear there too cost a tenth more
+// look-ups per traced pixel. True when a surface is met, at distance tHit; `radiance` is what it shows.
+bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance, out float tHit) {
     float leaf = octree.side / float(octree.resolution);
     float transmit = 1.0;
     radiance = vec3(0.0);
-    for (float t = 0.25 * leaf; t <= reach; t += 0.25 * leaf) {
+    for (float t = 0.25 * leaf; t <= reach; t += (t < 0.75 * leaf ? 0.25 : 0.5) * leaf) {
         SVOGI_TALLY(kCountSteps, 1);
-        Sample s = nearFieldSample(sp + dir * t, dir, sp, sn);
+        vec3 q = sp + dir * t;
+        Sample s = t < 1.5 * leaf ? nearFieldSample(q, dir, sp, sn)
+                                  : nearFieldLeaf(ivec3(floor((q - octree.origin) / leaf)), dir, sp, sn);
         if (s.opacity <= 0.0) continue;
         radiance += transmit * s.radiance;  // premultiplied: opacity x radiance
         transmit *= 1.0 - s.opacity;
         if (transmit < 0.5) {
             radiance /= 1.0 - transmit;
+            tHit = t;
             return true;
         }
     }
@@ -458,12 +469,25 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     float leaf = octree.side / float(octree.resolution);
     float L = float(octree.levels);
     float tanHalf = tan(0.5 * aperture);
-    // Until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular cones).
+    // Until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular cones), along the
+    // normal; further for a cone tilted off the normal (1 / cos^2 of the tilt, up to 4x): the cone's apex
+    // lies off the surface along the normal, so a tilted cone passes above what lies low beside the surface
+    // point (the wall right above a strip light, lit by the strip's top at grazing angles). At the ring's
+    // 52 degrees the probe reaches 3.5 voxels, 2.1 above the surface, about where the cone's first samples
+    // lie (docs/quality.md has it measured on the suite). A surface met within the untilted reach fills the
+    // whole cone; one met further fills nearBase / tHit of it, and the march gathers the rest.
     vec3 near;
-    if (m.nearField && nearFieldHit(surface, dir, surfaceNormal, min(0.75 * leaf / tanHalf, 1.5 * leaf), near))
-        return ConeResult(near, 1.0);
+    float tilt = max(dot(dir, surfaceNormal), 0.5);
+    float nearBase = min(0.75 * leaf / tanHalf, 1.5 * leaf);
+    float nearReach = nearBase / (tilt * tilt);
+    float tHit;
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
+    if (m.nearField && nearFieldHit(surface, dir, surfaceNormal, nearReach, near, tHit)) {
+        if (tHit <= nearBase) return ConeResult(near, 1.0);
+        alpha = nearBase / tHit;
+        color = alpha * near;
+    }
     float dist = startDist;
     gPlanePoint = surface;
     gPlaneNormal = surfaceNormal;
