@@ -473,13 +473,14 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     // normal; further for a cone tilted off the normal (1 / cos^2 of the tilt, up to 4x): the cone's apex
     // lies off the surface along the normal, so a tilted cone passes above what lies low beside the surface
     // point (the wall right above a strip light, lit by the strip's top at grazing angles). At the ring's
-    // 52 degrees the probe reaches 3.5 voxels, 2.1 above the surface, about where the cone's first samples
-    // lie (docs/quality.md has it measured on the suite). A surface met within the untilted reach fills the
-    // whole cone; one met further fills nearBase / tHit of it, and the march gathers the rest.
+    // 52 degrees the probe reaches 3.5 voxels, 2.1 above the surface (the cone's first sample lies 2.6 above
+    // it: 1.5 offset, 0.6 along the axis, 0.5 pushed off; docs/quality.md has it measured on the suite). A
+    // surface met within the untilted reach fills the whole cone; one met further fills nearBase / tHit of
+    // it, and the march gathers the rest.
     vec3 near;
-    float tilt = max(dot(dir, surfaceNormal), 0.5);
+    float cosTilt = max(dot(dir, surfaceNormal), 0.5);
     float nearBase = min(0.75 * leaf / tanHalf, 1.5 * leaf);
-    float nearReach = nearBase / (tilt * tilt);
+    float nearReach = nearBase / (cosTilt * cosTilt);
     float tHit;
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
