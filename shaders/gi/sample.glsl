@@ -362,19 +362,21 @@ Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {
     return acc;
 }
 
-// The ray from the surface point itself through the first `reach` of the cone, at leaf resolution. The cone
+// The ray from the surface point itself, from `start` to `reach` along it, at leaf resolution. The cone
 // proper starts off the surface (so that the surface does not occlude itself), which hides what lies right
 // beside the surface point: the ceiling a few millimetres from an emitter's edge sees that edge fill half its
 // hemisphere. Each sample counts as a whole crossing of its nodes: this only asks whether a surface is there.
 // The samples are a quarter voxel apart through the first voxel and half a voxel apart after it (a quarter
 // throughout met more surfaces than there are: docs/quality.md); trilinear within 1.5 voxels, and beyond them
 // (tilted cones reach further: traceCone) the nearest leaf alone: trilinear there too cost a tenth more
-// look-ups per traced pixel. True when a surface is met, at distance tHit; `radiance` is what it shows.
-bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float reach, out vec3 radiance, out float tHit) {
+// look-ups per traced pixel. The first sample is at `start` (a quarter voxel, or further for a probe whose
+// first voxels another probe has covered). True when a surface is met, at distance tHit; `radiance` is what it
+// shows.
+bool nearFieldHit(vec3 sp, vec3 dir, vec3 sn, float start, float reach, out vec3 radiance, out float tHit) {
     float leaf = octree.side / float(octree.resolution);
     float transmit = 1.0;
     radiance = vec3(0.0);
-    for (float t = 0.25 * leaf; t <= reach; t += (t < 0.75 * leaf ? 0.25 : 0.5) * leaf) {
+    for (float t = start; t <= reach; t += (t < 0.75 * leaf ? 0.25 : 0.5) * leaf) {
         SVOGI_TALLY(kCountSteps, 1);
         vec3 q = sp + dir * t;
         Sample s = t < 1.5 * leaf ? nearFieldSample(q, dir, sp, sn)
@@ -448,6 +450,24 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
     return maxDist;
 }
 
+// How far the near-field probe reaches along a direction `cosTilt` off the normal: `base` along the normal,
+// 1 / cos^2 of the tilt further (up to 4x). The cone's apex lies off the surface along the normal, so a tilted
+// cone passes above what lies low beside the surface point (the wall right above a strip light, lit by the
+// strip's top at grazing angles). At the ring's 52 degrees the probe reaches 3.5 voxels, 2.1 above the surface
+// (the cone's first sample lies 2.6 above it: 1.5 offset, 0.6 along the axis, 0.5 pushed off).
+float nearProbeReach(float base, float cosTilt) {
+    float c = max(cosTilt, 0.5);
+    return base / (c * c);
+}
+// The direction `extra` (radians) further off the normal than dir, in the plane of dir and the normal, and at
+// most 85 degrees off it: the side of a tilted cone nearest the surface.
+vec3 outerProbeDirection(vec3 dir, vec3 normal, float extra) {
+    float c = dot(dir, normal);
+    vec3 along = normalize(dir - normal * c);
+    float tilt = min(acos(clamp(c, -1.0, 1.0)) + extra, 1.48);
+    return normal * cos(tilt) + along * sin(tilt);
+}
+
 // How a cone marches (the same for every cone of a pixel but the AO distance, 0 for the specular cone).
 struct ConeMarch {
     float maxDistance;        // world
@@ -469,25 +489,33 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     float leaf = octree.side / float(octree.resolution);
     float L = float(octree.levels);
     float tanHalf = tan(0.5 * aperture);
-    // Until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular cones), along the
-    // normal; further for a cone tilted off the normal (1 / cos^2 of the tilt, up to 4x): the cone's apex
-    // lies off the surface along the normal, so a tilted cone passes above what lies low beside the surface
-    // point (the wall right above a strip light, lit by the strip's top at grazing angles). At the ring's
-    // 52 degrees the probe reaches 3.5 voxels, 2.1 above the surface (the cone's first sample lies 2.6 above
-    // it: 1.5 offset, 0.6 along the axis, 0.5 pushed off; docs/quality.md has it measured on the suite). A
-    // surface met within the untilted reach fills the whole cone; one met further fills nearBase / tHit of
-    // it, and the march gathers the rest.
+    // The near field: until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular
+    // cones), along the normal; further as the cone tilts (nearProbeReach). A surface met within the untilted
+    // reach fills the whole cone; one met further fills nearBase / tHit of it, and the march gathers the rest.
+    // Where the axis' probe meets nothing, a tilted cone probes once more along its side nearest the surface
+    // (a quarter of its aperture further off the normal), where the offset apex misses most: the wall a few
+    // voxels above a strip light sees the strip's top 68-90 degrees off its normal (docs/quality.md).
     vec3 near;
-    float cosTilt = max(dot(dir, surfaceNormal), 0.5);
     float nearBase = min(0.75 * leaf / tanHalf, 1.5 * leaf);
-    float nearReach = nearBase / (cosTilt * cosTilt);
     float tHit;
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
-    if (m.nearField && nearFieldHit(surface, dir, surfaceNormal, nearReach, near, tHit)) {
-        if (tHit <= nearBase) return ConeResult(near, 1.0);
-        alpha = nearBase / tHit;
-        color = alpha * near;
+    if (m.nearField) {
+        float cosAxis = dot(dir, surfaceNormal);
+        if (nearFieldHit(surface, dir, surfaceNormal, 0.25 * leaf, nearProbeReach(nearBase, cosAxis), near, tHit)) {
+            if (tHit <= nearBase) return ConeResult(near, 1.0);
+            alpha = nearBase / tHit;
+            color = alpha * near;
+        } else if (cosAxis < 0.985) {
+            vec3 side = outerProbeDirection(dir, surfaceNormal, 0.25 * aperture);
+            if (nearFieldHit(surface, side, surfaceNormal, 1.75 * leaf, nearProbeReach(nearBase, dot(side, surfaceNormal)),
+                             near, tHit)) {
+                alpha = min(1.0, nearBase / tHit);
+                color = alpha * near;
+            }
+        }
+        // Nothing left for the march to gather (the same result as marching it).
+        if (alpha >= 0.99) return ConeResult(color, startDist < aoDist ? alpha : 0.0);
     }
     float dist = startDist;
     gPlanePoint = surface;

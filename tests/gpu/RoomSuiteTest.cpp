@@ -27,17 +27,18 @@ struct HandfulBound {
     std::uint32_t seed;
     double mae;
 };
-// Rooms of both halves and every lighting kind: their relative MAE with the tilted cones' longer near field
-// (docs/quality.md, 2026-12-18; in brackets before it, and when the suite was made, 2026-12-15) plus 0.05.
-// Room 10's wall beside a low strip light is what the longer near field is for: it fails without it.
+// Rooms of both halves and every lighting kind: their relative MAE with the near field's tilted and side
+// probes (docs/quality.md, 2026-12-18; in brackets before them, and when the suite was made, 2026-12-15) plus
+// 0.05. Room 10's wall beside a low strip light is what those probes are for: it fails without either (0.433
+// with the tilted probe alone).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.26},   // tuning: sun through the ceiling and a wall strip (0.206; 0.208, 0.221)
-    {9, 0.35},   // tuning: ceiling panel (0.293; 0.334, 0.331)
-    {10, 0.49},  // tuning: a strip low on the back wall (0.434; 0.531, 0.512)
-    {18, 0.31},  // held out: sun through the ceiling and a wall strip (0.255; 0.257, 0.299)
-    {20, 0.35},  // held out: sun through a wall opening (0.296; 0.307, 0.383)
-    {22, 0.36},  // held out: wall strip (0.304; 0.334, 0.336)
-    {23, 0.32},  // held out: floor panel (0.266; 0.269, 0.273)
+    {6, 0.26},   // tuning: sun through the ceiling and a wall strip (0.203; 0.208, 0.221)
+    {9, 0.33},   // tuning: ceiling panel (0.279; 0.334, 0.331)
+    {10, 0.39},  // tuning: a strip low on the back wall (0.341; 0.531, 0.512)
+    {18, 0.31},  // held out: sun through the ceiling and a wall strip (0.252; 0.257, 0.299)
+    {20, 0.35},  // held out: sun through a wall opening (0.295; 0.307, 0.383)
+    {22, 0.33},  // held out: wall strip (0.276; 0.334, 0.336)
+    {23, 0.31},  // held out: floor panel (0.256; 0.269, 0.273)
 };
 // The target is 1.5 %; the four sealed variants leak 0.72 - 2.31 % (docs/quality.md).
 constexpr double kSealedLeakBound = 0.02;

@@ -77,10 +77,11 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
 // The march along each cone's axis (where it meets its first wall) skips empty nodes whole and ends once it
 // has left the cube, also for the rays along a wall's normal, whose other two components are 0: cornell-sun
 // at 64^3, 48x48, 125.9 diffuse steps per traced pixel; 214.8 when such rays skipped nothing and every ray
-// marched on outside the cube (measured 2026-12-17). The images are the same either way (the skipped steps
-// meet nothing), which the tracer's golden tests hold.
+// marched on outside the cube (measured 2026-12-17). The near field's longer and side probes (2026-12-18) add
+// 45 steps, probe samples (171.0). The images are the same either way (the skipped steps meet nothing),
+// which the tracer's golden tests hold.
 TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
     const Traced counted = trace(gi::Footprint::Wide, true);
-    EXPECT_LT(counted.costs.diffuse.steps, 160.0);
+    EXPECT_LT(counted.costs.diffuse.steps, 200.0);
     EXPECT_GT(counted.costs.diffuse.steps, 60.0);
 }
