@@ -106,7 +106,7 @@ std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& s, const octre
     return out;
 }
 
-glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal, bool planarLeaves) {
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal) {
     const auto component = [&](int i) {
         return static_cast<int>(static_cast<std::int8_t>((packedNormal >> (8 * i)) & 0xFF));
     };
@@ -115,7 +115,6 @@ glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal, bo
     if (top == 0) return glm::uvec3(opacity);
     const glm::uvec3 share = m * 255u / top;
     std::uint32_t agreement = static_cast<std::uint32_t>(std::clamp(component(3), 0, 127));
-    if (planarLeaves && static_cast<float>(agreement) >= gpu::kPlanarAgreement * 127.0f) agreement = 127u;
     const glm::uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
     return (opacity * p + 127u) / 255u;
 }
@@ -144,7 +143,10 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
                                       static_cast<float>(l.normal[2])) /
                             (static_cast<float>(l.count) * static_cast<float>(gpu::kNormalQuant));
         const float len = glm::length(n);
-        v.normal = snorm4x8(glm::vec4(len > 0.0f ? n / len : glm::vec3(0.0f), std::min(len, 1.0f)));
+        const bool emits = (l.emission[0] | l.emission[1] | l.emission[2]) != 0;
+        const float agreement = gpu::storedLeafAgreement(
+            std::min(len, 1.0f), planarLeaves ? gpu::kLeafModelPlanar : gpu::kLeafModelBlended, emits);
+        v.normal = snorm4x8(glm::vec4(len > 0.0f ? n / len : glm::vec3(0.0f), agreement));
         const glm::vec3 e = glm::vec3(static_cast<float>(l.emission[0]), static_cast<float>(l.emission[1]),
                                       static_cast<float>(l.emission[2])) /
                             (static_cast<float>(l.count) * static_cast<float>(gpu::kEmissionQuant));
@@ -180,7 +182,7 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
                 if (it == below.end()) continue;
                 const auto& cv = it->second;
                 if (childrenAreLeaves)
-                    o[c] = leafAxisOpacity(cv.opacity, cv.normal, planarLeaves);
+                    o[c] = leafAxisOpacity(cv.opacity, cv.normal);
                 else if (!cv.interior)
                     o[c] = glm::uvec3(cv.opacity);
                 else

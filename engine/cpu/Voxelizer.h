@@ -23,12 +23,12 @@ bool triangleOverlapsBox(const glm::dvec3& a, const glm::dvec3& b, const glm::dv
 std::unordered_set<std::uint64_t> exactVoxels(const scene::Scene& scene, const octree::Grid& grid,
                                               bool skipMasked = false, double halfSize = 0.5);
 
-// A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, agreement
-// in w), with the blended or the planar leaf model (gpu::kLeafModelPlanar): shaders/voxel/octree.glsl
-// leafAxisOpacity, bit for bit.
-glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal, bool planarLeaves = false);
+// A leaf's opacity along x, y and z (0..255) from its opacity and its packed snorm4x8 normal (xyz, stored
+// agreement in w: gpu::storedLeafAgreement): shaders/voxel/octree.glsl leafAxisOpacity, bit for bit.
+glm::uvec3 leafAxisOpacity(std::uint32_t opacity, std::uint32_t packedNormal);
 
-// The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes).
+// The tree the build makes from `fragments` (leaf means, opacity, mipmapped interior nodes), with the blended
+// or the planar leaf model (gpu::kLeafModelPlanar).
 octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fragments, int levels,
                                        float maxEmission, bool planarLeaves = false);
 

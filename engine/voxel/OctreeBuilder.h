@@ -95,8 +95,8 @@ struct OctreeSettings {
                  .label = "leaf model",
                  .help =
                      "blended: a leaf whose fragments' normals disagree is partly isotropic; planar: the "
-                     "plane of their mean unless they nearly cancel (less sunlight through walls, emitters "
-                     "darker: docs/quality.md)",
+                     "plane of their mean unless they nearly cancel or the leaf emits (less sunlight through "
+                     "walls, sunlit rooms darker: docs/quality.md)",
                  .cli = "leaves",
                  .choices = "blended|planar"}),
             field<&S::rebuildEveryFrame>({.key = "rebuild_every_frame",

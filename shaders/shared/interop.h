@@ -336,15 +336,20 @@ SVOGI_FN uint topMapEntries(uint levels) {
 SVOGI_CONST(uint, kMaxDescentSteps, 5u);
 
 SVOGI_CONST(uint, kNormalQuant, 127u);  // fragment normal components as signed 8-bit
-// Leaves and the directions they face (OctreeParams::leafModel). Blended: a leaf's facing and axis opacities
-// blend towards isotropic as its fragments' normals disagree (the length of their mean, 0..1). Planar: a leaf
-// whose normals agree at least kPlanarAgreement is the plane of its mean normal, and only below it (a thin
-// two-sided sheet in one voxel) blends. A box's edge voxel (two faces at right angles: agreement 0.71) is two
-// planes, not a rough surface: blended, it shows its sunlit outside through the wall in coarse nodes
-// (docs/quality.md has both on the room suite).
+// Leaves and the directions they face (OctreeParams::leafModel). A leaf's facing and axis opacities blend
+// towards isotropic as its agreement falls: blended, the agreement is its fragments' (the length of their
+// mean normal, 0..1). Planar: a leaf that does not emit and whose normals agree at least kPlanarAgreement
+// stores agreement 1, the plane of its mean normal; below it (a thin two-sided sheet in one voxel) and on
+// emitters the blend stays. A box's edge voxel (two faces at right angles: agreement 0.71) is two planes, not
+// a rough surface: blended, it shows its sunlit outside through the wall in coarse nodes, though only one of
+// its faces is lit. An emitter's faces all emit, so there the blend's wider facing is the closer one
+// (docs/quality.md has the models on the room suite).
 SVOGI_CONST(uint, kLeafModelBlended, 0u);
 SVOGI_CONST(uint, kLeafModelPlanar, 1u);
 SVOGI_CONST(float, kPlanarAgreement, 0.25);
+SVOGI_FN float storedLeafAgreement(float agreement, uint leafModel, bool emits) {
+    return leafModel == kLeafModelPlanar && !emits && agreement >= kPlanarAgreement ? 1.0f : agreement;
+}
 SVOGI_CONST(uint, kEmissionQuant, 1023u);  // fragment emission as 10 bits per channel of the scene maximum
 
 // One voxel fragment (16 bytes): produced by voxelization, read by the build. Its leaf coordinates take 11

@@ -45,11 +45,14 @@ void main() {
     vec3 nsum = vec3(normalSum);
     vec3 nrm = nsum / (float(count) * float(kNormalQuant));
     float len = length(nrm);
-    nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), min(len, 1.0)));
+    bool emits = false;
 #if SVOGI_SCENE_EMITS
     LeafEmissionSums es = leafEmission[n];
     vec3 e = vec3(es.r, es.g, es.b) / (float(count) * float(kEmissionQuant));
     nodeEmission[n] = packRgb9e5(e * octree.maxEmission);
+    emits = (es.r | es.g | es.b) != 0u;
 #endif
-    nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, min(len, 1.0));  // a leaf has no child tile
+    float agreement = storedLeafAgreement(min(len, 1.0), octree.leafModel, emits);
+    nodeNormal[n] = packSnorm4x8(vec4(len > 0.0 ? nrm / len : vec3(0.0), agreement));
+    nodeChild[n] = (a.w << kOpacityShift) | packFacing(nrm, agreement);  // a leaf has no child tile
 }

@@ -46,15 +46,13 @@ float leafAgreement(uint word) { return float((word >> 16) & 255u) / 255.0; }
 float leafFacing(uint word, vec3 dir) {
     float k = leafAgreement(word);
     if (k <= 0.0) return 1.0;
-    if (octree.leafModel == kLeafModelPlanar && k >= kPlanarAgreement) k = 1.0;
     return mix(1.0, smoothstep(-0.2, 0.2, -dot(leafNormal(word), dir)), k);
 }
 
 // A leaf's opacity along each axis (0..255): its coverage times the share of an axis column that its surface
 // blocks, |n_axis| / max|n| for a plane through the voxel, so that a surface seen edge-on blocks (and shows)
-// nothing; blended towards isotropic as the normals of its fragments disagree (snorm w), or with the planar
-// leaf model only where they nearly cancel (below kPlanarAgreement). Integer arithmetic, so that the CPU
-// reference computes the same bits.
+// nothing; blended towards isotropic as its stored agreement (snorm w) falls, which the leaf model set
+// (storedLeafAgreement). Integer arithmetic, so that the CPU reference computes the same bits.
 uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
     ivec4 q = ivec4(uvec4(packedNormal << 24, packedNormal << 16, packedNormal << 8, packedNormal)) >> 24;
     uvec3 m = uvec3(abs(q.xyz));
@@ -62,7 +60,6 @@ uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
     if (top == 0u) return uvec3(opacity);
     uvec3 share = exactDiv(m * 255u, top);
     uint agreement = uint(clamp(q.w, 0, 127));
-    if (octree.leafModel == kLeafModelPlanar && float(agreement) >= kPlanarAgreement * 127.0) agreement = 127u;
     uvec3 p = 255u - ((255u - share) * agreement + 63u) / 127u;
     return (opacity * p + 127u) / 255u;
 }

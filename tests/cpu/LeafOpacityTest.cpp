@@ -45,13 +45,21 @@ TEST(LeafAxisOpacity, DisagreeingNormalsAreIsotropic) {
 // The planar leaf model: two faces at right angles in one voxel (a box's edge) have a mean normal 0.71 long.
 // They are two planes, not a rough surface, so a ray along the edge passes; blended, such a voxel blocks (and
 // shows its sunlit outside) from every direction. Only where the normals nearly cancel, below
-// kPlanarAgreement, does the blend remain: agreement 0.125 keeps 7/8 of isotropic.
+// kPlanarAgreement, does the blend remain (agreement 0.125 keeps 7/8 of isotropic), and on emitters, whose
+// faces all emit.
 TEST(LeafAxisOpacity, PlanarLeavesSeeABoxEdgeAsPlanes) {
-    EXPECT_EQ(cpu::leafAxisOpacity(255, packNormal({-1, 1, 0}, 0.71f), true), glm::uvec3(255, 255, 0));
-    EXPECT_EQ(cpu::leafAxisOpacity(255, packNormal({0, 1, 0}, 0.5f), true), glm::uvec3(0, 255, 0));
+    const auto stored = [](float agreement, bool emits) {
+        return gpu::storedLeafAgreement(agreement, gpu::kLeafModelPlanar, emits);
+    };
+    EXPECT_EQ(cpu::leafAxisOpacity(255, packNormal({-1, 1, 0}, stored(0.71f, false))),
+              glm::uvec3(255, 255, 0));
+    EXPECT_EQ(cpu::leafAxisOpacity(255, packNormal({0, 1, 0}, stored(0.5f, false))), glm::uvec3(0, 255, 0));
     const glm::uvec3 blended = cpu::leafAxisOpacity(255, packNormal({-1, 1, 0}, 0.71f));
     EXPECT_GT(blended.z, 60u);  // blended: the edge blocks along itself
-    const glm::uvec3 sheet = cpu::leafAxisOpacity(255, packNormal({0, 1, 0}, 0.125f), true);
+    EXPECT_EQ(gpu::storedLeafAgreement(0.71f, gpu::kLeafModelBlended, false), 0.71f);
+    EXPECT_EQ(cpu::leafAxisOpacity(255, packNormal({-1, 1, 0}, stored(0.71f, true))),
+              blended);  // an emitter's
+    const glm::uvec3 sheet = cpu::leafAxisOpacity(255, packNormal({0, 1, 0}, stored(0.125f, false)));
     EXPECT_EQ(sheet.y, 255u);
     EXPECT_NEAR(static_cast<double>(sheet.x), 255.0 * 0.875, 1.5);
 }

@@ -354,6 +354,30 @@ TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
     EXPECT_GT(differ, interior / 20);
 }
 
+// With planar leaves an emitting leaf keeps its fragments' agreement (its faces all emit), and every other
+// leaf whose normals agree at least kPlanarAgreement stores 1: the GPU's tree is the CPU's, and the ceiling
+// light's edge voxels are still blended.
+TEST_F(Octree, PlanarLeavesKeepTheBlendOnEmitters) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes" / "cornell-emissive.gltf");
+    OctreeRig rig(s, 7);
+    rig.builder.settings.leafModel = voxel::LeafModel::Planar;
+    rig.build();
+    const auto gpuTree = rig.builder.readBack();
+    expectSameTree(gpuTree,
+                   cpu::referenceOctree(rig.builder.readFragments(), 7, octree::maxEmission(s), true),
+                   "cornell-emissive, planar leaves", /*exactNormals=*/false);
+    std::size_t blendedEmitters = 0, blendedOthers = 0;
+    for (const auto& [key, v] : gpuTree.nodes[7]) {
+        const auto agreement = static_cast<std::int8_t>(v.normal >> 24);
+        const bool blended = agreement >= 32 && agreement < 127;  // kPlanarAgreement x 127 = 31.75
+        (v.emission != 0 ? blendedEmitters : blendedOthers) += blended;
+    }
+    std::printf("planar leaves: %zu emitting and %zu other leaves keep the blend\n", blendedEmitters,
+                blendedOthers);
+    EXPECT_GT(blendedEmitters, 10u);
+    EXPECT_EQ(blendedOthers, 0u);
+}
+
 TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
     for (const char* name : {"cornell-sun", "cornell-emissive"}) {
         const scene::Scene s = scene::loadScene(kAssets / "scenes" / (std::string(name) + ".gltf"));
