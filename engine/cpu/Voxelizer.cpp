@@ -136,13 +136,16 @@ octree::OctreeSnapshot referenceOctree(const std::vector<gpu::VoxelFragment>& fr
     auto& leafLevel = s.nodes[static_cast<std::size_t>(levels)];
     for (const auto& [key, l] : leaves) {
         octree::NodeValue v;
-        const std::uint32_t a[4] = {roundedMean(l.albedo[0], l.count), roundedMean(l.albedo[1], l.count),
-                                    roundedMean(l.albedo[2], l.count), roundedMean(l.albedo[3], l.count)};
-        v.albedo = a[0] | (a[1] << 8) | (a[2] << 16) | (a[3] << 24);
         const glm::vec3 n = glm::vec3(static_cast<float>(l.normal[0]), static_cast<float>(l.normal[1]),
                                       static_cast<float>(l.normal[2])) /
                             (static_cast<float>(l.count) * static_cast<float>(gpu::kNormalQuant));
         const float len = glm::length(n);
+        const std::uint32_t a[4] = {
+            roundedMean(l.albedo[0], l.count), roundedMean(l.albedo[1], l.count),
+            roundedMean(l.albedo[2], l.count),
+            gpu::leafCoverage(static_cast<std::uint32_t>(l.albedo[3]), static_cast<std::uint32_t>(l.count),
+                              std::min(len, 1.0f))};
+        v.albedo = a[0] | (a[1] << 8) | (a[2] << 16) | (a[3] << 24);
         const bool emits = (l.emission[0] | l.emission[1] | l.emission[2]) != 0;
         const float agreement = gpu::storedLeafAgreement(
             std::min(len, 1.0f), planarLeaves ? gpu::kLeafModelPlanar : gpu::kLeafModelBlended, emits);

@@ -347,6 +347,20 @@ SVOGI_CONST(uint, kNormalQuant, 127u);  // fragment normal components as signed 
 SVOGI_CONST(uint, kLeafModelBlended, 0u);
 SVOGI_CONST(uint, kLeafModelPlanar, 1u);
 SVOGI_CONST(float, kPlanarAgreement, 0.25);
+// How much of a leaf its fragments cover (its opacity, 0..255), from the sum of their coverage, their count
+// and their agreement (the length of their mean normal). A surface cut into several triangles inside one
+// voxel gives a fragment per triangle, each with its own share, so the sum is the surface's coverage and the
+// mean is a fraction of it: with the mean, the same room cut into 256 times the triangles lost a third of its
+// indirect light (docs/quality.md). Fragments of different surfaces (a box's edge, two at right angles:
+// agreement 0.71; a corner, three: 0.58) each cover the voxel along their own axis, so the sum is divided by
+// how many surfaces the agreement says there are, 1 / agreement^2 (exact for equal numbers of fragments per
+// surface), and never by more than the count (a thin sheet's two faces, whose normals cancel, keep the mean).
+SVOGI_FN uint leafCoverage(uint coverageSum, uint count, float agreement) {
+    float a2 = agreement * agreement;
+    float surfaces = a2 * float(count) > 1.0f ? 1.0f / a2 : float(count);
+    float c = float(coverageSum) / (surfaces < 1.0f ? 1.0f : surfaces) + 0.5f;
+    return c >= 255.0f ? 255u : uint(c);
+}
 SVOGI_FN float storedLeafAgreement(float agreement, uint leafModel, bool emits) {
     return leafModel == kLeafModelPlanar && !emits && agreement >= kPlanarAgreement ? 1.0f : agreement;
 }

@@ -1,5 +1,5 @@
 // Leaf values, part 2: sums to averages with integer rounding (the same bits every build), and the
-// leaf's opacity (its average coverage) into its child word.
+// leaf's opacity (its coverage: leafCoverage) into its child word.
 #define SVOGI_NEED_RANGES
 #define SVOGI_NEED_VALUES
 #define SVOGI_NEED_COUNTERS
@@ -39,12 +39,12 @@ void main() {
             normalSum += ivec3(int(spill[s].normalX), int(spill[s].normalY), int(spill[s].normalZ));
         }
     }
-    uvec4 a = uvec4(roundedMean(albedoSum.x, count), roundedMean(albedoSum.y, count),
-                    roundedMean(albedoSum.z, count), roundedMean(albedoSum.w, count));
-    nodeAlbedo[n] = a.x | (a.y << 8) | (a.z << 16) | (a.w << 24);
     vec3 nsum = vec3(normalSum);
     vec3 nrm = nsum / (float(count) * float(kNormalQuant));
     float len = length(nrm);
+    uvec4 a = uvec4(roundedMean(albedoSum.x, count), roundedMean(albedoSum.y, count),
+                    roundedMean(albedoSum.z, count), leafCoverage(albedoSum.w, count, min(len, 1.0)));
+    nodeAlbedo[n] = a.x | (a.y << 8) | (a.z << 16) | (a.w << 24);
     bool emits = false;
 #if SVOGI_SCENE_EMITS
     LeafEmissionSums es = leafEmission[n];

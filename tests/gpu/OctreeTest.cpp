@@ -143,8 +143,9 @@ void expectSameTree(const octree::OctreeSnapshot& a, const octree::OctreeSnapsho
                 continue;
             }
             const auto& vb = it->second;
-            bool same = (va.albedo & 0xFFFFFFu) == (vb.albedo & 0xFFFFFFu) && va.interior == vb.interior;
+            bool same = va.interior == vb.interior;
             if (exactNormals) {
+                same = same && (va.albedo & 0xFFFFFFu) == (vb.albedo & 0xFFFFFFu);
                 same = same && va.normal == vb.normal && va.emission == vb.emission &&
                        va.opacityXYZ == vb.opacityXYZ && va.opacity == vb.opacity && va.albedo == vb.albedo;
             } else {  // within one step of rounding per byte (GLSL leaves round-half direction open)
@@ -155,6 +156,12 @@ void expectSameTree(const octree::OctreeSnapshot& a, const octree::OctreeSnapsho
                 worstOpacity = std::max(worstOpacity, isoDiff);
                 same = same && isoDiff <= kOpacitySlack &&
                        std::abs(int(va.albedo >> 24) - int(vb.albedo >> 24)) <= kOpacitySlack;
+                // An interior node's albedo is its children's mean weighted by their opacity, which (a leaf's
+                // coverage: gpu::leafCoverage) goes through a float division: a step there moves a byte by
+                // one.
+                for (int c = 0; c < 3; ++c)
+                    same = same && std::abs(int((va.albedo >> (8 * c)) & 0xFF) -
+                                            int((vb.albedo >> (8 * c)) & 0xFF)) <= (va.interior ? 1 : 0);
                 for (int c = 0; c < 3; ++c) {
                     const int d = std::abs(int((va.opacityXYZ >> (8 * c)) & 0xFF) -
                                            int((vb.opacityXYZ >> (8 * c)) & 0xFF));

@@ -27,20 +27,20 @@ struct HandfulBound {
     std::uint32_t seed;
     double mae;
 };
-// Rooms of both halves and every lighting kind: their relative MAE with the near field's tilted and side
-// probes (docs/quality.md, 2026-12-18; in brackets before them, and when the suite was made, 2026-12-15) plus
-// 0.05. Room 10's wall beside a low strip light is what those probes are for: it fails without either (0.433
-// with the tilted probe alone).
+// Rooms of both halves and every lighting kind: their relative MAE with the leaves' coverage summed
+// (docs/quality.md, 2026-12-18, later; in brackets then: that figure, the figure before the near field's
+// tilted and side probes, and when the suite was made, 2026-12-15) plus 0.05. Room 10's wall beside a low
+// strip light is what those probes are for: it fails without either (0.433 with the tilted probe alone).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.26},   // tuning: sun through the ceiling and a wall strip (0.203; 0.208, 0.221)
-    {9, 0.33},   // tuning: ceiling panel (0.279; 0.334, 0.331)
-    {10, 0.39},  // tuning: a strip low on the back wall (0.341; 0.531, 0.512)
-    {18, 0.31},  // held out: sun through the ceiling and a wall strip (0.252; 0.257, 0.299)
-    {20, 0.35},  // held out: sun through a wall opening (0.295; 0.307, 0.383)
-    {22, 0.33},  // held out: wall strip (0.276; 0.334, 0.336)
-    {23, 0.31},  // held out: floor panel (0.256; 0.269, 0.273)
+    {6, 0.26},   // tuning: sun through the ceiling and a wall strip (0.201; 0.203, 0.208, 0.221)
+    {9, 0.35},   // tuning: ceiling panel (0.304; 0.279, 0.334, 0.331)
+    {10, 0.39},  // tuning: a strip low on the back wall (0.322; 0.341, 0.531, 0.512)
+    {18, 0.31},  // held out: sun through the ceiling and a wall strip (0.248; 0.252, 0.257, 0.299)
+    {20, 0.35},  // held out: sun through a wall opening (0.299; 0.295, 0.307, 0.383)
+    {22, 0.33},  // held out: wall strip (0.275; 0.276, 0.334, 0.336)
+    {23, 0.31},  // held out: floor panel (0.252; 0.256, 0.269, 0.273)
 };
-// The target is 1.5 %; the four sealed variants leak 0.72 - 2.31 % (docs/quality.md).
+// The target is 1.5 %; the four sealed variants leak 0.72 - 2.27 % (docs/quality.md).
 constexpr double kSealedLeakBound = 0.02;
 
 const nlohmann::json& manifest() {
@@ -225,7 +225,7 @@ TEST_F(RoomSuite, NoWallMarginMeetsTheLeakTarget) {
 
 // The planar leaf model takes out much of the light that the blended one lets in from a sunlit outside
 // (docs/quality.md: the suite's sunlit rooms, held out too). Tuning room-14, sun through the back wall:
-// 0.447 -> 0.362, energy 1.15 -> 0.93 (before the entry-side test: 0.782 -> 0.664, 1.50 -> 1.30).
+// 0.456 -> 0.362, energy 1.16 -> 0.93 (before the entry-side test: 0.782 -> 0.664, 1.50 -> 1.30).
 TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
     const RoomResult blended = measureRoom(14);
     const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar);
@@ -234,6 +234,26 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
     EXPECT_LT(planar.mae, blended.mae - 0.05);
     EXPECT_LT(planar.energy, blended.energy - 0.1);
     EXPECT_GT(planar.energy, 0.85);
+}
+
+// The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
+// shares (gpu::leafCoverage), not their mean, which made a surface cut into several triangles inside a voxel
+// partly transparent. Tuning room-07 with every box face cut into 8 x 8 quads (64 times the triangles): its
+// indirect light is 0.935 of the whole room's, the two images 0.071 apart; with the mean, 0.733 and 0.269.
+TEST_F(RoomSuite, MoreTrianglesForTheSameSurfacesLeaveTheLightAlone) {
+    const auto indirect = [](int split) {
+        const scene::Scene s = scene::loadScene(test::writeSuiteRoom(7, roomsDir(), split).gltf);
+        frame::Renderer renderer(test::glContext().info(), s);
+        renderer.octree().settings.levels = kLevels;
+        return test::renderView(renderer, *s.findCamera("front"), kPixels, kPixels, "indirect-diffuse").hdr;
+    };
+    const cpu::ImageF whole = indirect(1), split = indirect(8);
+    const double energy = cpu::meanValue(split) / cpu::meanValue(whole);
+    const double mae = cpu::relativeMeanAbsoluteError(split, whole);
+    std::printf("room-07 in 64 times the triangles: indirect energy x %.3f, %.3f relative MAE apart\n",
+                energy, mae);
+    EXPECT_NEAR(energy, 1.0, 0.1);
+    EXPECT_LT(mae, 0.15);
 }
 
 // The entry-side test keeps out the sunlit roof and outer walls that coarse nodes showed to the room's

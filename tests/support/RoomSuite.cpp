@@ -46,7 +46,7 @@ std::string format(const char* f, A... a) {
 // Triangles gathered per material, written as one primitive each.
 class Geometry {
   public:
-    explicit Geometry(GltfWriter& w) : w_(w) {}
+    explicit Geometry(GltfWriter& w, int faceSplit = 1) : w_(w), split_(faceSplit) {}
     int material(const TestMaterial& m) { return w_.addMaterial(m); }
 
     // A box, rotated by `yaw` about +Y through its centre; faces counter-clockwise seen from outside.
@@ -64,9 +64,15 @@ class Geometry {
                 u[(axis + 1) % 3] = 1.0f;
                 v[(axis + 2) % 3] = 1.0f;
                 if (sign < 0) std::swap(u, v);  // u x v points out of the face
-                const glm::vec3 q[4] = {world(a - u - v), world(a + u - v), world(a + u + v),
-                                        world(a - u + v)};
-                for (int k : {0, 1, 2, 0, 2, 3}) tris.push_back(q[k]);
+                const float step = 2.0f / static_cast<float>(split_);
+                for (int i = 0; i < split_; ++i)
+                    for (int j = 0; j < split_; ++j) {
+                        const glm::vec3 lo = a + u * (-1.0f + step * static_cast<float>(i)) +
+                                             v * (-1.0f + step * static_cast<float>(j));
+                        const glm::vec3 q[4] = {world(lo), world(lo + step * u), world(lo + step * (u + v)),
+                                                world(lo + step * v)};
+                        for (int k : {0, 1, 2, 0, 2, 3}) tris.push_back(q[k]);
+                    }
             }
     }
     void box(const glm::vec3& lo, const glm::vec3& hi, int material) {
@@ -94,6 +100,7 @@ class Geometry {
 
   private:
     GltfWriter& w_;
+    int split_;
     std::map<int, std::vector<glm::vec3>> tris_;
 };
 
@@ -149,10 +156,10 @@ std::filesystem::path suiteReferenceDir() {
     return std::filesystem::path(SVOGI_SOURCE_DIR) / "tests/suite/references";
 }
 
-SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir) {
+SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir, int faceSplit) {
     SuiteRng rng(seed);
     GltfWriter w;
-    Geometry g(w);
+    Geometry g(w, faceSplit);
     std::string what;
 
     // Walls at least two leaf voxels thick at 128^3 (a voxel is about 1.8 cm here).
@@ -312,7 +319,8 @@ SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir) {
     const glm::vec3 target(0.0f, rng.uniform(0.8f, 1.2f), 0.0f);
     w.addCamera("front", eye, target, rng.uniform(0.55f, 0.65f));
     what += format("camera %.2f m high", eye.y);
-    return finish(w, dir, format("room-%02u", seed), what);
+    const std::string name = format("room-%02u", seed);
+    return finish(w, dir, faceSplit > 1 ? name + format("-split%d", faceSplit) : name, what);
 }
 
 SuiteRoom writeSealedRoom(std::uint32_t seed, const std::filesystem::path& dir) {

@@ -31,8 +31,9 @@ struct SuiteRoom {
     std::uint64_t hash = 0;      // FNV-1a of the .gltf and .bin bytes
 };
 
-// Writes room `seed` (1 .. kSuiteRooms) into `dir` with one camera, "front".
-SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir);
+// Writes room `seed` (1 .. kSuiteRooms) into `dir` with one camera, "front". With faceSplit > 1 every box
+// face is cut into faceSplit x faceSplit quads (the same surfaces in more triangles), named room-NN-splitK.
+SuiteRoom writeSuiteRoom(std::uint32_t seed, const std::filesystem::path& dir, int faceSplit = 1);
 // Writes sealed room `seed` (kSuiteFirstSealedSeed ..): cameras "inside" and "outside".
 SuiteRoom writeSealedRoom(std::uint32_t seed, const std::filesystem::path& dir);
 
