@@ -339,17 +339,32 @@ TEST_F(Octree, ThinVoxelsAreASubsetOfConservativeOnes) {
     EXPECT_LT(thin.size(), conservative.size());
 }
 
-// The planar leaf model (--leaves planar) gives the CPU reference's planar tree, and it is another tree than
-// the blended one: the interior nodes' axis opacities differ where a box's edges and corners are.
-TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
-    const scene::Scene s = scene::loadScene(kAssets / "scenes" / "cornell-sun.gltf");
+namespace {
+// A scene's tree at 128^3 with planar leaves, checked against the CPU twin's planar tree (returned), with the
+// fragments both were built from.
+struct PlanarTrees {
+    octree::OctreeSnapshot gpu, cpu;
+    std::vector<gpu::VoxelFragment> fragments;
+    float maxEmission = 0.0f;
+};
+PlanarTrees planarTreesOf(const char* file) {
+    const scene::Scene s = scene::loadScene(kAssets / "scenes" / file);
     OctreeRig rig(s, 7);
     rig.builder.settings.leafModel = voxel::LeafModel::Planar;
     rig.build();
-    const auto fragments = rig.builder.readFragments();
-    const auto planar = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), true);
-    expectSameTree(rig.builder.readBack(), planar, "cornell-sun, planar leaves", /*exactNormals=*/false);
-    const auto blended = cpu::referenceOctree(fragments, 7, octree::maxEmission(s), false);
+    PlanarTrees t{rig.builder.readBack(), {}, rig.builder.readFragments(), octree::maxEmission(s)};
+    t.cpu = cpu::referenceOctree(t.fragments, 7, t.maxEmission, true);
+    expectSameTree(t.gpu, t.cpu, std::string(file) + ", planar leaves", /*exactNormals=*/false);
+    return t;
+}
+}  // namespace
+
+// The planar leaf model (--leaves planar) gives the CPU reference's planar tree, and it is another tree than
+// the blended one: the interior nodes' axis opacities differ where a box's edges and corners are.
+TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
+    const PlanarTrees t = planarTreesOf("cornell-sun.gltf");
+    const auto& planar = t.cpu;
+    const auto blended = cpu::referenceOctree(t.fragments, 7, t.maxEmission, false);
     std::size_t differ = 0, interior = 0;
     for (int k = 0; k < 7; ++k)
         for (const auto& [key, v] : planar.nodes[static_cast<std::size_t>(k)]) {
@@ -365,16 +380,9 @@ TEST_F(Octree, PlanarLeavesTreeEqualsTheCpuPlanarTree) {
 // leaf whose normals agree at least kPlanarAgreement stores 1: the GPU's tree is the CPU's, and the ceiling
 // light's edge voxels are still blended.
 TEST_F(Octree, PlanarLeavesKeepTheBlendOnEmitters) {
-    const scene::Scene s = scene::loadScene(kAssets / "scenes" / "cornell-emissive.gltf");
-    OctreeRig rig(s, 7);
-    rig.builder.settings.leafModel = voxel::LeafModel::Planar;
-    rig.build();
-    const auto gpuTree = rig.builder.readBack();
-    expectSameTree(gpuTree,
-                   cpu::referenceOctree(rig.builder.readFragments(), 7, octree::maxEmission(s), true),
-                   "cornell-emissive, planar leaves", /*exactNormals=*/false);
+    const PlanarTrees t = planarTreesOf("cornell-emissive.gltf");
     std::size_t blendedEmitters = 0, blendedOthers = 0;
-    for (const auto& [key, v] : gpuTree.nodes[7]) {
+    for (const auto& [key, v] : t.gpu.nodes[7]) {
         const auto agreement = static_cast<std::int8_t>(v.normal >> 24);
         const bool blended = agreement >= 32 && agreement < 127;  // kPlanarAgreement x 127 = 31.75
         (v.emission != 0 ? blendedEmitters : blendedOthers) += blended;
