@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every glTF the project writes or ships, through the Khronos glTF-Validator: assets/scenes, the demo object
 # (assets/demo, written by scripts/make-demo-mover.py), the generated room
-# suite, Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
+# suite (and the rooms the tests write, such as a room whose faces are cut finer), Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
 # installed on first use into build/tools (a developer tool: the build itself downloads nothing). With
 # --optional (scripts/test.sh), a machine that cannot install it says so and the check is skipped.
 #   bash scripts/validate-gltf.sh [BUILD_DIR] [--optional]
@@ -33,7 +33,7 @@ written=()
 for f in skinned morph clock; do
     if [ -f "$build_dir/test-output/import/$f.gltf" ]; then written+=("$build_dir/test-output/import/$f.gltf"); fi
 done
-for d in alpha-mask animation limits octree punctual raytracer shaders; do
+for d in alpha-mask animation limits octree punctual raytracer shaders suite-rooms; do
     for f in "$build_dir/test-output/$d"/*.gltf; do [ -f "$f" ] && written+=("$f"); done
 done
 node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf "${written[@]}"
