@@ -3,6 +3,8 @@
 // one specular cone costs less than six diffuse ones.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "gl/Readback.h"
 #include "support/GpuTest.h"
 
@@ -78,10 +80,11 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
 // has left the cube, also for the rays along a wall's normal, whose other two components are 0: cornell-sun
 // at 64^3, 48x48, 125.9 diffuse steps per traced pixel; 214.8 when such rays skipped nothing and every ray
 // marched on outside the cube (measured 2026-12-17). The near field's longer and side probes (2026-12-18) add
-// 45 steps, probe samples (171.0). The images are the same either way (the skipped steps meet nothing),
-// which the tracer's golden tests hold.
+// 45 steps, probe samples (171.0; 170.7 with the leaves' coverage summed). The images are the same either way
+// (the skipped steps meet nothing), which the tracer's golden tests hold.
 TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
     const Traced counted = trace(gi::Footprint::Wide, true);
+    std::printf("cornell-sun 64^3: %.1f diffuse steps per traced pixel\n", counted.costs.diffuse.steps);
     EXPECT_LT(counted.costs.diffuse.steps, 200.0);
     EXPECT_GT(counted.costs.diffuse.steps, 60.0);
 }
