@@ -342,8 +342,14 @@ Sample nearFieldLeaf(ivec3 c, vec3 dir, vec3 sp, vec3 sn) {
     uint word = nodeChild[node];
     if (height < size && leafAgreement(word) > 0.5 && dot(leafNormal(word), sn) > 0.7) return none;
     // Seen along the ray, not from sp: at this range the node's centre says little about where its surface
-    // lies.
-    return leafSample(node, dir);
+    // lies. As opaque as the ray crosses the leaf's surface (leafOpacityAlong), not wholly from every side: a
+    // probe that grazes a surface passes it, as the mipmap's axis opacities let coarse nodes pass it
+    // (docs/quality.md, "Leaves seen along the probe"). The march's trilinear leaf samples stay isotropic:
+    // there it changed the suite by 0.003, cost 3 % more trace time and leaked more (measured).
+    float a = leafOpacityAlong(word, dir);
+    SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
+    if (a <= 0.0) return none;
+    return Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
 }
 // Trilinear over the leaves around q.
 Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {

@@ -80,7 +80,8 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
 // has left the cube, also for the rays along a wall's normal, whose other two components are 0: cornell-sun
 // at 64^3, 48x48, 125.9 diffuse steps per traced pixel; 214.8 when such rays skipped nothing and every ray
 // marched on outside the cube (measured 2026-12-17). The near field's longer and side probes (2026-12-18) add
-// 45 steps, probe samples (171.0; 170.7 with the leaves' coverage summed). The images are the same either way
+// 45 steps, probe samples (171.0; 170.7 with the leaves' coverage summed; 173.1 with the probe's leaves
+// seen along it, which lets probes pass the surfaces they graze). The images are the same either way
 // (the skipped steps meet nothing), which the tracer's golden tests hold.
 TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
     const Traced counted = trace(gi::Footprint::Wide, true);
