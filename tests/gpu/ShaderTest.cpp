@@ -1,6 +1,8 @@
-// Shader files: #include resolution, errors that name file and line, reload that keeps the last good program.
+// Shader files: #include resolution, errors that name file and line, reload that keeps the last good program;
+// shared shader functions against what they must compute.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "gl/Program.h"
@@ -17,6 +19,62 @@ void writeFile(const std::filesystem::path& p, const std::string& text) {
 }  // namespace
 
 class Shaders : public test::GpuTest {};
+
+// A leaf's opacity along a ray (shaders/voxel/octree.glsl, leafOpacityAlong, the near-field probe's), as an
+// interior node's: a ray that crosses the leaf's surface at 45 degrees or steeper meets all of its coverage,
+// a shallower one the tangent of its angle, one in the surface's plane none; a leaf whose fragments' normals
+// disagree is the same from every side. Run on the GPU through a copy of the shader tree; fails with the
+// leaf opaque from every side (checked).
+TEST_F(Shaders, ALeafIsAsOpaqueAsTheRayCrossesItsSurface) {
+    const auto root = test::testOutputDir("shaders/leaf_opacity");
+    std::filesystem::remove_all(root);
+    std::filesystem::copy(gl::defaultShaderRoot(), root, std::filesystem::copy_options::recursive);
+    writeFile(root / "test/leaf_opacity.comp",
+              "#define SVOGI_NO_CHILD\n#include \"../voxel/octree.glsl\"\nlayout(local_size_x = 1) in;\n"
+              "layout(std430, binding = 0) buffer B { vec4 v[]; };\n"
+              "void main() {\n"
+              "    uint i = gl_GlobalInvocationID.x;\n"
+              "    vec4 n = v[3u * i], d = v[3u * i + 1u];  // normal, agreement; direction, opacity\n"
+              "    uint word = (uint(d.w) << kOpacityShift) | packFacing(n.xyz, n.w);\n"
+              "    v[3u * i + 2u] = vec4(leafOpacityAlong(word, normalize(d.xyz)));\n"
+              "}\n");
+    struct Case {
+        glm::vec3 normal;
+        float agreement;
+        glm::vec3 dir;
+        float opacity;   // 0..255
+        float expected;  // 0..1
+    };
+    const glm::vec3 up(0, 1, 0), diagonal = glm::normalize(glm::vec3(1, 1, 0));
+    const Case cases[] = {
+        {up, 1.0f, {0, -1, 0}, 255, 1.0f},         // a floor seen from above
+        {up, 1.0f, {1, -1, 0}, 255, 1.0f},         // at 45 degrees: still all of it
+        {up, 1.0f, {1, -0.2f, 0}, 255, 0.2f},      // grazing: the steepness of the crossing
+        {up, 1.0f, {1, 0, 0}, 255, 0.0f},          // along the floor: nothing
+        {up, 1.0f, {0, 0, -1}, 255, 0.0f},         // along it the other way
+        {up, 1.0f, {0, 1, 0}, 128, 128 / 255.0f},  // from below, half covered
+        {diagonal, 1.0f, {0, 0, 1}, 255, 0.0f},    // a tilted plane seen along a line in it
+        {diagonal, 1.0f, {1, 0, 0}, 255, 1.0f},    // and across it
+        {up, 0.0f, {1, 0, 0}, 200, 200 / 255.0f},  // normals that cancel: the same from every side
+        {up, 0.5f, {1, 0, 0}, 255, 0.5f},          // half agreeing: halfway to isotropic
+    };
+    std::vector<glm::vec4> words;
+    for (const Case& c : cases)
+        words.insert(words.end(),
+                     {glm::vec4(c.normal, c.agreement), glm::vec4(c.dir, c.opacity), glm::vec4(-1.0f)});
+    gl::Buffer buffer(words.size() * sizeof(glm::vec4), words.data(), GL_DYNAMIC_STORAGE_BIT,
+                      "test.leafOpacity");
+    gl::Program p({{GL_COMPUTE_SHADER, "test/leaf_opacity.comp"}}, {}, root);
+    p.use();
+    buffer.bindBase(GL_SHADER_STORAGE_BUFFER, 0);
+    glDispatchCompute(static_cast<GLuint>(std::size(cases)), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<glm::vec4> out(words.size());
+    buffer.download(0, out.size() * sizeof(glm::vec4), out.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+    for (std::size_t i = 0; i < std::size(cases); ++i)  // within the facing's 8-bit octahedral normal
+        EXPECT_NEAR(out[3 * i + 2].x, cases[i].expected, 0.02) << "case " << i;
+}
 
 TEST_F(Shaders, IncludesAreExpandedOnceWithLineDirectives) {
     const auto root = test::testOutputDir("shaders/include");
