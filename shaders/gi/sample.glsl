@@ -105,15 +105,16 @@ struct Sample {
 // which let light through walls into closed rooms.
 // Leaves and interior nodes apart (nodeSample picks): a trilinear sum, whose 8 nodes share a level, runs one
 // of them; llvmpipe would run both for every node where the choice is made per node (11 % of the trace).
+// Leaf `node` (child word `word`) of opacity `a` along dir: its radiance as its facing shows it, premultiplied.
+Sample leafSeen(uint node, uint word, float a, vec3 dir) {
+    SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
+    return a > 0.0 ? Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a) : Sample(vec3(0.0), 0.0);
+}
 Sample leafSample(uint node, vec3 dir) {
-    Sample s = Sample(vec3(0.0), 0.0);
-    if (node == kInvalidNode) return s;
+    if (node == kInvalidNode) return Sample(vec3(0.0), 0.0);
     SVOGI_TALLY(kCountWords, 1);
     uint word = nodeChild[node];
-    float a = float(nodeOpacity(word)) / 255.0;
-    SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
-    if (a > 0.0) s = Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
-    return s;
+    return leafSeen(node, word, float(nodeOpacity(word)) / 255.0, dir);
 }
 // The entry-side test (SVOGI_ENTRY_SIDE). gBehind, set by the trilinear sum for the node it samples: how far
 // the node reaches behind the cone's apex along each axis (world; <= 0 where it does not, and outside a
@@ -147,9 +148,7 @@ Sample interiorSampleOfTile(uint tile, vec3 dir) {
     SVOGI_TALLY(kCountWords, (wa.x > 0.0 ? 1 : 0) + (wa.y > 0.0 ? 1 : 0) + (wa.z > 0.0 ? 1 : 0));
     float weight = wa.x + wa.y + wa.z;
     if (weight <= 0.0) return Sample(vec3(0.0), 0.0);
-    vec3 ad = abs(dir);
-    vec3 crossing = o * ad / max(ad.x, max(ad.y, ad.z));
-    s.opacity = max(crossing.x, max(crossing.y, crossing.z));
+    s.opacity = crossingOpacity(o, dir);
     s.radiance *= s.opacity / weight;  // premultiplied by the opacity along dir
     return s;
 }
@@ -346,10 +345,7 @@ Sample nearFieldLeaf(ivec3 c, vec3 dir, vec3 sp, vec3 sn) {
     // probe that grazes a surface passes it, as the mipmap's axis opacities let coarse nodes pass it
     // (docs/quality.md, "Leaves seen along the probe"). The march's trilinear leaf samples stay isotropic:
     // there it changed the suite by 0.003, cost 3 % more trace time and leaked more (measured).
-    float a = leafOpacityAlong(word, dir);
-    SVOGI_TALLY(kCountWords, a > 0.0 ? 1 : 0);
-    if (a <= 0.0) return none;
-    return Sample(a * leafFacing(word, dir) * unpackRgb9e5(nodeRadiance[node]), a);
+    return leafSeen(node, word, leafOpacityAlong(word, dir), dir);
 }
 // Trilinear over the leaves around q.
 Sample nearFieldSample(vec3 q, vec3 dir, vec3 sp, vec3 sn) {

@@ -64,18 +64,24 @@ uvec3 leafAxisOpacity(uint opacity, uint packedNormal) {
     return (opacity * p + 127u) / 255u;
 }
 
-// A leaf's opacity (0..1) along `dir`, from its child word: the axis opacities of leafAxisOpacity (in floats,
-// from the word's facing), each scaled by how steeply the ray crosses that axis' slabs, as an interior node's
-// (sample.glsl, interiorSampleOfTile). A ray that runs along a surface passes its voxels, one that crosses it
-// meets it whatever its angle; a leaf whose normals disagree is the same from every side.
+// The opacity along `dir` of a node with these axis opacities: the largest of them, each scaled by how steeply
+// the ray crosses that axis' slabs (|dir_axis| / max |dir|). A ray meets a wall it crosses whatever its angle,
+// and one that runs along a floor does not (sample.glsl, interiorSampleOfTile, says why).
+float crossingOpacity(vec3 axisOpacity, vec3 dir) {
+    vec3 ad = abs(dir);
+    vec3 crossing = axisOpacity * ad / max(ad.x, max(ad.y, ad.z));
+    return max(crossing.x, max(crossing.y, crossing.z));
+}
+// A leaf's opacity (0..1) along `dir`, from its child word: the axis opacities of leafAxisOpacity, in floats
+// from the word's facing (the tracer does not read the node normals that leafAxisOpacity takes), seen as an
+// interior node's are. A ray that runs along a surface passes its voxels; a leaf whose normals disagree is the
+// same from every side.
 float leafOpacityAlong(uint word, vec3 dir) {
     vec3 m = abs(leafNormal(word));
     float top = max(m.x, max(m.y, m.z));
     vec3 share = top > 0.0 ? m / top : vec3(1.0);
     vec3 axis = 1.0 - (1.0 - share) * leafAgreement(word);
-    vec3 ad = abs(dir);
-    vec3 crossing = axis * ad / max(ad.x, max(ad.y, ad.z));
-    return float(nodeOpacity(word)) / 255.0 * max(crossing.x, max(crossing.y, crossing.z));
+    return float(nodeOpacity(word)) / 255.0 * crossingOpacity(axis, dir);
 }
 
 uvec3 octantOffset(uint i) { return uvec3(i & 1u, (i >> 1) & 1u, i >> 2); }
