@@ -138,8 +138,9 @@ struct GiSettings {
             field<&S::clipBehind>(
                 {.key = "clip_behind",
                  .label = "clip behind the surface",
-                 .help = "leave out the nodes that reach behind the receiving surface (what lies beyond its "
-                         "wall, such as a sunlit roof)",
+                 .help =
+                     "weigh each node by its share in front of the receiving surface (leaves out what lies "
+                     "beyond its wall, such as a sunlit roof)",
                  .cli = "clip-behind"}),
             field<&S::entrySide>(
                 {.key = "entry_side",

@@ -183,10 +183,14 @@ float trilinearWeight(vec3 f, ivec3 o) {
 // The receiver's plane while a cone marches (gClipBehind): a node that reaches behind it
 // holds the receiver's own wall and whatever lies on the wall's far side, and its directional values show that
 // far side first (a ray travelling down through a ceiling's node sees the sunlit roof above the ceiling before
-// the ceiling itself). Such nodes are left out of the trilinear sum and the others' weights renormalized, so
-// the sample is what lies in front of the receiver. The entry-side test (gEntrySide, above) does the same for
-// the faces of every node that reaches behind the apex, not only those of the receiver's wall, and
-// renormalizes likewise. Both are on by default (docs/quality.md has them apart and together on the suite).
+// the ceiling itself). Such a node's trilinear weight is scaled by the share of its extent along the normal
+// that lies in front of the plane, and the weights renormalized, so the sample is mostly what lies in front of
+// the receiver. A share, not all or nothing: a node that straddles the plane also holds what stands on the
+// surface (a floor panel, a strip 2 mm off its wall), which leaving the node out lost; and the weight falls
+// smoothly to zero as the node passes behind the plane, where it dropped from whole to nothing as soon as the
+// node reached behind it (docs/quality.md, "The clip by the share in front"). The entry-side test (gEntrySide,
+// above) leaves out whole faces of any node that reaches behind the apex, not only those of the receiver's
+// wall, and renormalizes likewise. Both are on by default (docs/quality.md has them apart and together).
 vec3 gPlanePoint = vec3(0.0), gPlaneNormal = vec3(0.0);
 bool gClipBehind = false, gEntrySide = false;  // gEntrySide: in a cone's march, with SVOGI_ENTRY_SIDE
 
@@ -201,7 +205,7 @@ bool gClipBehind = false, gEntrySide = false;  // gEntrySide: in a cone's march,
     trilinearCell(p, level, b, f);                                                                         \
     Sample acc = Sample(vec3(0.0), 0.0);                                                                   \
     float used = 0.0;                                                                                      \
-    /* How far a node reaches from its centre along the plane's normal. */                                 \
+    /* How far a node reaches from its centre along the plane's normal (the clip's share in front). */    \
     float reach = 0.5 * size * (abs(gPlaneNormal.x) + abs(gPlaneNormal.y) + abs(gPlaneNormal.z));          \
     for (uint i = 0u; i < 8u; ++i) {                                                                       \
         ivec3 o = ivec3(octantOffset(i));                                                                  \
@@ -209,7 +213,10 @@ bool gClipBehind = false, gEntrySide = false;  // gEntrySide: in a cone's march,
         float w = trilinearWeight(f, o);                                                                   \
         if (w <= 0.0) continue;                                                                            \
         vec3 centre = octree.origin + (vec3(b + o) + 0.5) * size;                                          \
-        if (gClipBehind && dot(centre - gPlanePoint, gPlaneNormal) < reach) continue;                      \
+        if (gClipBehind) {                                                                                 \
+            w *= clamp(0.5 + 0.5 * dot(centre - gPlanePoint, gPlaneNormal) / reach, 0.0, 1.0);            \
+            if (w <= 0.0) continue;                                                                        \
+        }                                                                                                  \
         vec3 seen = centre - apex;                                                                         \
         if (SVOGI_ENTRY_SIDE != 0 && FACES) gBehind = gEntrySide ? 0.5 * size - abs(seen) : vec3(-1.0);    \
         float len = length(seen);                                                                          \
@@ -481,7 +488,7 @@ struct ConeMarch {
     float wallMargin;         // how far past the hit the cone still gathers, x the hit's distance
     bool wideFootprint;       // four samples across wide cones
     bool nearField;           // probe the first voxel from the surface point itself
-    bool clipBehind;          // leave out nodes that reach behind the receiver's plane (SVOGI_TRILINEAR)
+    bool clipBehind;          // weigh nodes by their share in front of the receiver's plane (SVOGI_TRILINEAR)
 };
 
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's

@@ -27,22 +27,25 @@ struct HandfulBound {
     std::uint32_t seed;
     double mae;
 };
-// Rooms of both halves and every lighting kind: their relative MAE with the near field's leaves seen along
-// the probe (docs/quality.md, 2026-12-18, last; in brackets then: that figure, the figure before it, before
-// the near field's tilted and side probes, and when the suite was made, 2026-12-15) plus 0.05. Room 10's wall
-// beside a low strip light is what those probes are for: it fails without either (0.433 with the tilted probe
-// alone). Room 16's bound is tighter: it fails with the probe's leaves opaque from every side (0.469).
+// Rooms of both halves and every lighting kind: their relative MAE with the clip by the share in front
+// (docs/quality.md, "The clip by the share in front"; in brackets then: that figure, the figure with the
+// all-or-nothing clip, before the near field's tilted and side probes, and when the suite was made,
+// 2026-12-15) plus 0.05, or less where a bound is to catch one change. Room 10's wall beside a low strip
+// light is what those probes are for: it fails without either (0.509; 0.411 with the tilted probe alone).
+// Room 16 fails with the probe's leaves opaque from every side (0.451), room 11, whose floor panel stands in
+// the nodes that straddle the floor, with the all-or-nothing clip (0.404).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.25},   // tuning: sun through the ceiling and a wall strip (0.196; 0.201, 0.208, 0.221)
-    {9, 0.34},   // tuning: ceiling panel (0.282; 0.304, 0.334, 0.331)
-    {10, 0.38},  // tuning: a strip low on the back wall (0.326; 0.322, 0.531, 0.512)
-    {16, 0.45},  // tuning: a strip low on the left wall (0.438; 0.469, 0.509, 0.512)
-    {18, 0.30},  // held out: sun through the ceiling and a wall strip (0.241; 0.248, 0.257, 0.299)
-    {20, 0.35},  // held out: sun through a wall opening (0.299; 0.299, 0.307, 0.383)
-    {22, 0.31},  // held out: wall strip (0.255; 0.275, 0.334, 0.336)
-    {23, 0.29},  // held out: floor panel (0.239; 0.252, 0.269, 0.273)
+    {6, 0.25},   // tuning: sun through the ceiling and a wall strip (0.204; 0.196, 0.208, 0.221)
+    {9, 0.32},   // tuning: ceiling panel (0.268; 0.282, 0.334, 0.331)
+    {10, 0.36},  // tuning: a strip low on the back wall (0.306; 0.326, 0.531, 0.512)
+    {11, 0.37},  // tuning: floor panel (0.347; 0.404, 0.392, 0.508)
+    {16, 0.44},  // tuning: a strip low on the left wall (0.420; 0.438, 0.509, 0.512)
+    {18, 0.29},  // held out: sun through the ceiling and a wall strip (0.242; 0.241, 0.257, 0.299)
+    {20, 0.31},  // held out: sun through a wall opening (0.261; 0.299, 0.307, 0.383)
+    {22, 0.29},  // held out: wall strip (0.235; 0.255, 0.334, 0.336)
+    {23, 0.32},  // held out: floor panel (0.266; 0.239, 0.269, 0.273)
 };
-// The target is 1.5 %; the four sealed variants leak 0.74 - 2.31 % (docs/quality.md).
+// The target is 1.5 %; the four sealed variants leak 0.75 - 2.33 % (docs/quality.md).
 constexpr double kSealedLeakBound = 0.02;
 
 const nlohmann::json& manifest() {
