@@ -118,6 +118,7 @@ void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, pl
         p.punctualShadows = settings.punctualShadowInjection ? 1u : 0u;
         p.normalOffset = settings.injectionNormalOffset;
         p.enclosedEmitters = settings.dropEnclosedEmitters ? 1u : 0u;
+        p.facesMean = settings.facesMeanIrradiance ? 1u : 0u;
         injectParams_.update(p);
         injectParams_.bind(gpu::kUboPassExtra);
         shadow.bind();

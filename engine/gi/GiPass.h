@@ -47,6 +47,7 @@ struct GiSettings {
     bool punctualShadowInjection = true;
     float injectionNormalOffset = 1.0f;
     bool dropEnclosedEmitters = true;
+    bool facesMeanIrradiance = false;
 
     static constexpr auto fields() {
         using S = GiSettings;
@@ -216,6 +217,14 @@ struct GiSettings {
                      "object (a floor panel under a block standing on it) and emits nothing, as in the "
                      "reference; off: it glows through the object's hollow inside",
                  .cli = "drop-enclosed-emitters"}),
+            field<&S::facesMeanIrradiance>(
+                {.key = "faces_mean_irradiance",
+                 .label = "faces' mean irradiance",
+                 .help =
+                     "a voxel of several faces (a box's edge) gets the mean of their irradiance, not that of "
+                     "their mean normal (1.4 times as much on an edge): more accurate in sunlit rooms, and "
+                     "darker (docs/quality.md)",
+                 .cli = "faces-mean-irradiance"}),
         };
     }
 };

@@ -68,9 +68,16 @@ void main() {
     // The voxel centre can lie up to a voxel behind its surface: look up shadows from in front of it.
     vec3 p = centre + normal * (inject.normalOffset * leaf);
 
+    // With facesMean, the leaf's faces get the mean of their irradiance: the dot product with their mean
+    // normal, that is the normalized one's times the agreement (exact where no face turns away from the
+    // light). By the normalized mean alone a box edge's voxel (agreement 0.71) gets 1.41 times its two faces'
+    // light, and a sunlit roof's edges shine into the room below (docs/quality.md, "The sunlit rooms' excess
+    // and deficit"). A thin sheet, whose normals cancel, keeps half: one lit face of two. Planar leaves store
+    // agreement 1, the plane of their mean.
+    float faces = inject.facesMean != 0u ? max(nrm.w, 0.5) : 1.0;
     vec3 irradiance = vec3(0.0);
     if (frame.sunEnabled != 0u) {
-        float nl = max(dot(normal, -frame.sunDirection), 0.0);
+        float nl = max(dot(normal, -frame.sunDirection), 0.0) * faces;
         if (nl > 0.0) {
             float v = inject.sunShadows != 0u ? sunVisibility(p, normal) : 1.0;
             irradiance += frame.sunIlluminance * nl * v;
@@ -79,7 +86,7 @@ void main() {
     for (uint k = 0u; k < frame.punctualLightCount; ++k) {
         vec3 l;
         vec3 e = punctualIrradiance(lights[k], p, l);
-        float nl = max(dot(normal, l), 0.0);
+        float nl = max(dot(normal, l), 0.0) * faces;
         if (nl <= 0.0) continue;
         float v = 1.0;
         if (inject.punctualShadows != 0u) v = voxelVisibility(p + l * leaf, lights[k].position, L);

@@ -462,6 +462,7 @@ struct InjectParams {
     uint punctualShadows;   // 0/1: point and spot shadows marched through the octree
     float normalOffset;     // shadow lookup offset off the voxel centre, leaf voxels
     uint enclosedEmitters;  // 0/1: an emitting leaf inside a closed object emits nothing (inject.comp)
+    uint facesMean;         // 0/1: a leaf of several faces gets their mean irradiance (inject.comp)
 };
 
 // Cone footprint per march step.
@@ -533,7 +534,7 @@ struct ConeParams {
     uint pixelScale;            // G-buffer pixels per traced pixel along each axis (1 full, 2 half)
     uint footprint;             // kFootprint*
     uint nearField;             // 0/1: probe the first voxel from the surface point itself
-    uint clipBehind;            // 0/1: leave out nodes that reach behind the receiver's plane
+    uint clipBehind;            // 0/1: weigh nodes by their share in front of the receiver's plane
     uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread trace), not the whole grid
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
@@ -545,7 +546,7 @@ static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);
-static_assert(sizeof(InjectParams) == 16);
+static_assert(sizeof(InjectParams) == 20);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
 static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96);
 static_assert(sizeof(LightingParams) == 32);

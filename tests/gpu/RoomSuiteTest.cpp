@@ -72,11 +72,12 @@ struct RoomResult {
     cpu::ImageF gpu, reference, ideal;
 };
 
-// The room at the default settings, or with the leaf model, the entry-side test and the enclosed emitters'
-// test as given.
+// The room at the default settings, or with the leaf model, the entry-side test, the enclosed emitters' test
+// and the faces' mean irradiance as given.
 RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended,
                        bool entrySide = gi::GiSettings{}.entrySide,
-                       bool dropEnclosedEmitters = gi::GiSettings{}.dropEnclosedEmitters) {
+                       bool dropEnclosedEmitters = gi::GiSettings{}.dropEnclosedEmitters,
+                       bool facesMeanIrradiance = gi::GiSettings{}.facesMeanIrradiance) {
     const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const auto& entry = manifest().at(room.name);
     if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
@@ -96,6 +97,7 @@ RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::Leaf
     renderer.octree().settings.leafModel = leaves;
     renderer.gi().settings.entrySide = entrySide;
     renderer.gi().settings.dropEnclosedEmitters = dropEnclosedEmitters;
+    renderer.gi().settings.facesMeanIrradiance = facesMeanIrradiance;
     r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
     const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
     const cpu::RayTracer rt(s);
@@ -239,6 +241,22 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
     EXPECT_LT(planar.mae, blended.mae - 0.05);
     EXPECT_LT(planar.energy, blended.energy - 0.1);
     EXPECT_GT(planar.energy, 0.85);
+}
+
+// The faces' mean irradiance (--faces-mean-irradiance, off by default): a box edge's voxel lit by the mean of
+// its two faces' irradiance, not by that of their normalized mean normal, which gave it 1.41 times their
+// light. Tuning room-07's roof is four boxes around a sunlit opening, whose edges and seams shone into the
+// room: 0.410 (energy 1.17) by the mean normal, 0.306 (0.98) by the faces' mean (docs/quality.md, "The clip
+// by the share in front", where the held-out half says why it is not the default yet).
+TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
+    const RoomResult normal = measureRoom(7);
+    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, gi::GiSettings{}.entrySide,
+                                         gi::GiSettings{}.dropEnclosedEmitters, true);
+    printRow(normal);
+    printRow(faces);
+    EXPECT_LT(faces.mae, normal.mae - 0.05);
+    EXPECT_LT(faces.energy, normal.energy - 0.1);
+    EXPECT_GT(faces.energy, 0.85);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
