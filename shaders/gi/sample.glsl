@@ -40,34 +40,43 @@ layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[
 #define SVOGI_DESCENT_STEPS 5
 #endif
 
-// The node at `level` that contains level-local coordinate q, or kInvalidNode when that space is empty;
-// `reached`: the level of the deepest node on the way (the parent of the empty slot). One word of the top map
-// gives the node at min(level, topMapLevel); the levels below are descended. The descent is written out
+// The top map's word for position q of `level` at min(level, topMapLevel): the child tile of the node there,
+// or kTopMapEmpty | the level of the deepest node on the way (shared/interop.h).
+uint topMapWord(uvec3 q, uint level, out uint top) {
+    SVOGI_TALLY(kCountDescents, 1);
+    SVOGI_TALLY(kCountWords, 1);
+    top = min(level, octree.topMapLevel);
+    uvec3 t = q >> (level - top);
+    return topMap[topMapOffset(top) + t.x + (t.y << top) + (t.z << (2u * top))];
+}
+
+// The node at `level` (below the top map's: the leaves and the level above them) that contains level-local
+// coordinate q, or kInvalidNode when that space is empty; `reached`: the level of the deepest node on the way
+// (the one without children). The top map's word gives the child tile of the node at topMapLevel, so the node
+// one level below it costs no read; the levels further down are descended. The descent is written out
 // rather than looped: llvmpipe gives all the loops of one shader invocation a single budget of 65535
 // iterations and then quietly ends every loop, so descents inside the cone march would spend it and cut the
 // later cones short (darker pixels with many or narrow cones). And llvmpipe runs every written-out step,
-// needed or not, so there are only as many as the tree has levels below the map.
+// needed or not, so there are only as many as the tree has levels below the map (the code a look-up runs,
+// not the words it reads, is what it costs there: docs/performance.md).
 #define SVOGI_DESCEND(i)                                                  \
     if (level >= top + i) {                                               \
         SVOGI_TALLY(kCountLevels, 1);                                     \
         SVOGI_TALLY(kCountWords, 1);                                      \
-        uint tile = childTile(nodeChild[node]);                           \
+        tile = childTile(nodeChild[node]);                                \
         if (tile == 0u) return kInvalidNode;                              \
         node = tile * 8u + octantOf(q >> (level - top - i));              \
         reached = top + i;                                                \
     }
 uint descend(uvec3 q, uint level, out uint reached) {
-    SVOGI_TALLY(kCountDescents, 1);
-    SVOGI_TALLY(kCountWords, 1);
-    uint top = min(level, octree.topMapLevel);
-    uvec3 t = q >> (level - top);
-    uint node = topMap[topMapOffset(top) + t.x + (t.y << top) + (t.z << (2u * top))];
-    if ((node & kTopMapEmpty) != 0u) {
-        reached = node & kTopMapReachedMask;
+    uint top;
+    uint tile = topMapWord(q, level, top);
+    if ((tile & kTopMapEmpty) != 0u) {
+        reached = tile & kTopMapReachedMask;
         return kInvalidNode;
     }
-    reached = top;
-    SVOGI_DESCEND(1u)
+    uint node = tile * 8u + octantOf(q >> (level - top - 1u));
+    reached = top + 1u;
 #if SVOGI_DESCENT_STEPS >= 2
     SVOGI_DESCEND(2u)
 #endif
@@ -84,7 +93,40 @@ uint descend(uvec3 q, uint level, out uint reached) {
 }
 #undef SVOGI_DESCEND
 
-// The node at `level` that contains level-local coordinate c, or kInvalidNode when that space is empty.
+// The child tile of the interior node at `level` that contains level-local coordinate c (0: no node, or one
+// without children): at the top map's levels its word alone, below them a descent. Interior levels reach
+// one level less deep than the leaves, so one step fewer is written out than in descend.
+#define SVOGI_DESCEND_TILE(i)                                                        \
+    if (level >= top + i) {                                                          \
+        SVOGI_TALLY(kCountLevels, 1);                                                \
+        SVOGI_TALLY(kCountWords, 1);                                                 \
+        tile = childTile(nodeChild[tile * 8u + octantOf(q >> (level - top - i))]);   \
+        if (tile == 0u) return 0u;                                                   \
+    }
+uint lookupTile(ivec3 c, uint level) {
+    int n = 1 << level;
+    if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return 0u;
+    uvec3 q = uvec3(c);
+    uint top;
+    uint tile = topMapWord(q, level, top);
+    if ((tile & kTopMapEmpty) != 0u) return 0u;
+#if SVOGI_DESCENT_STEPS >= 2
+    SVOGI_DESCEND_TILE(1u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 3
+    SVOGI_DESCEND_TILE(2u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 4
+    SVOGI_DESCEND_TILE(3u)
+#endif
+#if SVOGI_DESCENT_STEPS >= 5
+    SVOGI_DESCEND_TILE(4u)
+#endif
+    return tile;
+}
+#undef SVOGI_DESCEND_TILE
+
+// The leaf or next-to-leaf node at c, or kInvalidNode when that space is empty.
 uint lookupNode(ivec3 c, uint level) {
     int n = 1 << level;
     if (any(lessThan(c, ivec3(0))) || any(greaterThanEqual(c, ivec3(n)))) return kInvalidNode;
@@ -255,15 +297,10 @@ Sample leafLevel(vec3 p, vec3 apex) {
     ivec3 b;
     SVOGI_TRILINEAR(lookupNode(b + o, level), leafSample, false)
 }
-// Interior nodes, looked up; `tiles` their child tiles (0: none), for the level below.
-uint lookupKeepingTile(ivec3 c, uint level, out uint tile) {
-    uint node = lookupNode(c, level);
-    tile = childTileOf(node);
-    return node;
-}
+// Interior nodes, looked up by their child tiles (0: none), which `tiles` keeps for the level below.
 #define SVOGI_OWN_TILE(node, dir) interiorSampleOfTile(tiles[i], dir)  // node i's tile, kept by the look-up
 Sample interiorLevel(vec3 p, uint level, vec3 apex, out ivec3 b, out uint tiles[8]) {
-    SVOGI_TRILINEAR(lookupKeepingTile(b + o, level, tiles[i]), SVOGI_OWN_TILE, true)
+    SVOGI_TRILINEAR((tiles[i] = lookupTile(b + o, level)), SVOGI_OWN_TILE, true)
 }
 #undef SVOGI_OWN_TILE
 // The level below an interior one, from its tiles.

@@ -312,11 +312,14 @@ SVOGI_CONST(uint, kNearLayerShift, 24u);
 SVOGI_CONST(uint, kNearLayerPercent, 50u);
 SVOGI_CONST(uint, kNearLayerMask, 63u);
 
-// The top map (kSsboTopMap): the node at every position of levels 0 .. topMapLevel, dense, level after level
-// (level l from topMapOffset(l) on, position x + y 2^l + z 4^l). A look-up reads one word there and descends
-// only the levels below topMapLevel, instead of every level from the root: a cone step's 64 look-ups were
-// half of the trace (docs/performance.md). Where a position has no node (an ancestor has no children), the
-// word is kTopMapEmpty | the deepest level on its way that has one. Built after the tree, read by the tracer.
+// The top map (kSsboTopMap): the child tile of the node at every position of levels 0 .. topMapLevel, dense,
+// level after level (level l from topMapOffset(l) on, position x + y 2^l + z 4^l). A look-up reads one word
+// there and descends only the levels below topMapLevel, instead of every level from the root: a cone step's
+// 64 look-ups were half of the trace (docs/performance.md). The tile, not the node: an interior node at these
+// levels is sampled from its tile record alone, and the node one level below is tile * 8 + octant, so every
+// look-up reads one word fewer. Where a position's node has no children, or there is no node (an ancestor
+// has no children), the word is kTopMapEmpty | the deepest level on its way that has a node. Built after the
+// tree, read by the tracer.
 SVOGI_CONST(uint, kSsboTopMap, 22u);
 SVOGI_CONST(uint, kMaxTopMapLevel, 6u);  // 64^3 positions at the deepest: 1.1 MB over the levels
 SVOGI_CONST(uint, kTopMapEmpty, 0x80000000u);

@@ -1,6 +1,7 @@
 // The top map (shared/interop.h): a thread per position of levels 0 .. topMapLevel finds its node by a descent
-// from the root and writes it, or, where the way ends in a node without children, kTopMapEmpty | that node's
-// level. Run once the tree's nodes are final, after every build.
+// from the root and writes the node's child tile, or, where the way ends in a node without children (the
+// position's own node included), kTopMapEmpty | that node's level. Run once the tree's nodes are final, after
+// every build.
 #include "octree.glsl"
 #include "dispatch.glsl"
 layout(std430, binding = kSsboTopMap) writeonly buffer TopMapBlock { uint topMap[]; };
@@ -24,5 +25,6 @@ void main() {
         }
         node = tile * 8u + octantOf(q >> (level - l));
     }
-    topMap[i] = node;
+    uint tile = childTile(nodeChild[node]);
+    topMap[i] = tile == 0u ? (kTopMapEmpty | level) : tile;
 }

@@ -411,9 +411,9 @@ TEST_F(Octree, TreeEqualsTheCpuTreeFromTheSameFragments) {
     std::printf("\n");
 }
 
-// The top map against the tree read back: a position holds a node exactly where its parent has children,
-// in the octant the position says; elsewhere the level of the deepest node on its way. One tree of one
-// batch, one of several (the tiles of later batches lie elsewhere in the pool).
+// The top map against the tree read back: a position holds a child tile (each its own) exactly where its node
+// has children; where the node has none, its own level; elsewhere the level of the deepest node on its way.
+// One tree of one batch, one of several (the tiles of later batches lie elsewhere in the pool).
 void expectTopMapMatchesTree(const voxel::OctreeBuilder& builder, const char* what) {
     const octree::OctreeSnapshot s = builder.readBack();
     const std::uint32_t levels = static_cast<std::uint32_t>(s.levels);
@@ -437,12 +437,16 @@ void expectTopMapMatchesTree(const voxel::OctreeBuilder& builder, const char* wh
                     const glm::uvec3 p(x, y, z);
                     const std::uint32_t word =
                         map[gpu::topMapOffset(level) + x + (y << level) + (z << (2 * level))];
-                    if (exists(level, p)) {
+                    if (interior(level, p)) {
                         ++nodes;
-                        const bool ok = (word & gpu::kTopMapEmpty) == 0 &&
-                                        (word & 7u) == ((x & 1u) | ((y & 1u) << 1) | ((z & 1u) << 2)) &&
-                                        seen.insert(word).second && (level > 0 || word == 0);
+                        const bool ok = (word & gpu::kTopMapEmpty) == 0 && word != 0 &&
+                                        (word & ~gpu::kTileMask) == 0 && seen.insert(word).second;
                         wrong += ok ? 0 : 1;
+                        continue;
+                    }
+                    if (exists(level, p)) {
+                        ++empty;
+                        wrong += word == (gpu::kTopMapEmpty | level) ? 0 : 1;
                         continue;
                     }
                     ++empty;
