@@ -72,12 +72,9 @@ struct RoomResult {
     cpu::ImageF gpu, reference, ideal;
 };
 
-// The room at the default settings, or with the leaf model, the entry-side test, the enclosed emitters' test
-// and the faces' mean irradiance as given.
+// The room at the default settings, or with the leaf model and the GI settings as given.
 RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::LeafModel::Blended,
-                       bool entrySide = gi::GiSettings{}.entrySide,
-                       bool dropEnclosedEmitters = gi::GiSettings{}.dropEnclosedEmitters,
-                       bool facesMeanIrradiance = gi::GiSettings{}.facesMeanIrradiance) {
+                       const gi::GiSettings& gi = {}) {
     const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
     const auto& entry = manifest().at(room.name);
     if (entry.at("hash").get<std::string>() != std::to_string(room.hash))
@@ -95,9 +92,7 @@ RoomResult measureRoom(std::uint32_t seed, voxel::LeafModel leaves = voxel::Leaf
     frame::Renderer renderer(test::glContext().info(), s);
     renderer.octree().settings.levels = kLevels;
     renderer.octree().settings.leafModel = leaves;
-    renderer.gi().settings.entrySide = entrySide;
-    renderer.gi().settings.dropEnclosedEmitters = dropEnclosedEmitters;
-    renderer.gi().settings.facesMeanIrradiance = facesMeanIrradiance;
+    renderer.gi().settings = gi;
     r.gpu = test::renderView(renderer, cam, kPixels, kPixels, "indirect-diffuse").hdr;
     const auto direct = test::renderView(renderer, cam, kPixels, kPixels, "direct-diffuse").hdr;
     const cpu::RayTracer rt(s);
@@ -250,8 +245,7 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
 // by the share in front", where the held-out half says why it is not the default yet).
 TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
     const RoomResult normal = measureRoom(7);
-    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, gi::GiSettings{}.entrySide,
-                                         gi::GiSettings{}.dropEnclosedEmitters, true);
+    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, {.facesMeanIrradiance = true});
     printRow(normal);
     printRow(faces);
     EXPECT_LT(faces.mae, normal.mae - 0.05);
@@ -285,8 +279,8 @@ TEST_F(RoomSuite, MoreTrianglesForTheSameSurfacesLeaveTheLightAlone) {
 // 2026-12-17). It fails when the mipmap's near-layer bits or the tracer's use of them are wrong.
 TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
     for (const std::uint32_t seed : {14u, 7u}) {
-        const RoomResult without = measureRoom(seed, voxel::LeafModel::Blended, false);
-        const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, true);
+        const RoomResult without = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = false});
+        const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = true});
         printRow(without);
         printRow(with);
         EXPECT_LT(with.mae, without.mae - 0.07) << with.name;
@@ -301,17 +295,16 @@ TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
 // way: the test finds no enclosed emitter there, its panel's top facing the ceiling 5 mm away included.
 TEST_F(RoomSuite, AnEmitterInsideABlockEmitsNothing) {
     const auto blended = voxel::LeafModel::Blended;
-    const bool entrySide = gi::GiSettings{}.entrySide;
-    const RoomResult glowing = measureRoom(11, blended, entrySide, false);
-    const RoomResult dropped = measureRoom(11, blended, entrySide, true);
+    const RoomResult glowing = measureRoom(11, blended, {.dropEnclosedEmitters = false});
+    const RoomResult dropped = measureRoom(11, blended, {.dropEnclosedEmitters = true});
     printRow(glowing);
     printRow(dropped);
     EXPECT_LT(dropped.mae, glowing.mae - 0.08);
     EXPECT_GT(glowing.energy, 1.2);
     EXPECT_GT(dropped.energy, 0.9);
     EXPECT_LT(dropped.energy, 1.1);
-    EXPECT_EQ(measureRoom(9, blended, entrySide, false).gpu.rgba,
-              measureRoom(9, blended, entrySide, true).gpu.rgba);
+    EXPECT_EQ(measureRoom(9, blended, {.dropEnclosedEmitters = false}).gpu.rgba,
+              measureRoom(9, blended, {.dropEnclosedEmitters = true}).gpu.rgba);
 }
 
 TEST(RoomSuiteSweep, DISABLED_AllRooms) {
