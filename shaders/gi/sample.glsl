@@ -182,12 +182,14 @@ Sample interiorSampleOfTile(uint tile, vec3 dir) {
     gLeftOut = o != vec3(0.0) && o * kept == vec3(0.0);
     o *= kept;
 #endif
-    // Per axis without a loop: loops count against llvmpipe's iteration budget (see descend).
+    // Per axis without a loop: loops count against llvmpipe's iteration budget (see descend). The three
+    // faces are read whatever their weight: a weight of 0 adds 0, and on llvmpipe a load under a branch costs
+    // more than one without it (the branch only masks lanes: 0.92x the trace time, docs/performance.md).
     vec3 wa = dir * dir * o;
-    if (wa.x > 0.0) s.radiance += wa.x * unpackRgb9e5(tileData[base + face.x]);
-    if (wa.y > 0.0) s.radiance += wa.y * unpackRgb9e5(tileData[base + face.y]);
-    if (wa.z > 0.0) s.radiance += wa.z * unpackRgb9e5(tileData[base + face.z]);
-    SVOGI_TALLY(kCountWords, (wa.x > 0.0 ? 1 : 0) + (wa.y > 0.0 ? 1 : 0) + (wa.z > 0.0 ? 1 : 0));
+    s.radiance += wa.x * unpackRgb9e5(tileData[base + face.x]);
+    s.radiance += wa.y * unpackRgb9e5(tileData[base + face.y]);
+    s.radiance += wa.z * unpackRgb9e5(tileData[base + face.z]);
+    SVOGI_TALLY(kCountWords, 3);
     float weight = wa.x + wa.y + wa.z;
     if (weight <= 0.0) return Sample(vec3(0.0), 0.0);
     s.opacity = crossingOpacity(o, dir);
