@@ -39,8 +39,18 @@ void flushCounts(uint firstSlot) {
 }
 #endif
 
+// The pixel of invocation `li` in its group: eight consecutive invocations (a SIMD vector of 8 lanes on
+// llvmpipe, which runs both sides of every branch its lanes disagree on) trace a 2 x 4 block of pixels, whose
+// cones march more alike than a row of 8: 0.91x the trace on Sponza, 0.96x on cornell-sun (docs/performance.md).
+// Blocks fill the kTraceGroupSize^2 group row by row; the same pixels as gl_GlobalInvocationID, in another order.
+ivec2 groupPixel(uint li) {
+    uint block = li >> 3, blocksPerRow = kTraceGroupSize / 2u;
+    uvec2 inGroup = uvec2((li & 1u) + 2u * (block % blocksPerRow), ((li >> 1) & 3u) + 4u * (block / blocksPerRow));
+    return ivec2(gl_WorkGroupID.xy * kTraceGroupSize + inGroup);
+}
+
 void main() {
-    ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 pix = groupPixel(gl_LocalInvocationIndex);
     if (cone.pixelList != 0u) {
         // Spread over frames: the pixels gi/reproject.comp listed, dispatched indirectly, one group per
         // kTraceGroupSize^2 entries (contiguous, so that no SIMD lane idles on a pixel not due).
