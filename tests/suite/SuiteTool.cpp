@@ -104,6 +104,29 @@ nlohmann::json readManifest(const std::filesystem::path& file) {
     return nlohmann::json::parse(in);
 }
 
+// The ideal cone tracer with the default cone set: the error floor of the cones themselves.
+nlohmann::json idealFor(const test::SuiteRoom& room, const cpu::RayTracer& rt,
+                        const cpu::ReferenceCamera& cam) {
+    const gi::GiSettings defaults;
+    std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
+    gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
+    cpu::writeHdr(test::suiteReferenceDir() / (room.name + "-ideal.hdr"),
+                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones,
+                                               glm::radians(defaults.apertureDeg), kIdealRaysPerCone));
+    return {{"cones", defaults.coneCount},
+            {"aperture_deg", defaults.apertureDeg},
+            {"rays_per_cone", kIdealRaysPerCone}};
+}
+
+// Whether a room's cached ideal image was traced with today's default cones.
+bool idealIsCurrent(const test::SuiteRoom& room, const nlohmann::json& entry) {
+    const gi::GiSettings defaults;
+    return std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-ideal.hdr")) &&
+           entry.contains("ideal") && entry["ideal"].value("cones", 0) == defaults.coneCount &&
+           entry["ideal"].value("aperture_deg", 0.0f) == defaults.apertureDeg &&
+           entry["ideal"].value("rays_per_cone", 0) == kIdealRaysPerCone;
+}
+
 void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohmann::json& manifest) {
     const auto start = std::chrono::steady_clock::now();
     const scene::Scene s = scene::loadScene(room.gltf);
@@ -128,13 +151,7 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
     std::filesystem::create_directories(dir);
     cpu::writeHdr(dir / (room.name + "-indirect.hdr"), mean2(scaled(odd, share), scaled(even, share)));
 
-    // The ideal cone tracer with the default cone set: the error floor of the cones themselves.
-    gi::GiSettings defaults;
-    std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
-    gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
-    cpu::writeHdr(dir / (room.name + "-ideal.hdr"),
-                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones,
-                                               glm::radians(defaults.apertureDeg), kIdealRaysPerCone));
+    const nlohmann::json ideal = idealFor(room, rt, cam);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     manifest[room.name] = {{"hash", std::to_string(room.hash)},
                            {"estimator", kEstimator},
@@ -142,10 +159,7 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
                            {"description", room.description},
                            {"samples_per_pixel", batches * kBatchSamples},
                            {"seed_difference", difference},
-                           {"ideal",
-                            {{"cones", defaults.coneCount},
-                             {"aperture_deg", defaults.apertureDeg},
-                             {"rays_per_cone", kIdealRaysPerCone}}},
+                           {"ideal", ideal},
                            {"seconds", seconds}};
     std::printf("%s: %d samples per pixel, two references differ by %.4f (%.0f s)\n", room.name.c_str(),
                 batches * kBatchSamples, difference, seconds);
@@ -177,14 +191,24 @@ int main(int argc, char** argv) {
             for (int seed = first; seed <= last; ++seed) {
                 const auto room = test::writeSuiteRoom(static_cast<std::uint32_t>(seed), tmp);
                 nlohmann::json manifest = readManifest(manifestFile);  // re-read: runs may go side by side
-                if (manifest.contains(room.name) &&
-                    manifest[room.name]["hash"] == std::to_string(room.hash) &&
-                    manifest[room.name].value("estimator", "") == kEstimator &&
-                    std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-ideal.hdr"))) {
+                const bool referenceCurrent = manifest.contains(room.name) &&
+                                              manifest[room.name]["hash"] == std::to_string(room.hash) &&
+                                              manifest[room.name].value("estimator", "") == kEstimator;
+                if (referenceCurrent && idealIsCurrent(room, manifest[room.name])) {
                     std::printf("%s: cached reference is current\n", room.name.c_str());
                     continue;
                 }
-                referenceFor(room, "front", manifest);
+                if (referenceCurrent) {  // the default cones changed: only the ideal image is redone
+                    const scene::Scene s = scene::loadScene(room.gltf);
+                    const cpu::RayTracer rt(s);
+                    const auto cam = cpu::ReferenceCamera::from(
+                        *s.findCamera(manifest[room.name].value("camera", "front")), kPixels, kPixels);
+                    manifest[room.name]["ideal"] = idealFor(room, rt, cam);
+                    std::printf("%s: ideal cone image redone for the default cones\n", room.name.c_str());
+                    std::fflush(stdout);
+                } else {
+                    referenceFor(room, "front", manifest);
+                }
                 std::vector<unsigned char> bytes;
                 const std::string text = manifest.dump(1) + "\n";
                 bytes.assign(text.begin(), text.end());
