@@ -55,7 +55,12 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
     }
     if (preset && !o.given.count("cones") && r.gi().settings.coneCount > kSoftwarePreset.cones) {
         r.gi().settings.coneCount = kSoftwarePreset.cones;
-        chose.push_back(std::to_string(kSoftwarePreset.cones) + " cones (--cones)");
+        const bool aperture = !o.given.count("aperture");
+        if (aperture) r.gi().settings.apertureDeg = kSoftwarePreset.apertureDeg;
+        chose.push_back(std::to_string(kSoftwarePreset.cones) + " cones" +
+                        (aperture ? " of " + std::to_string(static_cast<int>(kSoftwarePreset.apertureDeg)) +
+                                        " degrees (--cones, --aperture)"
+                                  : " (--cones)"));
     }
     if (preset && !o.given.count("level-blend") && r.gi().settings.levelBlend != kSoftwarePreset.levelBlend) {
         r.gi().settings.levelBlend = kSoftwarePreset.levelBlend;

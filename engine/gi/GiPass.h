@@ -21,8 +21,8 @@ enum class Footprint : std::uint32_t { Narrow = gpu::kFootprintNarrow, Wide = gp
 // Defaults here; range, unit and help in fields().
 struct GiSettings {
     bool enabled = true;
-    int coneCount = 6;
-    float apertureDeg = 60.0f;
+    int coneCount = 12;  // 12 x 45 degrees: docs/quality.md, "Twelve cones"
+    float apertureDeg = 45.0f;
     float maxDistance = 0.0f;
     float stepFactor = 0.5f;
     float startOffset = 1.5f;

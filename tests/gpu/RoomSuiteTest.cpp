@@ -4,7 +4,7 @@
 //
 // CI runs a handful of rooms from each half (RoomSuite.HandfulOfRooms); the whole sweep, which writes the
 // tables and images of docs/quality.md, is disabled by default:
-//   build/tests/svogi_gpu_tests --gtest_also_run_disabled_tests --gtest_filter='RoomSuite.DISABLED_*'
+//   build/tests/svogi_gpu_tests --gtest_also_run_disabled_tests --gtest_filter='RoomSuiteSweep.*'
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -27,26 +27,29 @@ struct HandfulBound {
     std::uint32_t seed;
     double mae;
 };
-// Rooms of both halves and every lighting kind: their relative MAE with the clip by the share in front
-// (docs/quality.md, "The clip by the share in front"; in brackets then: that figure, the figure with the
-// all-or-nothing clip, before the near field's tilted and side probes, and when the suite was made,
-// 2026-12-15) plus 0.05, or less where a bound is to catch one change. Room 10's wall beside a low strip
-// light is what those probes are for: it fails without either (0.509; 0.411 with the tilted probe alone).
-// Room 16 fails with the probe's leaves opaque from every side (0.451), room 11, whose floor panel stands in
-// the nodes that straddle the floor, with the all-or-nothing clip (0.404).
+// Rooms of both halves and every lighting kind: their relative MAE with the default 12 x 45 degree cones
+// (docs/quality.md, "Twelve cones") plus 0.05, or less where a bound is to catch one change. In brackets: the
+// figure with 6 x 60 degree cones and the clip by the share in front, then with the all-or-nothing clip,
+// before the near field's tilted and side probes, and when the suite was made (2026-12-15). Room 10's wall
+// beside a low strip light is what those probes are for: it failed without either with six cones (0.509;
+// 0.411 with the tilted probe alone). Room 16 failed with six cones and the probe's leaves opaque from every
+// side (0.451), which its bound no longer separates from today's 0.445; Shaders.ALeafIsAsOpaqueAsTheRay-
+// CrossesItsSurface catches that change. Room 11, whose floor panel stands in the nodes that straddle the
+// floor, failed with the all-or-nothing clip (0.404).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.25},   // tuning: sun through the ceiling and a wall strip (0.204; 0.196, 0.208, 0.221)
-    {9, 0.32},   // tuning: ceiling panel (0.268; 0.282, 0.334, 0.331)
-    {10, 0.36},  // tuning: a strip low on the back wall (0.306; 0.326, 0.531, 0.512)
-    {11, 0.37},  // tuning: floor panel (0.347; 0.404, 0.392, 0.508)
-    {16, 0.44},  // tuning: a strip low on the left wall (0.420; 0.438, 0.509, 0.512)
-    {18, 0.29},  // held out: sun through the ceiling and a wall strip (0.242; 0.241, 0.257, 0.299)
-    {20, 0.31},  // held out: sun through a wall opening (0.261; 0.299, 0.307, 0.383)
-    {22, 0.29},  // held out: wall strip (0.235; 0.255, 0.334, 0.336)
-    {23, 0.32},  // held out: floor panel (0.266; 0.239, 0.269, 0.273)
+    {6, 0.24},   // tuning: sun through the ceiling and a wall strip, 0.193 (0.204; 0.196, 0.208, 0.221)
+    {9, 0.36},   // tuning: ceiling panel, 0.312 (0.268; 0.282, 0.334, 0.331)
+    {10, 0.34},  // tuning: a strip low on the back wall, 0.287 (0.306; 0.326, 0.531, 0.512)
+    {11, 0.37},  // tuning: floor panel, 0.320 (0.347; 0.404, 0.392, 0.508)
+    {16, 0.50},  // tuning: a strip low on the left wall, 0.445 (0.420; 0.438, 0.509, 0.512)
+    {18, 0.27},  // held out: sun through the ceiling and a wall strip, 0.220 (0.242; 0.241, 0.257, 0.299)
+    {20, 0.27},  // held out: sun through a wall opening, 0.214 (0.261; 0.299, 0.307, 0.383)
+    {22, 0.29},  // held out: wall strip, 0.242 (0.235; 0.255, 0.334, 0.336)
+    {23, 0.27},  // held out: floor panel, 0.217 (0.266; 0.239, 0.269, 0.273)
 };
-// The target is 1.5 %; the four sealed variants leak 0.75 - 2.33 % (docs/quality.md).
-constexpr double kSealedLeakBound = 0.02;
+// The target, which the sealed room and the four sealed variants meet with the default cones: 0.52 -
+// 1.30 % (1.84 % and 0.75 - 2.32 % with 6 x 60 degree cones; docs/quality.md).
+constexpr double kSealedLeakBound = 0.015;
 
 const nlohmann::json& manifest() {
     static const nlohmann::json m = [] {
@@ -144,8 +147,8 @@ void printRow(const RoomResult& r) {
 
 class RoomSuite : public test::GpuTest {};
 
-// The cache is what the generator and the reference tool make today: same rooms (file hash), and two
-// references of each differ by at most 0.03.
+// The cache is what the generator and the reference tool make today: same rooms (file hash), two references
+// of each differ by at most 0.03, and the ideal cone image was traced with today's default cones.
 TEST_F(RoomSuite, CachedReferencesMatchTheGenerator) {
     for (std::uint32_t seed = 1; seed <= test::kSuiteRooms; ++seed) {
         const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
@@ -156,6 +159,10 @@ TEST_F(RoomSuite, CachedReferencesMatchTheGenerator) {
         EXPECT_LE(e.at("seed_difference").get<double>(), 0.03) << room.name;
         EXPECT_TRUE(std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-indirect.hdr")));
         EXPECT_TRUE(std::filesystem::exists(test::suiteReferenceDir() / (room.name + "-ideal.hdr")));
+        const gi::GiSettings defaults;
+        EXPECT_EQ(e.at("ideal").at("cones").get<int>(), defaults.coneCount)
+            << room.name << ": ideal image of other cones, run scripts/suite-references.sh";
+        EXPECT_EQ(e.at("ideal").at("aperture_deg").get<float>(), defaults.apertureDeg) << room.name;
     }
 }
 
@@ -274,16 +281,18 @@ TEST_F(RoomSuite, MoreTrianglesForTheSameSurfacesLeaveTheLightAlone) {
 }
 
 // The entry-side test keeps out the sunlit roof and outer walls that coarse nodes showed to the room's
-// inside (docs/quality.md, "The entry-side test"): room-14, sun through the back wall, 0.782 -> 0.447,
-// energy 1.50 -> 1.15; room-07, sun through the ceiling, 0.504 -> 0.409, energy 1.28 -> 1.18 (measured
-// 2026-12-17). It fails when the mipmap's near-layer bits or the tracer's use of them are wrong.
+// inside (docs/quality.md, "The entry-side test"): room-14, sun through the back wall, 1.005 -> 0.444,
+// energy 1.85 -> 1.22; room-07, sun through the ceiling, 0.444 -> 0.388, energy 1.27 -> 1.17 (the default 12
+// x 45 degree cones, 2026-12-24; with 6 x 60 degree ones 0.782 -> 0.447 and 0.504 -> 0.409, 2026-12-17: the
+// narrower cones reach finer nodes before they meet the coarse ones that straddle the walls). It fails when
+// the mipmap's near-layer bits or the tracer's use of them are wrong.
 TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
-    for (const std::uint32_t seed : {14u, 7u}) {
+    for (const auto& [seed, gain] : {std::pair{14u, 0.3}, {7u, 0.035}}) {
         const RoomResult without = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = false});
         const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = true});
         printRow(without);
         printRow(with);
-        EXPECT_LT(with.mae, without.mae - 0.07) << with.name;
+        EXPECT_LT(with.mae, without.mae - gain) << with.name;
         EXPECT_LT(with.energy, without.energy - 0.08) << with.name;
         EXPECT_GT(with.energy, 0.9) << with.name;
     }

@@ -144,13 +144,22 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.octree().settings.levels, frame::kSoftwarePreset.levels);
     EXPECT_EQ(r.gi().settings.footprint, frame::kSoftwarePreset.footprint);
     EXPECT_EQ(r.gi().settings.coneCount, frame::kSoftwarePreset.cones);
+    EXPECT_FLOAT_EQ(r.gi().settings.apertureDeg, frame::kSoftwarePreset.apertureDeg);
     EXPECT_EQ(r.gi().settings.spreadFrames, frame::kSoftwarePreset.spreadFrames);
     EXPECT_EQ(r.gi().settings.levelBlend, frame::kSoftwarePreset.levelBlend);
     EXPECT_FALSE(r.gi().settings.levelBlend);
     EXPECT_TRUE(r.gi().settings.halfResolution);
     for (const char* option :
-         {"--trace", "--resolution", "--footprint", "--cones", "--level-blend", "--spread"})
+         {"--trace", "--resolution", "--footprint", "--cones", "--aperture", "--level-blend", "--spread"})
         EXPECT_NE(line.find(option), std::string::npos) << line;
+
+    // An aperture the user gave is kept when the preset lowers the cone count.
+    o.given = {"aperture"};
+    o.gi.apertureDeg = 30.0f;
+    frame::applyOptions(o, r, true);
+    EXPECT_EQ(r.gi().settings.coneCount, frame::kSoftwarePreset.cones);
+    EXPECT_FLOAT_EQ(r.gi().settings.apertureDeg, 30.0f);
+    o.gi = gi::GiSettings{};
 
     o.octree.levels = 8;
     o.gi.footprint = gi::Footprint::Wide;

@@ -24,6 +24,10 @@ Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true) {
     r.octree().settings.levels = 6;
     r.gi().settings.footprint = footprint;
     r.gi().settings.levelBlend = levelBlend;
+    // The figures quoted below were counted with six 60-degree cones, the default until 2026-12-24; the
+    // default twelve 45-degree cones march 383 diffuse steps per traced pixel here.
+    r.gi().settings.coneCount = 6;
+    r.gi().settings.apertureDeg = 60.0f;
     r.gi().setCounting(counting);
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     return {gl::readRgbaFloat(r.gi().diffuse()), gl::readRgbaFloat(r.gi().specular()), r.gi().lastCosts()};
@@ -70,7 +74,10 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
     EXPECT_NE(blended.diffuse.rgba, nearest.diffuse.rgba);
     for (const auto& [b, n] : {std::pair{blended.costs.diffuse, nearest.costs.diffuse},
                                std::pair{blended.costs.specular, nearest.costs.specular}}) {
-        EXPECT_DOUBLE_EQ(n.steps, b.steps) << "the march does not change";
+        // The march does not change, but for a cone that ends where its opacity saturates, which the other
+        // level's opacity may move by a step (none of the six 60-degree cones here; twelve 45-degree cones:
+        // 383.04 against 383.08 steps).
+        EXPECT_NEAR(n.steps, b.steps, 0.001 * b.steps) << "the march does not change";
         EXPECT_NEAR(n.descents, b.descents, 0.1 * b.descents);
         EXPECT_LT(n.words, 0.85 * b.words);
     }
