@@ -29,6 +29,9 @@ for r in 256 512; do
   $svogi bench "$scene" --egl device --resolution $r --size 1920x1080 --frames 10 --warmup 2 --count \
     --json "$out/sponza-1080p-$r-count.json" >>"$out/log.txt" 2>&1
 done
+# The six 60-degree cones (the default until 2026-12-24, now the faster setting) beside the default twelve.
+$svogi bench "$scene" --egl device --resolution 256 --size 1920x1080 --frames 10 --warmup 2 --count \
+  --cones 6 --aperture 60 --json "$out/sponza-1080p-256-six-cones-count.json" >>"$out/log.txt" 2>&1
 # Issue #11: both voxelizers, so that `auto` can be decided for GPUs from a measurement (rebuild stages only:
 # a small image), and the rebuild's time per shader program after the timed frames.
 for r in 256 512 1024; do
