@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 #include "cpu/Image.h"
 #include "cpu/RayTracer.h"
@@ -127,11 +128,22 @@ bool idealIsCurrent(const test::SuiteRoom& room, const nlohmann::json& entry) {
            entry["ideal"].value("rays_per_cone", 0) == kIdealRaysPerCone;
 }
 
-void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohmann::json& manifest) {
+// The room's reference and ideal cone image into the cache and its manifest entry, or (idealOnly, where the
+// reference is current but the default cones changed) only the ideal image.
+void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohmann::json& manifest,
+                  bool idealOnly) {
     const auto start = std::chrono::steady_clock::now();
     const scene::Scene s = scene::loadScene(room.gltf);
     const cpu::RayTracer rt(s);
-    const auto cam = cpu::ReferenceCamera::from(*s.findCamera(camera), kPixels, kPixels);
+    const scene::Camera* view = s.findCamera(camera);
+    if (!view) throw std::runtime_error(room.gltf.string() + ": no camera '" + camera + "'");
+    const auto cam = cpu::ReferenceCamera::from(*view, kPixels, kPixels);
+    if (idealOnly) {
+        manifest[room.name]["ideal"] = idealFor(room, rt, cam);
+        std::printf("%s: ideal cone image redone for the default cones\n", room.name.c_str());
+        std::fflush(stdout);
+        return;
+    }
     cpu::ImageF odd, even;
     int batches = 0;
     double difference = 1.0;
@@ -198,17 +210,7 @@ int main(int argc, char** argv) {
                     std::printf("%s: cached reference is current\n", room.name.c_str());
                     continue;
                 }
-                if (referenceCurrent) {  // the default cones changed: only the ideal image is redone
-                    const scene::Scene s = scene::loadScene(room.gltf);
-                    const cpu::RayTracer rt(s);
-                    const auto cam = cpu::ReferenceCamera::from(
-                        *s.findCamera(manifest[room.name].value("camera", "front")), kPixels, kPixels);
-                    manifest[room.name]["ideal"] = idealFor(room, rt, cam);
-                    std::printf("%s: ideal cone image redone for the default cones\n", room.name.c_str());
-                    std::fflush(stdout);
-                } else {
-                    referenceFor(room, "front", manifest);
-                }
+                referenceFor(room, "front", manifest, referenceCurrent);
                 std::vector<unsigned char> bytes;
                 const std::string text = manifest.dump(1) + "\n";
                 bytes.assign(text.begin(), text.end());
