@@ -498,22 +498,20 @@ int runBench(const BenchOptions& o) {
     }
     if (o.count && costs.pixels > 0) {
         auto kind = [](const gi::TraceCosts::Kind& k) {
-            return nlohmann::json{{"steps", k.steps},
-                                  {"descents", k.descents},
-                                  {"levels_descended", k.levels},
-                                  {"octree_words", k.words},
-                                  {"texture_fetches", k.fetches}};
+            return nlohmann::json{
+                {"steps", k.steps},        {"descents", k.descents},       {"levels_descended", k.levels},
+                {"octree_words", k.words}, {"texture_fetches", k.fetches}, {"octree_samples", k.samples}};
         };
         j["counts_per_traced_pixel"] = {
             {"pixels", costs.pixels}, {"diffuse", kind(costs.diffuse)}, {"specular", kind(costs.specular)}};
         if (!o.common.quiet) {
-            std::printf("per traced pixel (%llu pixels)  %10s %10s %10s %12s %10s\n",
-                        static_cast<unsigned long long>(costs.pixels), "steps", "descents", "levels", "words",
-                        "fetches");
+            std::printf("per traced pixel (%llu pixels)  %10s %10s %10s %10s %12s %10s\n",
+                        static_cast<unsigned long long>(costs.pixels), "steps", "samples", "descents",
+                        "levels", "words", "fetches");
             for (const auto& [name, k] :
                  {std::pair{"diffuse", costs.diffuse}, std::pair{"specular", costs.specular}})
-                std::printf("  %-28s %10.1f %10.1f %10.1f %12.1f %10.1f\n", name, k.steps, k.descents,
-                            k.levels, k.words, k.fetches);
+                std::printf("  %-28s %10.1f %10.1f %10.1f %10.1f %12.1f %10.1f\n", name, k.steps, k.samples,
+                            k.descents, k.levels, k.words, k.fetches);
         }
     }
     if (!o.json.empty()) {

@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
     benchCmd->add_flag(
         "--count", bench.count,
         "after the timed frames, one frame with the trace's hardware-independent cost counters "
-        "(per traced pixel: steps, descents, levels descended, octree words, texture fetches)");
+        "(per traced pixel: steps, quadrilinear octree samples, descents, levels descended, "
+        "octree words, texture fetches)");
     benchCmd
         ->add_option(
             "--dispatch-times", bench.dispatchFrames,

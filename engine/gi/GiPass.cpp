@@ -148,6 +148,7 @@ void GiPass::readCosts() {
         k.levels = static_cast<double>(sum(first + gpu::kCountLevels)) / n;
         k.words = static_cast<double>(sum(first + gpu::kCountWords)) / n;
         k.fetches = static_cast<double>(sum(first + gpu::kCountFetches)) / n;
+        k.samples = static_cast<double>(sum(first + gpu::kCountSamples)) / n;
         return k;
     };
     costs_.diffuse = kind(gpu::kCountSlotDiffuse);

@@ -234,6 +234,7 @@ struct GiSettings {
 struct TraceCosts {
     struct Kind {
         double steps = 0, descents = 0, levels = 0, words = 0, fetches = 0;
+        double samples = 0;  // quadrilinear samples of the octree (kCountSamples)
     };
     std::uint64_t pixels = 0;  // traced pixels that hit a surface
     Kind diffuse, specular;

@@ -325,6 +325,7 @@ uint nearestLevel(float level) { return uint(floor(clamp(level, 0.0, float(octre
 // child tiles, not from look-ups. Each kind of level is a loop: llvmpipe runs what is written, and a loop no
 // lane enters costs little. Without SVOGI_LEVEL_BLEND, trilinear at the nearest level.
 Sample sampleOctree(vec3 p, float level, vec3 apex) {
+    SVOGI_TALLY(kCountSamples, 1);
 #if !SVOGI_LEVEL_BLEND
     uint nearest = nearestLevel(level);
     if (nearest >= octree.levels) return leafLevel(p, apex);

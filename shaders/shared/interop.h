@@ -517,7 +517,8 @@ SVOGI_CONST(uint, kCountDescents, 1u);    // node look-ups, each a descent from 
 SVOGI_CONST(uint, kCountLevels, 2u);      // levels those descents went down (dependent reads)
 SVOGI_CONST(uint, kCountWords, 3u);       // 32-bit words read from the octree's buffers
 SVOGI_CONST(uint, kCountFetches, 4u);     // texture fetches (the G-buffer; the octree is in buffers)
-SVOGI_CONST(uint, kCountKinds, 5u);
+SVOGI_CONST(uint, kCountSamples, 5u);  // quadrilinear samples (8 nodes looked up, two levels): 1 or 4 a step
+SVOGI_CONST(uint, kCountKinds, 6u);
 SVOGI_CONST(uint, kCountSlotDiffuse, 1u);                 // slots 1 .. kCountKinds: the diffuse cones
 SVOGI_CONST(uint, kCountSlotSpecular, 1u + kCountKinds);  // then the specular cone
 SVOGI_CONST(uint, kCountSlots, 1u + 2u * kCountKinds);

@@ -55,12 +55,21 @@ TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
         EXPECT_GT(k->levels, 0.0);
         EXPECT_LE(k->levels, k->descents * (6 - gpu::topMapLevel(6)));
         EXPECT_GT(k->words, k->descents + k->levels);
+        // Every march step takes a quadrilinear sample (four across a wide cone), and each looks up the 8
+        // nodes of its coarser level (inside the cube: a sample's nodes outside it are none, without a
+        // look-up).
+        EXPECT_GT(k->samples, 1.0);
+        EXPECT_LE(k->samples, k->steps * 4.0);
+        EXPECT_LE(k->samples * 4.0, k->descents);
     }
     EXPECT_DOUBLE_EQ(c.diffuse.fetches, 4.0);  // depth, normal, albedo, material
     EXPECT_DOUBLE_EQ(c.specular.fetches, 0.0);
     EXPECT_LT(c.specular.words, c.diffuse.words);
 
     const Traced narrow = trace(gi::Footprint::Narrow, true);
+    // One sample a march step (and one where a wall met close by ends the cone), against four on wide cones.
+    EXPECT_LT(narrow.costs.diffuse.samples, narrow.costs.diffuse.steps);
+    EXPECT_LT(narrow.costs.diffuse.samples * 1.5, c.diffuse.samples);
     EXPECT_LT(narrow.costs.diffuse.descents, c.diffuse.descents);
     EXPECT_LT(narrow.costs.diffuse.words, c.diffuse.words);
 }
@@ -78,6 +87,7 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
         // level's opacity may move by a step (none of the six 60-degree cones here; twelve 45-degree cones:
         // 383.04 against 383.08 steps).
         EXPECT_NEAR(n.steps, b.steps, 0.001 * b.steps) << "the march does not change";
+        EXPECT_NEAR(n.samples, b.samples, 0.001 * b.samples) << "nor do its samples";
         EXPECT_NEAR(n.descents, b.descents, 0.1 * b.descents);
         EXPECT_LT(n.words, 0.85 * b.words);
     }
@@ -92,7 +102,8 @@ TEST_F(TraceCost, TheNearestLevelAloneReadsFewerWords) {
 // (the skipped steps meet nothing), which the tracer's golden tests hold.
 TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
     const Traced counted = trace(gi::Footprint::Wide, true);
-    std::printf("cornell-sun 64^3: %.1f diffuse steps per traced pixel\n", counted.costs.diffuse.steps);
+    std::printf("cornell-sun 64^3: %.1f diffuse steps, %.1f samples per traced pixel\n",
+                counted.costs.diffuse.steps, counted.costs.diffuse.samples);
     EXPECT_LT(counted.costs.diffuse.steps, 200.0);
     EXPECT_GT(counted.costs.diffuse.steps, 60.0);
 }
