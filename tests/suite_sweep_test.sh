@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/suite-sweep.sh: the suite measured through the command line. Two rooms, one of each half, within
 # the bounds RoomSuite.HandfulOfRooms holds them to (tests/gpu/RoomSuiteTest.cpp); the held-out half only
-# when asked for; the sealed room's leak; one-line errors.
+# when asked for; the sealed room's leak; `svogi_suite ideal` against the cached ideal; one-line errors.
 set -u
 root=$1; build=$2
 sweep="$root/scripts/suite-sweep.sh"
@@ -40,6 +40,16 @@ sealed="$root/assets/scenes/sealed-room.gltf" tmp=$(mktemp -d)
 leak=$("$build/tests/svogi_suite" leak "$tmp/in.hdr" "$tmp/out.hdr" | sed -E 's/leak ([0-9.]+) %/\1/')
 rm -rf "$tmp"
 check "sealed room leaks $leak %, within 2 %" within "$leak" 2.0
+
+# svogi_suite ideal with the default cones gives the cached ideal image, bit for bit; a cone set it cannot lay
+# out is a one-line error.
+tmp=$(mktemp -d)
+"$build/tests/svogi_suite" ideal 9 12 45 "$tmp/ideal.hdr"
+same=$("$build/tests/svogi_suite" compare "$root/tests/suite/references/room-09-ideal.hdr" "$tmp/ideal.hdr")
+rm -rf "$tmp"
+check "ideal 9 12 45 is the cached room-09 ideal: $same" grep -q 'relative MAE 0.000, energy 1.00' <<<"$same"
+msg=$("$build/tests/svogi_suite" ideal 9 17 45 /dev/null 2>&1 >/dev/null); rc=$?
+check "ideal with 17 cones: $msg" test $rc -ne 0 -a "$(grep -c . <<<"$msg")" -eq 1
 
 msg=$(bash "$sweep" --build "$build" --rooms 23 2>&1 >/dev/null); rc=$?
 check "the held-out half only when asked: $msg" test $rc -eq 2 -a "$msg" = "suite-sweep.sh: no room of the tuning half among rooms 23"

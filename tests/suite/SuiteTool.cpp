@@ -11,6 +11,9 @@
 //                                         view over that of its outside's direct-diffuse view, in percent
 //   svogi_suite show OUT.png EXPOSURE IMAGE.hdr...   linear images x EXPOSURE, gamma 2.2, side by side at 2x
 //   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
+//   svogi_suite ideal SEED CONES APERTURE OUT.hdr   the ideal cone tracer's image of room SEED with another
+//                                         cone set (CONES cones of APERTURE degrees, as GiPass::coneSet lays
+//                                         them): the error floor of that set, without the voxels
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
 //
@@ -106,14 +109,18 @@ nlohmann::json readManifest(const std::filesystem::path& file) {
 }
 
 // The ideal cone tracer with the default cone set: the error floor of the cones themselves.
+cpu::ImageF idealImage(const cpu::RayTracer& rt, const cpu::ReferenceCamera& cam, int coneCount,
+                       float apertureDeg) {
+    std::vector<glm::vec4> cones(static_cast<size_t>(coneCount));
+    gi::GiPass::coneSet(coneCount, glm::radians(apertureDeg), cones.data());
+    return cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones, glm::radians(apertureDeg),
+                                        kIdealRaysPerCone);
+}
 nlohmann::json idealFor(const test::SuiteRoom& room, const cpu::RayTracer& rt,
                         const cpu::ReferenceCamera& cam) {
     const gi::GiSettings defaults;
-    std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
-    gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
     cpu::writeHdr(test::suiteReferenceDir() / (room.name + "-ideal.hdr"),
-                  cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones,
-                                               glm::radians(defaults.apertureDeg), kIdealRaysPerCone));
+                  idealImage(rt, cam, defaults.coneCount, defaults.apertureDeg));
     return {{"cones", defaults.coneCount},
             {"aperture_deg", defaults.apertureDeg},
             {"rays_per_cone", kIdealRaysPerCone}};
@@ -292,11 +299,28 @@ int main(int argc, char** argv) {
                 0.5 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
             return 0;
         }
-        std::fprintf(stderr,
-                     "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
-                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
-                     "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
-                     "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr...\n");
+        if (cmd == "ideal" && argc == 6) {  // SEED CONES APERTURE OUT.hdr: another cone set's ideal image
+            const int cones = std::stoi(argv[3]);
+            const float aperture = std::stof(argv[4]);
+            if (cones < 1 || cones > static_cast<int>(gpu::kMaxCones) ||
+                !(aperture > 0.0f && aperture < 180.0f))
+                throw std::runtime_error("ideal: CONES must be 1.." + std::to_string(gpu::kMaxCones) +
+                                         " and APERTURE between 0 and 180 degrees");
+            const auto room =
+                test::writeSuiteRoom(static_cast<std::uint32_t>(std::stoi(argv[2])),
+                                     std::filesystem::temp_directory_path() / "svogi-suite-rooms");
+            const scene::Scene s = scene::loadScene(room.gltf);
+            const cpu::RayTracer rt(s);
+            const auto cam = cpu::ReferenceCamera::from(*s.findCamera("front"), kPixels, kPixels);
+            cpu::writeHdr(argv[5], idealImage(rt, cam, cones, aperture));
+            return 0;
+        }
+        std::fprintf(
+            stderr,
+            "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
+            "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
+            "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
+            "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr... | ideal SEED CONES APERTURE OUT.hdr\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());
