@@ -148,7 +148,7 @@ void printRow(const RoomResult& r) {
 class RoomSuite : public test::GpuTest {};
 
 // The cache is what the generator and the reference tool make today: same rooms (file hash), two references
-// of each differ by at most 0.03, and the ideal cone image was traced with today's default cones.
+// of each differ by at most 0.03, and the ideal cone image was traced with today's default cones and rays.
 TEST_F(RoomSuite, CachedReferencesMatchTheGenerator) {
     for (std::uint32_t seed = 1; seed <= test::kSuiteRooms; ++seed) {
         const test::SuiteRoom room = test::writeSuiteRoom(seed, roomsDir());
@@ -163,6 +163,7 @@ TEST_F(RoomSuite, CachedReferencesMatchTheGenerator) {
         EXPECT_EQ(e.at("ideal").at("cones").get<int>(), defaults.coneCount)
             << room.name << ": ideal image of other cones, run scripts/suite-references.sh";
         EXPECT_EQ(e.at("ideal").at("aperture_deg").get<float>(), defaults.apertureDeg) << room.name;
+        EXPECT_EQ(e.at("ideal").at("rays_per_cone").get<int>(), test::kSuiteIdealRaysPerCone) << room.name;
     }
 }
 

@@ -11,9 +11,11 @@
 //                                         view over that of its outside's direct-diffuse view, in percent
 //   svogi_suite show OUT.png EXPOSURE IMAGE.hdr...   linear images x EXPOSURE, gamma 2.2, side by side at 2x
 //   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
-//   svogi_suite ideal SEED CONES APERTURE OUT.hdr   the ideal cone tracer's image of room SEED with another
-//                                         cone set (CONES cones of APERTURE degrees, as GiPass::coneSet lays
-//                                         them): the error floor of that set, without the voxels
+//   svogi_suite ideal SEED CONES APERTURE OUT.hdr [RAYS]   the ideal cone tracer's image of room SEED with
+//                                         another cone set (CONES cones of APERTURE degrees, as
+//                                         GiPass::coneSet lays them) and RAYS rays per cone (the cache's 256
+//                                         unless told): the error of that set without the voxels, plus its
+//                                         own noise
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
 //
@@ -43,7 +45,7 @@ constexpr int kPixels = 128;
 constexpr int kBatchSamples = 1024;
 constexpr int kMaxBatches = 32;
 constexpr double kSeedDifference = 0.03;
-constexpr int kIdealRaysPerCone = 256;
+constexpr int kIdealRaysPerCone = test::kSuiteIdealRaysPerCone;
 // Names the CPU estimator (engine/cpu/RayTracer.cpp): a cached reference of another estimator is redone.
 constexpr const char* kEstimator = "mis cosine + sub-triangle area, stratified, v1";
 
@@ -110,11 +112,11 @@ nlohmann::json readManifest(const std::filesystem::path& file) {
 
 // The ideal cone tracer with the default cone set: the error floor of the cones themselves.
 cpu::ImageF idealImage(const cpu::RayTracer& rt, const cpu::ReferenceCamera& cam, int coneCount,
-                       float apertureDeg) {
+                       float apertureDeg, int raysPerCone = kIdealRaysPerCone) {
     std::vector<glm::vec4> cones(static_cast<size_t>(coneCount));
     gi::GiPass::coneSet(coneCount, glm::radians(apertureDeg), cones.data());
     return cpu::renderIdealConeIndirect(rt, cam, kPixels, kPixels, cones, glm::radians(apertureDeg),
-                                        kIdealRaysPerCone);
+                                        raysPerCone);
 }
 nlohmann::json idealFor(const test::SuiteRoom& room, const cpu::RayTracer& rt,
                         const cpu::ReferenceCamera& cam) {
@@ -147,7 +149,7 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
     const auto cam = cpu::ReferenceCamera::from(*view, kPixels, kPixels);
     if (idealOnly) {
         manifest[room.name]["ideal"] = idealFor(room, rt, cam);
-        std::printf("%s: ideal cone image redone for the default cones\n", room.name.c_str());
+        std::printf("%s: ideal cone image redone for the default cones and rays\n", room.name.c_str());
         std::fflush(stdout);
         return;
     }
@@ -299,9 +301,11 @@ int main(int argc, char** argv) {
                 0.5 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
             return 0;
         }
-        if (cmd == "ideal" && argc == 6) {  // SEED CONES APERTURE OUT.hdr: another cone set's ideal image
+        if (cmd == "ideal" && (argc == 6 || argc == 7)) {  // SEED CONES APERTURE OUT.hdr [RAYS]
             const int cones = std::stoi(argv[3]);
             const float aperture = std::stof(argv[4]);
+            const int rays = argc == 7 ? std::stoi(argv[6]) : kIdealRaysPerCone;
+            if (rays < 1) throw std::runtime_error("ideal: RAYS must be at least 1");
             if (cones < 1 || cones > static_cast<int>(gpu::kMaxCones) ||
                 !(aperture > 0.0f && aperture < 180.0f))
                 throw std::runtime_error("ideal: CONES must be 1.." + std::to_string(gpu::kMaxCones) +
@@ -312,15 +316,15 @@ int main(int argc, char** argv) {
             const scene::Scene s = scene::loadScene(room.gltf);
             const cpu::RayTracer rt(s);
             const auto cam = cpu::ReferenceCamera::from(*s.findCamera("front"), kPixels, kPixels);
-            cpu::writeHdr(argv[5], idealImage(rt, cam, cones, aperture));
+            cpu::writeHdr(argv[5], idealImage(rt, cam, cones, aperture, rays));
             return 0;
         }
-        std::fprintf(
-            stderr,
-            "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
-            "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
-            "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
-            "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr... | ideal SEED CONES APERTURE OUT.hdr\n");
+        std::fprintf(stderr,
+                     "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
+                     "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
+                     "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
+                     "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr... | ideal SEED CONES APERTURE "
+                     "OUT.hdr [RAYS]\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());

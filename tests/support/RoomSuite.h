@@ -19,6 +19,9 @@ inline constexpr int kSuiteRooms = 32;
 inline constexpr int kSuiteTuningRooms = 16;  // seeds 1 .. 16; the rest are held out
 inline constexpr std::uint32_t kSuiteFirstSealedSeed = 101;
 inline constexpr int kSuiteSealedRooms = 4;
+// Rays per cone of the cached ideal cone images: at 256 their own noise put 0.02-0.04 on a room's figure
+// (room-01 0.171 at 256, 0.145 at 1024; docs/quality.md, "The ideal's own noise").
+inline constexpr int kSuiteIdealRaysPerCone = 1024;
 
 inline bool isHeldOut(std::uint32_t seed) {
     return seed > static_cast<std::uint32_t>(kSuiteTuningRooms);
