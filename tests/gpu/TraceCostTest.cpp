@@ -56,8 +56,7 @@ TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
         EXPECT_LE(k->levels, k->descents * (6 - gpu::topMapLevel(6)));
         EXPECT_GT(k->words, k->descents + k->levels);
         // Every march step takes a quadrilinear sample (four across a wide cone), and each looks up the 8
-        // nodes of its coarser level (inside the cube: a sample's nodes outside it are none, without a
-        // look-up).
+        // nodes of its coarser level that lie inside the cube (none for those outside): here at least half.
         EXPECT_GT(k->samples, 1.0);
         EXPECT_LE(k->samples, k->steps * 4.0);
         EXPECT_LE(k->samples * 4.0, k->descents);

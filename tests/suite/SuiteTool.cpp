@@ -13,9 +13,9 @@
 //   svogi_suite noise SEED SAMPLES        how far two references of one room differ at SAMPLES per pixel
 //   svogi_suite ideal SEED CONES APERTURE OUT.hdr [RAYS]   the ideal cone tracer's image of room SEED with
 //                                         another cone set (CONES cones of APERTURE degrees, as
-//                                         GiPass::coneSet lays them) and RAYS rays per cone (the cache's 256
-//                                         unless told): the error of that set without the voxels, plus its
-//                                         own noise
+//                                         GiPass::coneSet lays them) and RAYS rays per cone (the cache's
+//                                         1,024 unless told): the error of that set without the voxels, plus
+//                                         its own noise
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
 //
@@ -110,7 +110,8 @@ nlohmann::json readManifest(const std::filesystem::path& file) {
     return nlohmann::json::parse(in);
 }
 
-// The ideal cone tracer with the default cone set: the error floor of the cones themselves.
+// The ideal cone tracer's image with a cone set laid out as the GPU's: the error of those cones themselves
+// (idealFor: the default set's, into the cache).
 cpu::ImageF idealImage(const cpu::RayTracer& rt, const cpu::ReferenceCamera& cam, int coneCount,
                        float apertureDeg, int raysPerCone = kIdealRaysPerCone) {
     std::vector<glm::vec4> cones(static_cast<size_t>(coneCount));
@@ -315,7 +316,9 @@ int main(int argc, char** argv) {
                                      std::filesystem::temp_directory_path() / "svogi-suite-rooms");
             const scene::Scene s = scene::loadScene(room.gltf);
             const cpu::RayTracer rt(s);
-            const auto cam = cpu::ReferenceCamera::from(*s.findCamera("front"), kPixels, kPixels);
+            const scene::Camera* front = s.findCamera("front");
+            if (!front) throw std::runtime_error(room.gltf.string() + ": no camera 'front'");
+            const auto cam = cpu::ReferenceCamera::from(*front, kPixels, kPixels);
             cpu::writeHdr(argv[5], idealImage(rt, cam, cones, aperture, rays));
             return 0;
         }
