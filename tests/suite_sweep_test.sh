@@ -50,6 +50,8 @@ rm -rf "$tmp"
 check "ideal 9 12 45 is the cached room-09 ideal: $same" grep -q 'relative MAE 0.000, energy 1.00' <<<"$same"
 msg=$("$build/tests/svogi_suite" ideal 9 17 45 /dev/null 2>&1 >/dev/null); rc=$?
 check "ideal with 17 cones: $msg" test $rc -ne 0 -a "$(grep -c . <<<"$msg")" -eq 1
+msg=$("$build/tests/svogi_suite" ideal 9 12x 45 /dev/null 2>&1 >/dev/null); rc=$?
+check "ideal with 12x cones: $msg" test $rc -ne 0 -a "$msg" = "svogi_suite: CONES '12x' is not a whole number"
 
 msg=$(bash "$sweep" --build "$build" --rooms 23 2>&1 >/dev/null); rc=$?
 check "the held-out half only when asked: $msg" test $rc -eq 2 -a "$msg" = "suite-sweep.sh: no room of the tuning half among rooms 23"

@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -188,6 +189,44 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
     std::fflush(stdout);
 }
 
+// A whole-number or decimal argument, or a one-line error naming it ("12x" and "" are not numbers).
+int intArg(const char* arg, const char* what) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+        v = std::stoi(arg, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || arg[used] != '\0')
+        throw std::runtime_error(std::string(what) + " '" + arg + "' is not a whole number");
+    return v;
+}
+float floatArg(const char* arg, const char* what) {
+    std::size_t used = 0;
+    float v = 0.0f;
+    try {
+        v = std::stof(arg, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || arg[used] != '\0' || !std::isfinite(v))
+        throw std::runtime_error(std::string(what) + " '" + arg + "' is not a number");
+    return v;
+}
+
+// Room SEED written to a scratch folder, for the commands that trace one room by itself.
+test::SuiteRoom scratchRoom(const char* seed) {
+    return test::writeSuiteRoom(static_cast<std::uint32_t>(intArg(seed, "SEED")),
+                                std::filesystem::temp_directory_path() / "svogi-suite-rooms");
+}
+// The suite's view of a room: its front camera at the references' size.
+cpu::ReferenceCamera frontCamera(const scene::Scene& s, const std::filesystem::path& file) {
+    const scene::Camera* front = s.findCamera("front");
+    if (!front) throw std::runtime_error(file.string() + ": no camera 'front'");
+    return cpu::ReferenceCamera::from(*front, kPixels, kPixels);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,8 +245,8 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (cmd == "references" && (argc == 2 || argc == 4)) {
-            const int first = argc == 4 ? std::stoi(argv[2]) : 1,
-                      last = argc == 4 ? std::stoi(argv[3]) : test::kSuiteRooms;
+            const int first = argc == 4 ? intArg(argv[2], "FIRST") : 1,
+                      last = argc == 4 ? intArg(argv[3], "LAST") : test::kSuiteRooms;
             const auto tmp = std::filesystem::temp_directory_path() / "svogi-suite-rooms";
             const auto manifestFile = test::suiteReferenceDir() / "manifest.json";
             for (int seed = first; seed <= last; ++seed) {
@@ -269,7 +308,7 @@ int main(int argc, char** argv) {
         if (cmd == "show" && argc >= 5) {  // OUT.png EXPOSURE IMAGE.hdr...: side by side, gamma 2.2, 2x
             std::vector<cpu::Image8> images;
             for (int i = 4; i < argc; ++i)
-                images.push_back(cpu::toDisplay(cpu::readHdr(argv[i]), std::stof(argv[3])));
+                images.push_back(cpu::toDisplay(cpu::readHdr(argv[i]), floatArg(argv[3], "EXPOSURE")));
             cpu::writePng(argv[2], cpu::sideBySide(images, 2));
             return 0;
         }
@@ -279,18 +318,16 @@ int main(int argc, char** argv) {
             const auto* camera = s.findCamera(argv[3]);
             if (!camera) throw std::runtime_error(std::string(argv[2]) + ": no camera " + argv[3]);
             const auto cam = cpu::ReferenceCamera::from(*camera, kPixels, kPixels);
-            cpu::writeHdr(argv[5],
-                          cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {std::stoi(argv[4]), 1}));
+            cpu::writeHdr(argv[5], cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels,
+                                                              {intArg(argv[4], "SAMPLES"), 1}));
             return 0;
         }
         if (cmd == "noise" && argc == 4) {  // how far two references of one room differ at SAMPLES
-            const auto room =
-                test::writeSuiteRoom(static_cast<std::uint32_t>(std::stoi(argv[2])),
-                                     std::filesystem::temp_directory_path() / "svogi-suite-rooms");
+            const auto room = scratchRoom(argv[2]);
             const scene::Scene s = scene::loadScene(room.gltf);
             const cpu::RayTracer rt(s);
-            const auto cam = cpu::ReferenceCamera::from(*s.findCamera("front"), kPixels, kPixels);
-            const int samples = std::stoi(argv[3]);
+            const auto cam = frontCamera(s, room.gltf);
+            const int samples = intArg(argv[3], "SAMPLES");
             const auto start = std::chrono::steady_clock::now();
             const auto a = cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {samples, 1});
             const auto b = cpu::renderIndirectDiffuse(rt, cam, kPixels, kPixels, {samples, 2});
@@ -303,23 +340,18 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (cmd == "ideal" && (argc == 6 || argc == 7)) {  // SEED CONES APERTURE OUT.hdr [RAYS]
-            const int cones = std::stoi(argv[3]);
-            const float aperture = std::stof(argv[4]);
-            const int rays = argc == 7 ? std::stoi(argv[6]) : kIdealRaysPerCone;
+            const int cones = intArg(argv[3], "CONES");
+            const float aperture = floatArg(argv[4], "APERTURE");
+            const int rays = argc == 7 ? intArg(argv[6], "RAYS") : kIdealRaysPerCone;
             if (rays < 1) throw std::runtime_error("ideal: RAYS must be at least 1");
             if (cones < 1 || cones > static_cast<int>(gpu::kMaxCones) ||
                 !(aperture > 0.0f && aperture < 180.0f))
                 throw std::runtime_error("ideal: CONES must be 1.." + std::to_string(gpu::kMaxCones) +
                                          " and APERTURE between 0 and 180 degrees");
-            const auto room =
-                test::writeSuiteRoom(static_cast<std::uint32_t>(std::stoi(argv[2])),
-                                     std::filesystem::temp_directory_path() / "svogi-suite-rooms");
+            const auto room = scratchRoom(argv[2]);
             const scene::Scene s = scene::loadScene(room.gltf);
             const cpu::RayTracer rt(s);
-            const scene::Camera* front = s.findCamera("front");
-            if (!front) throw std::runtime_error(room.gltf.string() + ": no camera 'front'");
-            const auto cam = cpu::ReferenceCamera::from(*front, kPixels, kPixels);
-            cpu::writeHdr(argv[5], idealImage(rt, cam, cones, aperture, rays));
+            cpu::writeHdr(argv[5], idealImage(rt, frontCamera(s, room.gltf), cones, aperture, rays));
             return 0;
         }
         std::fprintf(stderr,
