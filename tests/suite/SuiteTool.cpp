@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "cpu/Image.h"
 #include "cpu/RayTracer.h"
@@ -189,30 +190,30 @@ void referenceFor(const test::SuiteRoom& room, const std::string& camera, nlohma
     std::fflush(stdout);
 }
 
-// A whole-number or decimal argument, or a one-line error naming it ("12x" and "" are not numbers).
-int intArg(const char* arg, const char* what) {
+// A whole-number (int) or finite decimal (float) argument, or a one-line error naming it ("12x" and "" are
+// not numbers).
+template <typename T>
+T numberArg(const char* arg, const char* what) {
     std::size_t used = 0;
-    int v = 0;
+    T v{};
     try {
-        v = std::stoi(arg, &used);
+        if constexpr (std::is_same_v<T, int>)
+            v = std::stoi(arg, &used);
+        else
+            v = std::stof(arg, &used);
     } catch (const std::exception&) {
         used = 0;
     }
-    if (used == 0 || arg[used] != '\0')
-        throw std::runtime_error(std::string(what) + " '" + arg + "' is not a whole number");
+    if (used == 0 || arg[used] != '\0' || !std::isfinite(static_cast<float>(v)))
+        throw std::runtime_error(std::string(what) + " '" + arg + "' is not a " +
+                                 (std::is_same_v<T, int> ? "whole number" : "number"));
     return v;
 }
+int intArg(const char* arg, const char* what) {
+    return numberArg<int>(arg, what);
+}
 float floatArg(const char* arg, const char* what) {
-    std::size_t used = 0;
-    float v = 0.0f;
-    try {
-        v = std::stof(arg, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || arg[used] != '\0' || !std::isfinite(v))
-        throw std::runtime_error(std::string(what) + " '" + arg + "' is not a number");
-    return v;
+    return numberArg<float>(arg, what);
 }
 
 // Room SEED written to a scratch folder, for the commands that trace one room by itself.
