@@ -246,6 +246,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     c.stopAtWall = settings.stopAtWall ? 1u : 0u;
     c.wallTransmittance = settings.wallTransmittance;
     c.wallMargin = settings.wallMargin;
+    c.wallFill = settings.wallFill ? 1u : 0u;
     c.pixelScale = static_cast<std::uint32_t>(scale);
     c.footprint = static_cast<std::uint32_t>(settings.footprint);
     c.nearField = settings.nearField ? 1u : 0u;

@@ -39,6 +39,7 @@ struct GiSettings {
     bool stopAtWall = true;
     float wallTransmittance = 0.5f;
     float wallMargin = 1.25f;
+    bool wallFill = true;
     float minSpecularApertureDeg = 6.0f;
     float diffuseStrength = 1.0f;
     float specularStrength = 1.0f;
@@ -47,7 +48,7 @@ struct GiSettings {
     bool punctualShadowInjection = true;
     float injectionNormalOffset = 1.0f;
     bool dropEnclosedEmitters = true;
-    bool facesMeanIrradiance = false;
+    bool facesMeanIrradiance = true;
 
     static constexpr auto fields() {
         using S = GiSettings;
@@ -174,6 +175,14 @@ struct GiSettings {
                  .min = 1,
                  .max = 4,
                  .cli = "wall-margin"}),
+            field<&S::wallFill>(
+                {.key = "wall_fill",
+                 .label = "fill from the wall",
+                 .help =
+                     "a cone stopped at a wall takes the opacity its march left open from the wall as the "
+                     "octree shows it at the cone's width (the march under-occludes a wall one node thick); "
+                     "off: that part stays dark",
+                 .cli = "wall-fill"}),
             field<&S::minSpecularApertureDeg>({.key = "min_specular_aperture_deg",
                                                .label = "min specular aperture",
                                                .help = "narrowest specular cone",
@@ -222,8 +231,9 @@ struct GiSettings {
                  .label = "faces' mean irradiance",
                  .help =
                      "a voxel of several faces (a box's edge) gets the mean of their irradiance, not that of "
-                     "their mean normal (1.4 times as much on an edge): more accurate in sunlit rooms, and "
-                     "darker (docs/quality.md)",
+                     "their mean normal (1.4 times as much on an edge, whose sunlit outside then shines "
+                     "through coarse nodes into the room): off, sunlit rooms are brighter and less accurate "
+                     "(docs/quality.md)",
                  .cli = "faces-mean-irradiance"}),
         };
     }

@@ -92,7 +92,7 @@ void main() {
 
     ConeMarch march = ConeMarch(cone.maxDistance, cone.stepFactor, startDist, cone.aoDistance, cone.stopAtWall != 0u,
                                 cone.wallTransmittance, cone.wallMargin, cone.footprint == kFootprintWide,
-                                cone.nearField != 0u, cone.clipBehind != 0u);
+                                cone.nearField != 0u, cone.clipBehind != 0u, cone.wallFill != 0u);
     vec3 gathered = vec3(0.0);
     float occlusion = 0.0;
     for (uint i = 0u; i < cone.coneCount; ++i) {

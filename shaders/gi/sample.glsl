@@ -529,6 +529,7 @@ struct ConeMarch {
     bool wideFootprint;       // four samples across wide cones
     bool nearField;           // probe the first voxel from the surface point itself
     bool clipBehind;          // weigh nodes by their share in front of the receiver's plane (SVOGI_TRILINEAR)
+    bool wallFill;            // a walled cone takes what its march left open from the wall it stopped at
 };
 
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
@@ -611,6 +612,22 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         Sample s = sampleOctree(origin + dir * hit, L, origin);
         if (s.opacity > 0.0) color += (1.0 - alpha) * s.radiance / s.opacity;
         alpha = 1.0;
+    } else if (walled && m.wallFill && alpha < 0.99) {
+        // A wider cone stopped at a wall sees the wall in what its march left open: the march under-occludes a
+        // wall one node thick (its trilinear ramp composites to 0.75-1.0 of it), and what lies there is the
+        // wall, not darkness (the sunlit rooms' deficit, docs/quality.md, "The wall fill"). The wall as the
+        // octree shows it at the cone's width, half a node past the hit, with the clip and the entry-side
+        // test; only the opacity the march has not gathered yet, in the wall's colour, so that a small bright
+        // panel the march has already seen is not counted again.
+        float nodeSize = max(leaf, tanHalf * hit);
+        gClipBehind = m.clipBehind;
+        gEntrySide = SVOGI_ENTRY_SIDE != 0;
+        Sample s = sampleOctree(origin + dir * (hit + 0.5 * nodeSize), L - log2(nodeSize / leaf), origin);
+        gClipBehind = gEntrySide = false;
+        if (s.opacity > alpha) {
+            color += (s.opacity - alpha) * s.radiance / s.opacity;
+            alpha = s.opacity;
+        }
     }
     if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
     return ConeResult(color, aoAlpha);

@@ -540,6 +540,8 @@ struct ConeParams {
     uint nearField;             // 0/1: probe the first voxel from the surface point itself
     uint clipBehind;            // 0/1: weigh nodes by their share in front of the receiver's plane
     uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread trace), not the whole grid
+    uint wallFill;              // 0/1: a walled cone fills what its march left open from that wall
+    uint _pad0, _pad1, _pad2;   // std140: the cones start on 16 bytes
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
@@ -549,7 +551,7 @@ static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof
               sizeof(LeafSums) == 16 && sizeof(LeafEmissionSums) == 16);
 // Sizes, and the offsets where std140/std430 align a vec3 or vec4 to 16 bytes.
 static_assert(sizeof(OctreeParams) == 64);
-static_assert(sizeof(ConeParams) == 4 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 64);
+static_assert(sizeof(ConeParams) == 5 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 80);
 static_assert(sizeof(InjectParams) == 20);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
 static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96);

@@ -3,8 +3,9 @@
 //
 // The targets (#10): a relative mean absolute error of at most 0.25 in both Cornell rooms and a sealed-room
 // leak of at most 1.5 %, at the default cones (12 x 45 degrees; docs/quality.md has the figures). Measured
-// 2026-12-24: cornell-sun 0.222, cornell-emissive 0.2502, just over its target (kEmissiveMaeBound), sealed
-// room 1.30 %; with the 6 x 60 degree cones before: 0.284, 0.283 and 1.84 %. cornell-emissive needs both the
+// 2026-12-24, later, with the faces' mean irradiance and the wall fill: cornell-sun 0.231, cornell-emissive
+// 0.2486, sealed room 1.28 % (before them 0.222, 0.2502, just over its target, and 1.30 %; with the 6 x 60
+// degree cones before that: 0.284, 0.283 and 1.84 %). cornell-emissive needs both the
 // wide footprint and the near-field probe to come near its target (6 x 60 degree cones, 2026-12-15: 0.296;
 // 0.328 without the probe, 0.398 with the narrow footprint).
 #include <gtest/gtest.h>
@@ -25,7 +26,6 @@ const std::filesystem::path kScenes = std::filesystem::path(SVOGI_SOURCE_DIR) / 
 constexpr int kPixels = 128;
 constexpr int kReferenceSamples = 1024;
 constexpr double kMaeTarget = 0.25;
-constexpr double kEmissiveMaeBound = 0.26;  // the target missed by 0.0002: docs/quality.md says so
 constexpr double kLeakBound = 0.015;
 constexpr double kEnergyBound = 0.30;  // |mean(gpu) / mean(reference) - 1|; cornell-sun carries 0.81
 
@@ -82,17 +82,18 @@ TEST_F(IndirectAccuracy, CornellEmissiveAgainstReference) {
     const auto c = compareIndirect("cornell-emissive.gltf", "front");
     saveSideBySide("cornell-emissive", c.gpu, c.ref);
     std::printf(
-        "cornell-emissive indirect-diffuse at 128^3: relative MAE %.3f (gpu mean %.4f, reference mean "
+        "cornell-emissive indirect-diffuse at 128^3: relative MAE %.4f (gpu mean %.4f, reference mean "
         "%.4f)\n",
         c.mae, cpu::meanValue(c.gpu, 1), cpu::meanValue(c.ref, 1));
-    EXPECT_LE(c.mae, kEmissiveMaeBound);
+    EXPECT_LE(c.mae, kMaeTarget);
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, kEnergyBound) << "indirect energy";
 }
 
 // The nearest level alone (--level-blend off, the faster setting that `view` takes on llvmpipe): further from
-// the reference than the blend (12 x 45 degree cones: cornell-sun 0.245 against 0.222, cornell-emissive 0.258
-// against 0.250; 6 x 60: 0.300 against 0.268, 0.340 against 0.296), within a bound that a broken level choice
-// (a level off by one) would leave.
+// the reference than the blend (12 x 45 degree cones: cornell-sun 0.247 against 0.231, cornell-emissive 0.255
+// against 0.249, 2026-12-24, later; 0.245 against 0.222 and 0.258 against 0.250 before the wall fill; 6 x 60:
+// 0.300 against 0.268, 0.340 against 0.296), within a bound that a broken level choice (a level off by one)
+// would leave.
 TEST_F(IndirectAccuracy, TheNearestLevelAloneStaysNearTheReference) {
     for (const char* file : {"cornell-sun.gltf", "cornell-emissive.gltf"}) {
         const scene::Scene s = scene::loadScene(kScenes / file);
@@ -122,7 +123,8 @@ TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
 
 // A 512^3 tree has three levels below its top map, one more than every other test's: the trace compiled for
 // that depth must reach its leaves (with the two steps of a 256^3 tree's program it read interior nodes as
-// leaves: MAE 0.543). 0.257 with the 12 x 45 degree cones (0.301 with 6 x 60).
+// leaves: MAE 0.543). 0.251 with the 12 x 45 degree cones and the wall fill (0.257 before it; 0.301 with 6 x
+// 60).
 constexpr double kDeepTreeMaeBound = 0.30;
 TEST_F(IndirectAccuracy, ADeeperTreeIsTracedThroughItsLevels) {
     const auto c = compareIndirect("cornell-sun.gltf", "front", 0, 0.0f, 9);

@@ -28,27 +28,29 @@ struct HandfulBound {
     double mae;
 };
 // Rooms of both halves and every lighting kind: their relative MAE with the default 12 x 45 degree cones
-// (docs/quality.md, "Twelve cones") plus 0.05, or less where a bound is to catch one change. In brackets: the
+// (docs/quality.md, "Twelve cones") plus 0.05, or less where a bound is to catch one change; after the arrow,
+// with the faces' mean irradiance and the wall fill (the default since 2026-12-24, later). In brackets: the
 // figure with 6 x 60 degree cones and the clip by the share in front, then with the all-or-nothing clip,
 // before the near field's tilted and side probes, and when the suite was made (2026-12-15). Room 10's wall
 // beside a low strip light is what those probes are for: it failed without either with six cones (0.509;
 // 0.411 with the tilted probe alone). Room 16 failed with six cones and the probe's leaves opaque from every
-// side (0.451), which its bound no longer separates from today's 0.445; Shaders.ALeafIsAsOpaqueAsTheRay-
-// CrossesItsSurface catches that change. Room 11, whose floor panel stands in the nodes that straddle the
-// floor, failed with the all-or-nothing clip (0.404).
+// side (0.451), which its bound no longer separates from today's 0.426 (0.445 before the wall fill);
+// Shaders.ALeafIsAsOpaqueAsTheRay- CrossesItsSurface catches that change. Room 11, whose floor panel stands
+// in the nodes that straddle the floor, failed with the all-or-nothing clip (0.404).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.24},   // tuning: sun through the ceiling and a wall strip, 0.193 (0.204; 0.196, 0.208, 0.221)
-    {9, 0.36},   // tuning: ceiling panel, 0.312 (0.268; 0.282, 0.334, 0.331)
-    {10, 0.34},  // tuning: a strip low on the back wall, 0.287 (0.306; 0.326, 0.531, 0.512)
-    {11, 0.37},  // tuning: floor panel, 0.320 (0.347; 0.404, 0.392, 0.508)
-    {16, 0.50},  // tuning: a strip low on the left wall, 0.445 (0.420; 0.438, 0.509, 0.512)
-    {18, 0.27},  // held out: sun through the ceiling and a wall strip, 0.220 (0.242; 0.241, 0.257, 0.299)
-    {20, 0.27},  // held out: sun through a wall opening, 0.214 (0.261; 0.299, 0.307, 0.383)
-    {22, 0.29},  // held out: wall strip, 0.242 (0.235; 0.255, 0.334, 0.336)
-    {23, 0.27},  // held out: floor panel, 0.217 (0.266; 0.239, 0.269, 0.273)
+    {6, 0.24},   // tuning: sun, ceiling opening, wall strip, 0.193 -> 0.183 (0.204; 0.196, 0.208, 0.221)
+    {9, 0.36},   // tuning: ceiling panel, 0.312 -> 0.315 (0.268; 0.282, 0.334, 0.331)
+    {10, 0.34},  // tuning: a strip low on the back wall, 0.287 -> 0.298 (0.306; 0.326, 0.531, 0.512)
+    {11, 0.37},  // tuning: floor panel, 0.320 -> 0.319 (0.347; 0.404, 0.392, 0.508)
+    {16, 0.50},  // tuning: a strip low on the left wall, 0.445 -> 0.426 (0.420; 0.438, 0.509, 0.512)
+    {18, 0.27},  // held out: sun, ceiling opening, wall strip, 0.220 -> 0.206 (0.242; 0.241, 0.257, 0.299)
+    {20, 0.27},  // held out: sun through a wall opening, 0.214 -> 0.221 (0.261; 0.299, 0.307, 0.383)
+    {22, 0.29},  // held out: wall strip, 0.242 -> 0.245 (0.235; 0.255, 0.334, 0.336)
+    {23, 0.27},  // held out: floor panel, 0.217 -> 0.204 (0.266; 0.239, 0.269, 0.273)
 };
-// The issue's target, which the sealed room and the four sealed variants meet with the default cones: 0.52 -
-// 1.30 % (1.84 % and 0.75 - 2.32 % with 6 x 60 degree cones; docs/quality.md).
+// The issue's target, which the sealed room and the four sealed variants meet with the default cones: 0.50 -
+// 1.37 % (0.52 - 1.30 % before the wall fill; 1.84 % and 0.75 - 2.32 % with 6 x 60 degree cones;
+// docs/quality.md).
 constexpr double kSealedLeakBound = 0.015;
 
 const nlohmann::json& manifest() {
@@ -234,10 +236,12 @@ TEST_F(RoomSuite, NoWallMarginMeetsTheLeakTarget) {
 }
 
 // The planar leaf model takes out much of the light that the blended one lets in from a sunlit outside
-// (docs/quality.md: the suite's sunlit rooms, held out too). Tuning room-14, sun through the back wall:
-// 0.456 -> 0.362, energy 1.16 -> 0.93 (before the entry-side test: 0.782 -> 0.664, 1.50 -> 1.30).
+// (docs/quality.md: the suite's sunlit rooms, held out too). Tuning room-14, sun through the back wall: 0.456
+// -> 0.362, energy 1.16 -> 0.93 (before the entry-side test: 0.782 -> 0.664, 1.50 -> 1.30). Blended leaves
+// lit by their mean normal, as before the faces' mean irradiance (the default since 2026-12-24, which takes
+// out most of the same light: the next test), so that this one sees the leaf model alone.
 TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
-    const RoomResult blended = measureRoom(14);
+    const RoomResult blended = measureRoom(14, voxel::LeafModel::Blended, {.facesMeanIrradiance = false});
     const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar);
     printRow(blended);
     printRow(planar);
@@ -246,19 +250,34 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
     EXPECT_GT(planar.energy, 0.85);
 }
 
-// The faces' mean irradiance (--faces-mean-irradiance, off by default): a box edge's voxel lit by the mean of
-// its two faces' irradiance, not by that of their normalized mean normal, which gave it 1.41 times their
-// light. Tuning room-07's roof is four boxes around a sunlit opening, whose edges and seams shone into the
-// room: 0.410 (energy 1.17) by the mean normal, 0.306 (0.98) by the faces' mean (docs/quality.md, "The clip
-// by the share in front", where the held-out half says why it is not the default yet).
+// The faces' mean irradiance (--faces-mean-irradiance, on by default since 2026-12-24): a box edge's voxel
+// lit by the mean of its two faces' irradiance, not by that of their normalized mean normal, which gave it
+// 1.41 times their light. Tuning room-07's roof is four boxes around a sunlit opening, whose edges and seams
+// shone into the room: 0.386 (energy 1.17) by the mean normal, 0.290 (1.01) by the faces' mean, with the wall
+// fill off (docs/quality.md, "The faces' mean irradiance and the wall fill").
 TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
-    const RoomResult normal = measureRoom(7);
-    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, {.facesMeanIrradiance = true});
+    const RoomResult normal =
+        measureRoom(7, voxel::LeafModel::Blended, {.wallFill = false, .facesMeanIrradiance = false});
+    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, {.wallFill = false});
     printRow(normal);
     printRow(faces);
     EXPECT_LT(faces.mae, normal.mae - 0.05);
     EXPECT_LT(faces.energy, normal.energy - 0.1);
     EXPECT_GT(faces.energy, 0.85);
+}
+
+// The wall fill (--wall-fill, on by default since 2026-12-24): a cone stopped at a wall takes the opacity its
+// march left open from the wall itself, where it had stayed dark. Tuning room-12 (the sun through the ceiling
+// and a strip low on the right wall): 0.313 (energy 0.83) without, 0.277 (0.87) with it. It fails when the
+// fill is lost, and when it counts again what the march saw (the room then overshoots).
+TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
+    const RoomResult without = measureRoom(12, voxel::LeafModel::Blended, {.wallFill = false});
+    const RoomResult with = measureRoom(12);
+    printRow(without);
+    printRow(with);
+    EXPECT_LT(with.mae, without.mae - 0.02);
+    EXPECT_GT(with.energy, without.energy + 0.02);
+    EXPECT_LT(with.energy, 1.0);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
