@@ -97,5 +97,17 @@ grep -q '"pose"' "$out/bench-pose.json" || { echo "FAIL bench --animate --pose g
 expect_error "--add a missing file" "nope.gltf" render "$scene" --add "$out/nope.gltf" --out "$out/x.png" --log-level warn
 expect_error "--add a bad placement" "is not X,Y,Z" render "$scene" --add "$moving@1,2" --out "$out/x.png"
 expect_error "--add a bad scale" "scale is not a finite number > 0" render "$scene" --add "$moving@1,2,3,-1" --out "$out/x.png"
+# --probe X,Y prints one pixel's cones: a row per diffuse cone and one for the specular cone.
+probe=$("$svogi" render "$scene" --size 32x32 --resolution 32 --probe 16,28 --out "$out/probe.png" --log-level warn --quiet) ||
+    { echo "FAIL render --probe"; fail=1; }
+rows=$(grep -cE '^([0-9]+|spec) ' <<<"$probe")
+if [ "$rows" -ne 13 ] || ! grep -q '^pixel 16,28: indirect diffuse' <<<"$probe"; then
+    echo "FAIL render --probe: $rows cone rows in: $probe"; fail=1
+else
+    echo "ok   render --probe: $rows cone rows"
+fi
+expect_error "--probe not a pixel" "is not X,Y" render "$scene" --size 32x32 --probe 16x28 --out "$out/x.png" --log-level warn
+expect_error "--probe outside" "lies outside the 32x32 image" render "$scene" --size 32x32 --probe 16,32 --out "$out/x.png" --log-level warn
+expect_error "--probe at half resolution" "needs the full-resolution trace" render "$scene" --size 32x32 --probe 1,1 --trace half --out "$out/x.png" --log-level warn
 [ $fail -eq 0 ] && echo "cli: all passed"
 exit $fail

@@ -202,6 +202,56 @@ void checkGlErrors(platform::DebugOutput& debug) {
 
 }  // namespace
 
+namespace {
+
+// "X,Y" inside a width x height image, or a one-line error naming the option.
+glm::ivec2 parseProbePixel(const std::string& text, int width, int height) {
+    glm::ivec2 p{0};
+    char comma = 0;
+    std::istringstream in(text);
+    if (!(in >> p.x >> comma >> p.y) || comma != ',' || !(in >> std::ws).eof())
+        throw std::invalid_argument("--probe '" + text + "' is not X,Y (a pixel, from the image's top left)");
+    if (p.x < 0 || p.y < 0 || p.x >= width || p.y >= height)
+        throw std::invalid_argument("--probe " + text + " lies outside the " + std::to_string(width) + "x" +
+                                    std::to_string(height) + " image");
+    return p;
+}
+
+// The probed pixel's cones as a table on stdout (docs/architecture.md, "Looking at one pixel's cones").
+void printProbe(const std::optional<gi::ConeProbe>& probe, glm::ivec2 imagePixel) {
+    if (!probe) {
+        std::printf("pixel %d,%d: no surface, nothing traced\n", imagePixel.x, imagePixel.y);
+        return;
+    }
+    const gi::ConeProbe& p = *probe;
+    std::printf(
+        "pixel %d,%d: indirect diffuse %.5g %.5g %.5g, AO %.3f; albedo %.3f %.3f %.3f; indirect specular "
+        "%.5g %.5g %.5g\n",
+        imagePixel.x, imagePixel.y, p.diffuse.x, p.diffuse.y, p.diffuse.z, p.ao, p.albedo.x, p.albedo.y,
+        p.albedo.z, p.specular.x, p.specular.y, p.specular.z);
+    std::printf("%-5s %-24s %7s %-29s %7s %7s %9s %6s %7s\n", "cone", "axis (world)", "weight", "radiance",
+                "opacity", "near", "wall at", "steps", "fill");
+    for (std::size_t i = 0; i < p.cones.size(); ++i) {
+        const gi::ConeProbe::Cone& c = p.cones[i];
+        const bool specular = p.specularTraced && i + 1 == p.cones.size();
+        const std::string name = specular ? "spec" : std::to_string(i);
+        char axis[64], radiance[64], wall[32];
+        std::snprintf(axis, sizeof(axis), "%6.3f %6.3f %6.3f", c.direction.x, c.direction.y, c.direction.z);
+        std::snprintf(radiance, sizeof(radiance), "%9.4g %9.4g %9.4g", c.radiance.x, c.radiance.y,
+                      c.radiance.z);
+        if (c.wallDistance > 0.0f)
+            std::snprintf(wall, sizeof(wall), "%9.4g", c.wallDistance);
+        else
+            std::snprintf(wall, sizeof(wall), "%9s", "none");
+        std::printf("%-5s %-24s %7.4f %-29s %7.3f %7.3f %s %6d %7.3f\n", name.c_str(), axis, c.weight,
+                    radiance, c.opacity, c.nearField, wall, c.steps, c.wallFill);
+    }
+    std::printf("diffuse cones of %.1f degrees, specular cone of %.1f degrees\n", glm::degrees(p.apertureRad),
+                glm::degrees(p.specularApertureRad));
+}
+
+}  // namespace
+
 int runRender(const RenderOptions& o) {
     const std::string ext = std::filesystem::path(o.out).extension().string();
     if (ext != ".png" && ext != ".hdr")
@@ -212,6 +262,18 @@ int runRender(const RenderOptions& o) {
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);
+    std::optional<glm::ivec2> probe;
+    if (!o.probe.empty()) {
+        probe = parseProbePixel(o.probe, o.common.width, o.common.height);
+        const gi::GiSettings& gi = renderer.gi().settings;
+        if (!gi.enabled) throw std::invalid_argument("--probe needs GI on (--gi off traces no cones)");
+        if (gi.halfResolution || gi.spreadFrames > 1)
+            throw std::invalid_argument(
+                "--probe needs the full-resolution trace, each pixel traced every frame "
+                "(not --trace half or --spread)");
+        // The trace's pixels are GL's, y up.
+        renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y));
+    }
     const scene::Camera cam = pickCamera(o.common, s);
     std::unique_ptr<ui::ImGuiLayer> ui;
     PanelState panel;
@@ -247,6 +309,7 @@ int runRender(const RenderOptions& o) {
     }
     checkGlErrors(ctx.debug());
     writeOutput(o.out, renderer);
+    if (probe) printProbe(renderer.gi().lastProbe(), *probe);
     if (!o.common.quiet) std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
     return 0;
 }

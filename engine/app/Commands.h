@@ -31,6 +31,7 @@ struct RenderOptions {
     std::string view = "final";
     int frames = 1;  // an animated scene steps 1/30 s per frame from --time
     bool ui = false;
+    std::string probe;  // "X,Y": print that pixel's cones (image coordinates, from the top left)
 };
 
 struct ViewOptions {

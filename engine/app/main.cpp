@@ -99,7 +99,9 @@ int main(int argc, char** argv) {
     cli.fallthrough();  // --log-level may follow the subcommand
     std::string logLevel = "info";
     bool quiet = false;
-    cli.add_flag("--quiet", quiet, "print nothing on stdout (render and bench print the files they wrote)");
+    cli.add_flag("--quiet", quiet,
+                 "print nothing on stdout (render and bench print the files they wrote) but the cones "
+                 "--probe asks for");
     cli.add_option("--log-level", logLevel, "trace, debug, info, warn, error or off")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
 
@@ -122,6 +124,10 @@ int main(int argc, char** argv) {
                      "from --time)")
         ->check(CLI::Range(1, 100000));
     renderCmd->add_flag("--ui", render.ui, "draw the ImGui panel into the image");
+    renderCmd->add_option(
+        "--probe", render.probe,
+        "X,Y: print the cones of that pixel (from the image's top left): each one's direction, "
+        "weight, radiance, opacity, near field, wall and steps (the full-resolution trace)");
 
     app::ViewOptions view;
     CommonStrings viewStrings;

@@ -43,18 +43,19 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
     for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
         registry_.add(p);
     // Built now, so that a shader error shows at start: the steps of every tree up to 256^3.
-    traceProgram(static_cast<int>(kDefaultTreeSteps), false, GiSettings{});
+    traceProgram(static_cast<int>(kDefaultTreeSteps), TraceRecords::None, GiSettings{});
 }
 
-gl::Program& GiPass::traceProgram(int steps, bool counting, const GiSettings& s) {
-    TraceVariant& v = trace_[counting ? 1 : 0];
+gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSettings& s) {
+    TraceVariant& v = trace_[static_cast<int>(records)];
     if (!v.program || v.steps != steps || v.entrySide != s.entrySide || v.levelBlend != s.levelBlend) {
         // The entry-side test and the level blend compiled in or out: llvmpipe would run both sides of a
         // branch on a uniform for every node.
         std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps),
                                          std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
                                          std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0")};
-        if (counting) defines.push_back("SVOGI_COUNT=1");
+        if (records == TraceRecords::Costs) defines.push_back("SVOGI_COUNT=1");
+        if (records == TraceRecords::Probe) defines.push_back("SVOGI_PROBE=1");
         auto program = std::make_unique<gl::Program>(
             std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}, defines);
         if (v.program) registry_.remove(v.program.get());
@@ -155,6 +156,34 @@ void GiPass::readCosts() {
     costs_.specular = kind(gpu::kCountSlotSpecular);
 }
 
+void GiPass::readProbe(glm::ivec2 pixel) {
+    gpu::ProbeRecord raw{};
+    probeRecord_.download(0, sizeof(raw), &raw);
+    if (raw.header.x != 1u) return;  // no surface there
+    ConeProbe p;
+    p.pixel = pixel;
+    p.albedo = glm::vec3(raw.albedo);
+    p.apertureRad = raw.albedo.w;
+    p.diffuse = glm::vec3(raw.light);
+    p.ao = raw.light.w;
+    p.specular = glm::vec3(raw.specular);
+    p.specularApertureRad = raw.specular.w;
+    p.specularTraced = raw.header.z != 0u;
+    const std::uint32_t cones = std::min(raw.header.y, gpu::kMaxCones) + (p.specularTraced ? 1u : 0u);
+    for (std::uint32_t i = 0; i < cones; ++i) {
+        const gpu::ProbeCone& c = raw.cones[i];
+        p.cones.push_back({.direction = glm::vec3(c.direction),
+                           .weight = c.direction.w,
+                           .radiance = glm::vec3(c.radiance),
+                           .opacity = c.radiance.w,
+                           .nearField = c.march.x,
+                           .wallDistance = c.march.y,
+                           .steps = static_cast<int>(c.march.z),
+                           .wallFill = c.march.w});
+    }
+    lastProbe_ = std::move(p);
+}
+
 void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th,
                               const gpu::ConeParams& cone, int treeLevels, const glm::mat4& viewProj,
                               platform::Profiler& profiler) {
@@ -252,6 +281,11 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     c.nearField = settings.nearField ? 1u : 0u;
     c.clipBehind = settings.clipBehind ? 1u : 0u;
     c.pixelList = spread ? 1u : 0u;
+    // A probe names a pixel of the image; a trace at half resolution or spread over frames has other pixels.
+    const bool probing = probe_ && !counting_ && scale == 1 && !spread;
+    c.probeX = probing ? static_cast<std::uint32_t>(probe_->x) : gpu::kProbeNone;
+    c.probeY = probing ? static_cast<std::uint32_t>(probe_->y) : gpu::kProbeNone;
+    lastProbe_.reset();
     coneSet(count, aperture, c.cones);
     if (spread)
         reprojectHistory(gbuffer, tw, th, c, tree.levels(), viewProj, profiler);
@@ -270,8 +304,18 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         tree.bindForReading();
         gbuffer.bindForReading();
         const std::uint32_t levels = static_cast<std::uint32_t>(tree.levels());
+        const TraceRecords records = counting_ ? TraceRecords::Costs
+                                     : probing ? TraceRecords::Probe
+                                               : TraceRecords::None;
         gl::Program* program =
-            &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), counting_, settings);
+            &traceProgram(static_cast<int>(levels - gpu::topMapLevel(levels)), records, settings);
+        if (probing) {
+            if (!probeRecord_)
+                probeRecord_ =
+                    gl::Buffer(sizeof(gpu::ProbeRecord), nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.probeRecord");
+            probeRecord_.clearToZero();
+            probeRecord_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceProbe);
+        }
         if (counting_) {
             if (!counts_)
                 counts_ = gl::Buffer(2 * gpu::kCountSlots * sizeof(std::uint32_t), nullptr,
@@ -295,6 +339,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         }
         glMemoryBarrier(kBarriers);
         if (counting_) readCosts();
+        if (probing) readProbe(*probe_);
     }
     if (spread && settings.spreadFillHoles) {
         // What the last frame could not give and the trace did not trace: from this frame's neighbours.

@@ -4,6 +4,8 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "gl/Objects.h"
 #include "gl/Program.h"
@@ -250,6 +252,29 @@ struct TraceCosts {
     Kind diffuse, specular;
 };
 
+// One pixel's cones as the last probing trace recorded them (svogi render --probe; gpu::ProbeRecord).
+struct ConeProbe {
+    struct Cone {
+        glm::vec3 direction{0.0f};  // the axis, world
+        float weight = 0;           // diffuse: its cosine-weighted share (the weights sum to pi); specular: 1
+        glm::vec3 radiance{0.0f};   // what it gathered
+        float opacity = 0;          // its opacity at the end
+        float nearField = 0;        // opacity the near-field probes gave it
+        float wallDistance = 0;     // distance to the wall its axis met (0: none), world
+        int steps = 0;              // march steps
+        float wallFill = 0;         // opacity the wall fill added
+    };
+    glm::ivec2 pixel{0};  // the traced pixel, GL's (y up)
+    glm::vec3 albedo{0.0f};
+    float apertureRad = 0;    // the diffuse cones'
+    glm::vec3 diffuse{0.0f};  // the stored indirect diffuse (albedo applied)
+    float ao = 1;
+    glm::vec3 specular{0.0f};  // the stored indirect specular
+    float specularApertureRad = 0;
+    std::vector<Cone> cones;  // the diffuse cones, then the specular one when it was traced
+    bool specularTraced = false;
+};
+
 class GiPass {
   public:
     explicit GiPass(gl::ProgramRegistry& programs);
@@ -267,6 +292,11 @@ class GiPass {
     // costs in lastCosts().
     void setCounting(bool on) { counting_ = on; }
     const TraceCosts& lastCosts() const { return costs_; }
+    // With a pixel to probe (the traced grid's, GL's y up), traces run a variant compiled with SVOGI_PROBE
+    // (same images) that records that pixel's cones in lastProbe(): empty where the pixel holds no surface,
+    // and for a trace at half resolution or spread over frames, whose pixels are not the image's.
+    void setProbe(std::optional<glm::ivec2> tracedPixel) { probe_ = tracedPixel; }
+    const std::optional<ConeProbe>& lastProbe() const { return lastProbe_; }
 
     const gl::Texture& diffuse() const { return *diffuseOut_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return *specularOut_; }  // rgb indirect specular
@@ -279,10 +309,13 @@ class GiPass {
 
   private:
     void readCosts();
-    // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with or without the
-    // cost counters and the settings compiled in (entry side, level blend); rebuilt when any of these
-    // changes.
-    gl::Program& traceProgram(int steps, bool counting, const GiSettings& s);
+    void readProbe(glm::ivec2 pixel);
+    // What a trace program records besides its images: nothing, the cost counters (SVOGI_COUNT) or one
+    // pixel's cones (SVOGI_PROBE).
+    enum class TraceRecords { None = 0, Costs = 1, Probe = 2 };
+    // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with what it records
+    // and the settings compiled in (entry side, level blend); rebuilt when any of these changes.
+    gl::Program& traceProgram(int steps, TraceRecords records, const GiSettings& s);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
@@ -296,7 +329,7 @@ class GiPass {
         bool levelBlend = false;
         std::unique_ptr<gl::Program> program;
     };
-    TraceVariant trace_[2];                            // [counting]
+    TraceVariant trace_[3];                            // [TraceRecords]
     gl::UniformBlock<gpu::OctreeParams> levelParams_;  // names the level range of each dispatch
     gl::UniformBlock<gpu::InjectParams> injectParams_;
     gl::UniformBlock<gpu::ConeParams> coneParams_;
@@ -320,6 +353,9 @@ class GiPass {
     bool counting_ = false;
     gl::Buffer counts_;
     TraceCosts costs_;
+    std::optional<glm::ivec2> probe_;
+    gl::Buffer probeRecord_;  // gpu::ProbeRecord
+    std::optional<ConeProbe> lastProbe_;
 };
 
 }  // namespace svogi::gi

@@ -23,6 +23,10 @@ layout(std430, binding = kSsboTraceList) readonly buffer TraceListBlock {
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
+#ifdef SVOGI_PROBE
+layout(std430, binding = kSsboTraceProbe) writeonly buffer ProbeBlock { ProbeRecord probe; };
+#endif
+
 #ifdef SVOGI_COUNT
 layout(std430, binding = kSsboTraceCounts) buffer CountBlock { uint traceCounts[2u * kCountSlots]; };
 // Adds v to the 64-bit sum in slot (lo, hi): the carry is the wrap of the low word.
@@ -90,6 +94,9 @@ void main() {
     vec3 t = normalize(cross(n, abs(n.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 b = cross(n, t);
 
+#ifdef SVOGI_PROBE
+    bool probed = uvec2(pix) == uvec2(cone.probeX, cone.probeY);
+#endif
     ConeMarch march = ConeMarch(cone.maxDistance, cone.stepFactor, startDist, cone.aoDistance, cone.stopAtWall != 0u,
                                 cone.wallTransmittance, cone.wallMargin, cone.footprint == kFootprintWide,
                                 cone.nearField != 0u, cone.clipBehind != 0u, cone.wallFill != 0u);
@@ -101,6 +108,9 @@ void main() {
         ConeResult r = traceCone(p, origin, dir, n, cone.aperture, march);
         gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
         occlusion += c.w * r.aoOcclusion;
+#ifdef SVOGI_PROBE
+        if (probed) probe.cones[i] = ProbeCone(vec4(dir, c.w), vec4(r.radiance, gProbeAlpha), gProbeMarch);
+#endif
     }
 #ifdef SVOGI_COUNT
     addCount(kCountSlotPixels, 1u);
@@ -115,9 +125,23 @@ void main() {
         march.aoDistance = 0.0;
         ConeResult r = traceCone(p, origin, rdir, n, aperture, march);
         specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
+#ifdef SVOGI_PROBE
+        if (probed) {
+            probe.cones[cone.coneCount] = ProbeCone(vec4(rdir, 1.0), vec4(r.radiance, gProbeAlpha), gProbeMarch);
+            probe.specular.a = aperture;
+        }
+#endif
     }
 #ifdef SVOGI_COUNT
     flushCounts(kCountSlotSpecular);
+#endif
+#ifdef SVOGI_PROBE
+    if (probed) {
+        probe.header = uvec4(1u, cone.coneCount, cone.specular != 0u ? 1u : 0u, 0u);
+        probe.albedo = vec4(albedo, cone.aperture);
+        probe.light = vec4(diffuse, ao);
+        probe.specular.rgb = specular;
+    }
 #endif
     imageStore(uDiffuseOut, pix, vec4(diffuse, ao));
     imageStore(uSpecularOut, pix, vec4(specular, 1.0));

@@ -517,6 +517,19 @@ vec3 outerProbeDirection(vec3 dir, vec3 normal, float extra) {
     return normal * cos(tilt) + along * sin(tilt);
 }
 
+// What the last cone's march did, for a probing trace (SVOGI_PROBE, svogi render --probe): the near field's
+// opacity, the distance to the wall its axis met (0: none), its steps and the opacity the wall fill added.
+// gProbeAlpha: its opacity at the end.
+#ifdef SVOGI_PROBE
+vec4 gProbeMarch = vec4(0.0);
+float gProbeAlpha = 0.0;
+#define SVOGI_PROBE_SET(component, value) gProbeMarch.component = (value)
+#define SVOGI_PROBE_ALPHA(value) gProbeAlpha = (value)
+#else
+#define SVOGI_PROBE_SET(component, value)
+#define SVOGI_PROBE_ALPHA(value)
+#endif
+
 // How a cone marches (the same for every cone of a pixel but the AO distance, 0 for the specular cone).
 struct ConeMarch {
     float maxDistance;        // world
@@ -550,10 +563,15 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     float tHit;
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
+    SVOGI_PROBE_SET(xyzw, vec4(0.0));
     if (m.nearField) {
         float cosAxis = dot(dir, surfaceNormal);
         if (nearFieldHit(surface, dir, surfaceNormal, 0.25 * leaf, nearProbeReach(nearBase, cosAxis), near, tHit)) {
-            if (tHit <= nearBase) return ConeResult(near, 1.0);
+            if (tHit <= nearBase) {
+                SVOGI_PROBE_SET(x, 1.0);
+                SVOGI_PROBE_ALPHA(1.0);
+                return ConeResult(near, 1.0);
+            }
             alpha = nearBase / tHit;
             color = alpha * near;
         } else if (cosAxis < 0.985) {
@@ -564,7 +582,9 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
                 color = alpha * near;
             }
         }
+        SVOGI_PROBE_SET(x, alpha);
         // Nothing left for the march to gather (the same result as marching it).
+        SVOGI_PROBE_ALPHA(alpha);
         if (alpha >= 0.99) return ConeResult(color, startDist < aoDist ? alpha : 0.0);
     }
     float dist = startDist;
@@ -577,6 +597,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     if (m.stopAtWall) {
         hit = axisHitDistance(origin, dir, startDist, maxDist, m.wallTransmittance);
         walled = hit < maxDist;
+        SVOGI_PROBE_SET(y, walled ? hit : 0.0);
         maxDist = min(maxDist, hit * m.wallMargin + leaf);
     }
     gClipBehind = m.clipBehind;
@@ -603,6 +624,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         alpha += (1.0 - alpha) * a;
         if (dist < aoDist) aoAlpha = alpha;
         dist += step;
+        SVOGI_PROBE_SET(z, float(i + 1));
     }
     gClipBehind = gEntrySide = false;
     // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit are
@@ -626,10 +648,12 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         gClipBehind = gEntrySide = false;
         if (s.opacity > alpha) {
             color += (s.opacity - alpha) * s.radiance / s.opacity;
+            SVOGI_PROBE_SET(w, s.opacity - alpha);
             alpha = s.opacity;
         }
     }
     if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
+    SVOGI_PROBE_ALPHA(alpha);
     return ConeResult(color, aoAlpha);
 }
 

@@ -523,6 +523,24 @@ SVOGI_CONST(uint, kCountSlotDiffuse, 1u);                 // slots 1 .. kCountKi
 SVOGI_CONST(uint, kCountSlotSpecular, 1u + kCountKinds);  // then the specular cone
 SVOGI_CONST(uint, kCountSlots, 1u + 2u * kCountKinds);
 
+// One pixel's cones, recorded (svogi render --probe X,Y; the trace compiled with SVOGI_PROBE): what each cone
+// gathered and how its march went, to study the tracer where an image is wrong.
+SVOGI_CONST(uint, kSsboTraceProbe, 14u);
+SVOGI_CONST(uint, kProbeNone, 0xFFFFFFFFu);  // ConeParams::probeX when no pixel is probed
+struct ProbeCone {
+    vec4 direction;  // xyz: the cone's axis (world), w: its weight (diffuse: cosine-weighted share, sum pi)
+    vec4 radiance;   // rgb: the radiance it gathered, a: its opacity at the end
+    vec4 march;      // x: opacity the near-field probes gave, y: distance to the wall its axis met (0: none),
+                     // z: march steps, w: opacity the wall fill added
+};
+struct ProbeRecord {
+    uvec4 header;   // x: 1 once written, y: diffuse cones, z: 1 with a specular cone, w: unused
+    vec4 albedo;    // the surface's albedo (rgb), a: the cone aperture (radians)
+    vec4 light;     // what the trace stored: indirect diffuse (rgb, albedo applied) and AO
+    vec4 specular;  // indirect specular (rgb), a: the specular cone's aperture (radians)
+    ProbeCone cones[kMaxCones + 1u];  // the diffuse cones, then the specular one
+};
+
 struct ConeParams {
     uint coneCount;             // diffuse cones in `cones`
     float aperture;             // diffuse cone aperture, radians
@@ -541,7 +559,8 @@ struct ConeParams {
     uint clipBehind;            // 0/1: weigh nodes by their share in front of the receiver's plane
     uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread trace), not the whole grid
     uint wallFill;              // 0/1: a walled cone fills what its march left open from that wall
-    uint _pad0, _pad1, _pad2;   // std140: the cones start on 16 bytes
+    uint probeX, probeY;        // the traced pixel a probing trace records (SVOGI_PROBE), kProbeNone: none
+    uint _pad0;                 // std140: the cones start on 16 bytes
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
@@ -553,6 +572,7 @@ static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 5 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 80);
 static_assert(sizeof(InjectParams) == 20);
+static_assert(sizeof(ProbeCone) == 48 && sizeof(ProbeRecord) == 4 * 16 + (kMaxCones + 1) * 48);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
 static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96);
 static_assert(sizeof(LightingParams) == 32);

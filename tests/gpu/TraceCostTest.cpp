@@ -106,3 +106,52 @@ TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
     EXPECT_LT(counted.costs.diffuse.steps, 200.0);
     EXPECT_GT(counted.costs.diffuse.steps, 60.0);
 }
+
+// The probe (svogi render --probe X,Y): a trace compiled to record one pixel's cones changes no pixel, and
+// what it records adds up to what the pixel stores: its indirect diffuse is albedo / pi x the sum of the
+// cones' weights times their radiance, its weights sum to pi, each cone's opacity lies in 0..1, and a cone
+// whose axis met a wall says how far. It fails when the record and the trace part ways (another pixel, a cone
+// recorded in another slot, the weights left out).
+TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
+    const scene::Scene s =
+        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 6;
+    test::renderView(r, s.cameras.front(), 48, 48, "final");
+    const cpu::ImageF plain = gl::readRgbaFloat(r.gi().diffuse());
+    EXPECT_FALSE(r.gi().lastProbe().has_value());
+    // Pixels from the image's top left: the floor in front, the back wall, the left wall; the trace's are y
+    // up.
+    int walled = 0;
+    for (const glm::ivec2 image : {glm::ivec2(24, 44), glm::ivec2(24, 20), glm::ivec2(3, 24)}) {
+        r.gi().setProbe(glm::ivec2(image.x, 47 - image.y));
+        test::renderView(r, s.cameras.front(), 48, 48, "final");
+        const cpu::ImageF probed = gl::readRgbaFloat(r.gi().diffuse());
+        EXPECT_EQ(probed.rgba, plain.rgba) << "probing changes no pixel";
+        ASSERT_TRUE(r.gi().lastProbe().has_value()) << image.x << "," << image.y;
+        const gi::ConeProbe& p = *r.gi().lastProbe();
+        ASSERT_EQ(p.cones.size(),
+                  static_cast<size_t>(r.gi().settings.coneCount) + 1);  // and the specular one
+        EXPECT_TRUE(p.specularTraced);
+        double weights = 0.0;
+        glm::dvec3 sum(0.0);
+        for (int i = 0; i < r.gi().settings.coneCount; ++i) {
+            const gi::ConeProbe::Cone& c = p.cones[static_cast<size_t>(i)];
+            weights += c.weight;
+            sum += glm::dvec3(c.weight * c.radiance);
+            EXPECT_GE(c.opacity, 0.0f);
+            EXPECT_LE(c.opacity, 1.0f);
+            EXPECT_NEAR(glm::length(c.direction), 1.0f, 1e-4f);
+            if (c.wallDistance > 0.0f) ++walled;
+        }
+        EXPECT_NEAR(weights, glm::pi<double>(), 1e-4);
+        const float* stored = plain.at(image.x, image.y);
+        for (int k = 0; k < 3; ++k) {
+            const double expected = p.albedo[k] / glm::pi<double>() * sum[k];
+            EXPECT_NEAR(p.diffuse[k], expected, 1e-6 + 1e-4 * expected) << "channel " << k;
+            EXPECT_NEAR(stored[k], p.diffuse[k], 2e-3 * p.diffuse[k] + 1e-7) << "the pixel's stored light";
+        }
+        EXPECT_NEAR(stored[3], p.ao, 2e-3);
+    }
+    EXPECT_GT(walled, 0) << "inside a closed room some cone's axis meets a wall";
+}
