@@ -106,6 +106,13 @@ if [ "$rows" -ne 13 ] || ! grep -q '^pixel 16,28: indirect diffuse' <<<"$probe";
 else
     echo "ok   render --probe: $rows cone rows"
 fi
+ideal=$("$svogi" render "$scene" --size 32x32 --resolution 32 --probe 16,28 --probe-ideal 64 --out "$out/probe.png" --log-level warn --quiet) ||
+    { echo "FAIL render --probe-ideal"; fail=1; }
+if [ "$(grep -cE '^[0-9]+ ' <<<"$ideal")" -ne 24 ] || ! grep -q '^ideal indirect diffuse' <<<"$ideal"; then
+    echo "FAIL render --probe-ideal: $ideal"; fail=1
+else
+    echo "ok   render --probe-ideal: the cones beside the ideal ones"
+fi
 expect_error "--probe not a pixel" "is not X,Y" render "$scene" --size 32x32 --probe 16x28 --out "$out/x.png" --log-level warn
 expect_error "--probe outside" "lies outside the 32x32 image" render "$scene" --size 32x32 --probe 16,32 --out "$out/x.png" --log-level warn
 expect_error "--probe at half resolution" "needs the full-resolution trace" render "$scene" --size 32x32 --probe 1,1 --trace half --out "$out/x.png" --log-level warn

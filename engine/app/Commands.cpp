@@ -20,6 +20,7 @@
 #include "platform/HeadlessContext.h"
 #include "platform/Window.h"
 #include "gl/Readback.h"
+#include "cpu/RayTracer.h"
 #include "frame/Renderer.h"
 #include "scene/Scene.h"
 #include "ui/ImGuiLayer.h"
@@ -250,6 +251,39 @@ void printProbe(const std::optional<gi::ConeProbe>& probe, glm::ivec2 imagePixel
                 glm::degrees(p.specularApertureRad));
 }
 
+// Each diffuse cone of the probe beside the ideal cone tracer's exact mean radiance for it (the same cone set
+// and tangent frame, the scene's exact surfaces): where the voxel estimate loses or adds light, cone by cone.
+void printIdealCones(const scene::Scene& s, const scene::Camera& cam, const gi::ConeProbe& p,
+                     const gi::GiSettings& gi, glm::ivec2 imagePixel, int width, int height, int rays) {
+    std::vector<glm::vec4> cones(
+        static_cast<size_t>(std::clamp(gi.coneCount, 1, static_cast<int>(gpu::kMaxCones))));
+    gi::GiPass::coneSet(static_cast<int>(cones.size()), glm::radians(gi.apertureDeg), cones.data());
+    const cpu::RayTracer rt(s);
+    const auto ideal =
+        cpu::idealConesAtPixel(rt, cpu::ReferenceCamera::from(cam, width, height), imagePixel.x, imagePixel.y,
+                               width, height, cones, glm::radians(gi.apertureDeg), rays);
+    if (!ideal) {
+        std::printf("ideal cones: the CPU's ray through pixel %d,%d meets no surface\n", imagePixel.x,
+                    imagePixel.y);
+        return;
+    }
+    const auto luminance = [](const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; };
+    std::printf("%-5s %-29s %-29s %7s\n", "cone", "radiance", "ideal radiance", "ratio");
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i < cones.size() && i < p.cones.size(); ++i) {
+        const glm::dvec3 traced(p.cones[i].radiance), exact = ideal->radiance(i);
+        sum += static_cast<double>(cones[i].w) * exact;
+        const double l = luminance(exact);
+        char ratio[16] = "-";
+        if (l > 0.0) std::snprintf(ratio, sizeof(ratio), "%.3f", luminance(traced) / l);
+        std::printf("%-5zu %9.4g %9.4g %9.4g %9.4g %9.4g %9.4g %7s\n", i, traced.x, traced.y, traced.z,
+                    exact.x, exact.y, exact.z, ratio);
+    }
+    const glm::dvec3 diffuse = glm::dvec3(ideal->albedo) / glm::pi<double>() * sum;
+    std::printf("ideal indirect diffuse %.5g %.5g %.5g (%d rays a cone); the trace's %.5g %.5g %.5g\n",
+                diffuse.x, diffuse.y, diffuse.z, rays, p.diffuse.x, p.diffuse.y, p.diffuse.z);
+}
+
 }  // namespace
 
 int runRender(const RenderOptions& o) {
@@ -310,6 +344,9 @@ int runRender(const RenderOptions& o) {
     checkGlErrors(ctx.debug());
     writeOutput(o.out, renderer);
     if (probe) printProbe(renderer.gi().lastProbe(), *probe);
+    if (probe && o.probeIdeal > 0 && renderer.gi().lastProbe())
+        printIdealCones(s, cam, *renderer.gi().lastProbe(), renderer.gi().settings, *probe, o.common.width,
+                        o.common.height, o.probeIdeal);
     if (!o.common.quiet) std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
     return 0;
 }

@@ -128,6 +128,11 @@ int main(int argc, char** argv) {
         "--probe", render.probe,
         "X,Y: print the cones of that pixel (from the image's top left): each one's direction, "
         "weight, radiance, opacity, near field, wall and steps (the full-resolution trace)");
+    renderCmd
+        ->add_option("--probe-ideal", render.probeIdeal,
+                     "with --probe: beside each cone its exact mean radiance from this many rays (the ideal "
+                     "cone tracer on the CPU; the scene as loaded)")
+        ->check(CLI::Range(1, 1 << 20));
 
     app::ViewOptions view;
     CommonStrings viewStrings;

@@ -492,46 +492,57 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
     });
 }
 
-ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
-                               const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
-                               std::uint32_t seed) {
+std::optional<IdealCones> idealConesAtPixel(const RayTracer& rt, const ReferenceCamera& cam, int x, int y,
+                                            int width, int height, const std::vector<glm::vec4>& cones,
+                                            float aperture, int samplesPerCone, std::uint32_t seed) {
     const float eps = 1e-4f * std::max(1.0f, glm::length(rt.scene().bounds.size()));
     const float cosHalf = std::cos(0.5f * aperture);
     const auto frame = [](const glm::vec3& n, glm::vec3& t, glm::vec3& b) {
         t = glm::normalize(glm::cross(n, std::abs(n.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
         b = glm::cross(n, t);
     };
-    return renderPixels(width, height, [&](int x, int y) {
-        Rng rng(seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
-        const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
-        Hit h;
-        glm::vec3 L(0.0f);
-        if (rt.closestHit(cam.position, d, 1e30f, h)) {
-            const auto s = rt.surface(h, d);
-            glm::vec3 t, b;
-            frame(s.normal, t, b);
-            glm::dvec3 irradiance(0.0);
-            for (const glm::vec4& c : cones) {
-                const glm::vec3 axis = glm::normalize(t * c.x + b * c.y + s.normal * c.z);
-                glm::vec3 at, ab;
-                frame(axis, at, ab);
-                glm::dvec3 sum(0.0);
-                for (int k = 0; k < samplesPerCone; ++k) {
-                    const float ct = 1.0f - rng.next() * (1.0f - cosHalf);
-                    const float st = std::sqrt(std::max(0.0f, 1.0f - ct * ct)), phi = 2.0f * kPi * rng.next();
-                    const glm::vec3 w = at * (st * std::cos(phi)) + ab * (st * std::sin(phi)) + axis * ct;
-                    Hit h2;
-                    // Directions under the horizon see the surface itself: nothing.
-                    if (glm::dot(w, s.normal) <= 0.0f ||
-                        !rt.closestHit(s.position + s.normal * eps, w, 1e30f, h2))
-                        continue;
-                    sum += glm::dvec3(rt.directDiffuse(rt.surface(h2, w)));
-                }
-                irradiance += static_cast<double>(c.w) * sum / static_cast<double>(samplesPerCone);
-            }
-            L = s.albedo / kPi * glm::vec3(irradiance);
+    Rng rng(seed * 0x9E3779B1u + static_cast<std::uint64_t>(y) * width + x);
+    const glm::vec3 d = cam.rayThroughPixelCentre(x, y, width, height);
+    Hit h;
+    if (!rt.closestHit(cam.position, d, 1e30f, h)) return std::nullopt;
+    const auto s = rt.surface(h, d);
+    IdealCones out;
+    out.albedo = s.albedo;
+    out.samplesPerCone = samplesPerCone;
+    glm::vec3 t, b;
+    frame(s.normal, t, b);
+    for (const glm::vec4& c : cones) {
+        const glm::vec3 axis = glm::normalize(t * c.x + b * c.y + s.normal * c.z);
+        glm::vec3 at, ab;
+        frame(axis, at, ab);
+        glm::dvec3 sum(0.0);
+        for (int k = 0; k < samplesPerCone; ++k) {
+            const float ct = 1.0f - rng.next() * (1.0f - cosHalf);
+            const float st = std::sqrt(std::max(0.0f, 1.0f - ct * ct)), phi = 2.0f * kPi * rng.next();
+            const glm::vec3 w = at * (st * std::cos(phi)) + ab * (st * std::sin(phi)) + axis * ct;
+            Hit h2;
+            // Directions under the horizon see the surface itself: nothing.
+            if (glm::dot(w, s.normal) <= 0.0f || !rt.closestHit(s.position + s.normal * eps, w, 1e30f, h2))
+                continue;
+            sum += glm::dvec3(rt.directDiffuse(rt.surface(h2, w)));
         }
-        return L;
+        out.sums.push_back(sum);
+    }
+    return out;
+}
+
+ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
+                               const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
+                               std::uint32_t seed) {
+    return renderPixels(width, height, [&](int x, int y) {
+        const auto ideal =
+            idealConesAtPixel(rt, cam, x, y, width, height, cones, aperture, samplesPerCone, seed);
+        if (!ideal) return glm::vec3(0.0f);
+        glm::dvec3 irradiance(0.0);
+        for (size_t i = 0; i < cones.size(); ++i)
+            irradiance +=
+                static_cast<double>(cones[i].w) * ideal->sums[i] / static_cast<double>(samplesPerCone);
+        return ideal->albedo / kPi * glm::vec3(irradiance);
     });
 }
 

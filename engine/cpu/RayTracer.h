@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "cpu/Image.h"
@@ -76,5 +77,18 @@ ImageF renderIndirectDiffuse(const RayTracer& rt, const ReferenceCamera& cam, in
 ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                                const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
                                std::uint32_t seed = 1);
+
+// The same for one pixel (row 0 at the top), cone by cone: each cone's exact mean radiance, and the surface's
+// albedo (indirect diffuse = albedo / pi x the sum of weight x radiance); nothing where the pixel holds no
+// surface. The same random numbers as that pixel of renderIdealConeIndirect, so the same figures.
+struct IdealCones {
+    glm::vec3 albedo{0.0f};
+    int samplesPerCone = 0;
+    std::vector<glm::dvec3> sums;  // per cone, in the order of `cones`: the sum of its samples' radiance
+    glm::dvec3 radiance(size_t cone) const { return sums[cone] / static_cast<double>(samplesPerCone); }
+};
+std::optional<IdealCones> idealConesAtPixel(const RayTracer& rt, const ReferenceCamera& cam, int x, int y,
+                                            int width, int height, const std::vector<glm::vec4>& cones,
+                                            float aperture, int samplesPerCone, std::uint32_t seed = 1);
 
 }  // namespace svogi::cpu

@@ -72,6 +72,33 @@ TEST(RayTracer, IdealConesSeeTheirExactMeanRadiance) {
     EXPECT_NEAR(side.at(2, 2)[0], 0.5f, 0.03f);
 }
 
+// One pixel cone by cone (svogi render --probe-ideal): each cone's mean radiance, whose weighted sum is that
+// pixel of the image, bit for bit (the same random numbers); the sky box's radiance 2 for the cone along the
+// normal, half of it for the one on the horizon; nothing where the pixel holds no surface.
+TEST(RayTracer, IdealConesAtAPixelAreThatPixelsCones) {
+    const scene::Scene s = emissiveSkyBox();
+    cpu::RayTracer rt(s);
+    const auto cam = cpu::ReferenceCamera::from(*s.findCamera("top"), 4, 4);
+    const float pi = 3.14159265f;
+    const std::vector<glm::vec4> cones{{0, 0, 1, 0.5f * pi}, {1, 0, 0, 0.5f * pi}};
+    const cpu::ImageF img = cpu::renderIdealConeIndirect(rt, cam, 4, 4, cones, 1.0f, 1024);
+    const auto at = cpu::idealConesAtPixel(rt, cam, 2, 2, 4, 4, cones, 1.0f, 1024);
+    ASSERT_TRUE(at.has_value());
+    ASSERT_EQ(at->sums.size(), 2u);
+    EXPECT_NEAR(at->radiance(0).x, 2.0, 1e-4);
+    EXPECT_NEAR(at->radiance(1).x, 1.0, 0.06);
+    glm::dvec3 irradiance(0.0);
+    for (size_t i = 0; i < cones.size(); ++i)
+        irradiance += static_cast<double>(cones[i].w) * at->sums[i] / 1024.0;
+    EXPECT_EQ(img.at(2, 2)[0], (at->albedo / pi * glm::vec3(irradiance)).x);
+    // A camera above the box (50 m high) looking level along -z: its ray meets nothing.
+    scene::Camera away = *s.findCamera("top");
+    away.position = glm::vec3(0, 200, 0);
+    away.orientation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+    EXPECT_FALSE(
+        cpu::idealConesAtPixel(rt, cpu::ReferenceCamera::from(away, 4, 4), 2, 2, 4, 4, cones, 1.0f, 16));
+}
+
 // The area strategy picks points on sub-triangles by their shadowed direct light and by which side faces the
 // camera's surfaces (engine/cpu/RayTracer.cpp): a heuristic for the variance, never a bias. Here almost all
 // the light is a small sunlit patch on a large floor triangle, seen through a hole in the ceiling; the MIS
