@@ -113,6 +113,8 @@ if [ "$(grep -cE '^[0-9]+ ' <<<"$ideal")" -ne 24 ] || ! grep -q '^ideal indirect
 else
     echo "ok   render --probe-ideal: the cones beside the ideal ones"
 fi
+expect_error "--probe-ideal without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-ideal 16 --out "$out/x.png" --log-level warn
+expect_error "--probe-ideal on a moving scene" "the scene as loaded" render "$moving" --size 32x32 --probe 1,1 --probe-ideal 16 --frames 2 --out "$out/x.png" --log-level warn
 expect_error "--probe not a pixel" "is not X,Y" render "$scene" --size 32x32 --probe 16x28 --out "$out/x.png" --log-level warn
 expect_error "--probe outside" "lies outside the 32x32 image" render "$scene" --size 32x32 --probe 16,32 --out "$out/x.png" --log-level warn
 expect_error "--probe at half resolution" "needs the full-resolution trace" render "$scene" --size 32x32 --probe 1,1 --trace half --out "$out/x.png" --log-level warn

@@ -201,10 +201,6 @@ void checkGlErrors(platform::DebugOutput& debug) {
                                  " error(s); last: " + debug.lastError());
 }
 
-}  // namespace
-
-namespace {
-
 // "X,Y" inside a width x height image, or a one-line error naming the option.
 glm::ivec2 parseProbePixel(const std::string& text, int width, int height) {
     glm::ivec2 p{0};
@@ -251,17 +247,17 @@ void printProbe(const std::optional<gi::ConeProbe>& probe, glm::ivec2 imagePixel
                 glm::degrees(p.specularApertureRad));
 }
 
-// Each diffuse cone of the probe beside the ideal cone tracer's exact mean radiance for it (the same cone set
-// and tangent frame, the scene's exact surfaces): where the voxel estimate loses or adds light, cone by cone.
+// Each diffuse cone of the probe beside the ideal cone tracer's exact mean radiance for it (the cone set and
+// aperture the trace used, the same tangent frame, the scene's exact surfaces): where the voxel estimate
+// loses or adds light, cone by cone.
 void printIdealCones(const scene::Scene& s, const scene::Camera& cam, const gi::ConeProbe& p,
-                     const gi::GiSettings& gi, glm::ivec2 imagePixel, int width, int height, int rays) {
-    std::vector<glm::vec4> cones(
-        static_cast<size_t>(std::clamp(gi.coneCount, 1, static_cast<int>(gpu::kMaxCones))));
-    gi::GiPass::coneSet(static_cast<int>(cones.size()), glm::radians(gi.apertureDeg), cones.data());
+                     glm::ivec2 imagePixel, int width, int height, int rays) {
+    std::vector<glm::vec4> cones(p.cones.size() - (p.specularTraced ? 1 : 0));
+    gi::GiPass::coneSet(static_cast<int>(cones.size()), p.apertureRad, cones.data());
     const cpu::RayTracer rt(s);
     const auto ideal =
         cpu::idealConesAtPixel(rt, cpu::ReferenceCamera::from(cam, width, height), imagePixel.x, imagePixel.y,
-                               width, height, cones, glm::radians(gi.apertureDeg), rays);
+                               width, height, cones, p.apertureRad, rays);
     if (!ideal) {
         std::printf("ideal cones: the CPU's ray through pixel %d,%d meets no surface\n", imagePixel.x,
                     imagePixel.y);
@@ -270,7 +266,7 @@ void printIdealCones(const scene::Scene& s, const scene::Camera& cam, const gi::
     const auto luminance = [](const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; };
     std::printf("%-5s %-29s %-29s %7s\n", "cone", "radiance", "ideal radiance", "ratio");
     glm::dvec3 sum(0.0);
-    for (size_t i = 0; i < cones.size() && i < p.cones.size(); ++i) {
+    for (size_t i = 0; i < cones.size(); ++i) {
         const glm::dvec3 traced(p.cones[i].radiance), exact = ideal->radiance(i);
         sum += static_cast<double>(cones[i].w) * exact;
         const double l = luminance(exact);
@@ -292,13 +288,18 @@ int runRender(const RenderOptions& o) {
         throw std::invalid_argument(o.out + ": output must end in .png or .hdr");
     cpu::checkWritable(o.out);  // before the render, not after it
     const frame::View view = *frame::parseView(o.view);
+    std::optional<glm::ivec2> probe;
+    if (!o.probe.empty()) probe = parseProbePixel(o.probe, o.common.width, o.common.height);
+    if (o.probeIdeal > 0 && !probe) throw std::invalid_argument("--probe-ideal goes with --probe X,Y");
     scene::Scene s = loadAll(o.common);
+    // The ideal cones trace the scene as loaded, which a moving scene stays only while one frame is drawn.
+    if (o.probeIdeal > 0 && !s.rig.empty() && (o.frames > 1 || o.ui))
+        throw std::invalid_argument(
+            "--probe-ideal traces the scene as loaded: not with --frames or --ui on an animated scene");
     platform::HeadlessContext ctx(platform::parseEglPlatform(o.common.egl));
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);
-    std::optional<glm::ivec2> probe;
-    if (!o.probe.empty()) {
-        probe = parseProbePixel(o.probe, o.common.width, o.common.height);
+    if (probe) {
         const gi::GiSettings& gi = renderer.gi().settings;
         if (!gi.enabled) throw std::invalid_argument("--probe needs GI on (--gi off traces no cones)");
         if (gi.halfResolution || gi.spreadFrames > 1)
@@ -345,8 +346,8 @@ int runRender(const RenderOptions& o) {
     writeOutput(o.out, renderer);
     if (probe) printProbe(renderer.gi().lastProbe(), *probe);
     if (probe && o.probeIdeal > 0 && renderer.gi().lastProbe())
-        printIdealCones(s, cam, *renderer.gi().lastProbe(), renderer.gi().settings, *probe, o.common.width,
-                        o.common.height, o.probeIdeal);
+        printIdealCones(s, cam, *renderer.gi().lastProbe(), *probe, o.common.width, o.common.height,
+                        o.probeIdeal);
     if (!o.common.quiet) std::printf("%s\n", std::filesystem::absolute(o.out).string().c_str());
     return 0;
 }

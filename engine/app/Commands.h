@@ -31,9 +31,8 @@ struct RenderOptions {
     std::string view = "final";
     int frames = 1;  // an animated scene steps 1/30 s per frame from --time
     bool ui = false;
-    std::string probe;  // "X,Y": print that pixel's cones (image coordinates, from the top left)
-    int probeIdeal =
-        0;  // with --probe: each cone's exact mean radiance beside it, from this many rays a cone
+    std::string probe;   // "X,Y": print that pixel's cones (image coordinates, from the top left)
+    int probeIdeal = 0;  // with --probe: each cone's exact mean radiance beside it, rays a cone
 };
 
 struct ViewOptions {

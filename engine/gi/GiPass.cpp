@@ -156,12 +156,11 @@ void GiPass::readCosts() {
     costs_.specular = kind(gpu::kCountSlotSpecular);
 }
 
-void GiPass::readProbe(glm::ivec2 pixel) {
+void GiPass::readProbe() {
     gpu::ProbeRecord raw{};
     probeRecord_.download(0, sizeof(raw), &raw);
     if (raw.header.x != 1u) return;  // no surface there
     ConeProbe p;
-    p.pixel = pixel;
     p.albedo = glm::vec3(raw.albedo);
     p.apertureRad = raw.albedo.w;
     p.diffuse = glm::vec3(raw.light);
@@ -339,7 +338,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         }
         glMemoryBarrier(kBarriers);
         if (counting_) readCosts();
-        if (probing) readProbe(*probe_);
+        if (probing) readProbe();
     }
     if (spread && settings.spreadFillHoles) {
         // What the last frame could not give and the trace did not trace: from this frame's neighbours.

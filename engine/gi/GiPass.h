@@ -264,7 +264,6 @@ struct ConeProbe {
         int steps = 0;              // march steps
         float wallFill = 0;         // opacity the wall fill added
     };
-    glm::ivec2 pixel{0};  // the traced pixel, GL's (y up)
     glm::vec3 albedo{0.0f};
     float apertureRad = 0;    // the diffuse cones'
     glm::vec3 diffuse{0.0f};  // the stored indirect diffuse (albedo applied)
@@ -309,7 +308,7 @@ class GiPass {
 
   private:
     void readCosts();
-    void readProbe(glm::ivec2 pixel);
+    void readProbe();
     // What a trace program records besides its images: nothing, the cost counters (SVOGI_COUNT) or one
     // pixel's cones (SVOGI_PROBE).
     enum class TraceRecords { None = 0, Costs = 1, Probe = 2 };

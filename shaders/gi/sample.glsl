@@ -583,8 +583,8 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
             }
         }
         SVOGI_PROBE_SET(x, alpha);
-        // Nothing left for the march to gather (the same result as marching it).
         SVOGI_PROBE_ALPHA(alpha);
+        // Nothing left for the march to gather (the same result as marching it).
         if (alpha >= 0.99) return ConeResult(color, startDist < aoDist ? alpha : 0.0);
     }
     float dist = startDist;

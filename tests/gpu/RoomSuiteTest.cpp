@@ -268,8 +268,11 @@ TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
 
 // The wall fill (--wall-fill, on by default since 2026-12-24): a cone stopped at a wall takes the opacity its
 // march left open from the wall itself, where it had stayed dark. Tuning room-12 (the sun through the ceiling
-// and a strip low on the right wall): 0.313 (energy 0.83) without, 0.277 (0.87) with it. It fails when the
-// fill is lost, and when it counts again what the march saw (the room then overshoots).
+// and a strip low on the right wall): 0.311 (energy 0.84) without, 0.276 (0.87) with it. It fails when the
+// fill is lost. A fill that takes all the opacity left, counting again what the march saw, passes here
+// (0.244, 0.94): that one the leak and cornell-emissive tests catch
+// (IndirectAccuracy.SealedRoomDoesNotLeak: 1.65 % against 1.5 %; cornell-emissive 0.278 against 0.25, .hdr
+// figures of a shader copy).
 TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
     const RoomResult without = measureRoom(12, voxel::LeafModel::Blended, {.wallFill = false});
     const RoomResult with = measureRoom(12);
@@ -277,7 +280,6 @@ TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
     printRow(with);
     EXPECT_LT(with.mae, without.mae - 0.02);
     EXPECT_GT(with.energy, without.energy + 0.02);
-    EXPECT_LT(with.energy, 1.0);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'

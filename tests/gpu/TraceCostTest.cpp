@@ -109,9 +109,10 @@ TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
 
 // The probe (svogi render --probe X,Y): a trace compiled to record one pixel's cones changes no pixel, and
 // what it records adds up to what the pixel stores: its indirect diffuse is albedo / pi x the sum of the
-// cones' weights times their radiance, its weights sum to pi, each cone's opacity lies in 0..1, and a cone
-// whose axis met a wall says how far. It fails when the record and the trace part ways (another pixel, a cone
-// recorded in another slot, the weights left out).
+// cones' weights times their radiance, its weights sum to pi, each cone's opacity lies in 0..1 and is at
+// least what its near field gave it, some cone marched, and a cone whose axis met a wall says how far. It
+// fails when the record and the trace part ways (another pixel, a cone recorded in another slot, the weights
+// left out, the march's figures not recorded).
 TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
     const scene::Scene s =
         scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
@@ -122,7 +123,7 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
     EXPECT_FALSE(r.gi().lastProbe().has_value());
     // Pixels from the image's top left: the floor in front, the back wall, the left wall; the trace's are y
     // up.
-    int walled = 0;
+    int walled = 0, marched = 0;
     for (const glm::ivec2 image : {glm::ivec2(24, 44), glm::ivec2(24, 20), glm::ivec2(3, 24)}) {
         r.gi().setProbe(glm::ivec2(image.x, 47 - image.y));
         test::renderView(r, s.cameras.front(), 48, 48, "final");
@@ -139,10 +140,16 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
             const gi::ConeProbe::Cone& c = p.cones[static_cast<size_t>(i)];
             weights += c.weight;
             sum += glm::dvec3(c.weight * c.radiance);
-            EXPECT_GE(c.opacity, 0.0f);
+            EXPECT_GE(c.nearField, 0.0f);
+            EXPECT_GE(c.opacity, c.nearField - 1e-6f);
             EXPECT_LE(c.opacity, 1.0f);
+            EXPECT_GE(c.wallFill, 0.0f);
+            EXPECT_LE(c.wallFill, c.opacity);
+            EXPECT_GE(c.steps, 0);
+            EXPECT_LE(c.steps, 256);
             EXPECT_NEAR(glm::length(c.direction), 1.0f, 1e-4f);
             if (c.wallDistance > 0.0f) ++walled;
+            if (c.steps > 0) ++marched;
         }
         EXPECT_NEAR(weights, glm::pi<double>(), 1e-4);
         const float* stored = plain.at(image.x, image.y);
@@ -154,4 +161,5 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
         EXPECT_NEAR(stored[3], p.ao, 2e-3);
     }
     EXPECT_GT(walled, 0) << "inside a closed room some cone's axis meets a wall";
+    EXPECT_GT(marched, 0);
 }
