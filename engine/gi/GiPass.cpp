@@ -48,12 +48,15 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
 
 gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSettings& s) {
     TraceVariant& v = trace_[static_cast<int>(records)];
-    if (!v.program || v.steps != steps || v.entrySide != s.entrySide || v.levelBlend != s.levelBlend) {
-        // The entry-side test and the level blend compiled in or out: llvmpipe would run both sides of a
-        // branch on a uniform for every node.
-        std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps),
-                                         std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
-                                         std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0")};
+    if (!v.program || v.steps != steps || v.entrySide != s.entrySide || v.levelBlend != s.levelBlend ||
+        v.quadrantWalls != s.quadrantWalls) {
+        // The entry-side test, the level blend and the quadrant walls compiled in or out: llvmpipe would run
+        // both sides of a branch on a uniform for every node.
+        std::vector<std::string> defines{
+            "SVOGI_DESCENT_STEPS=" + std::to_string(steps),
+            std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
+            std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0"),
+            std::string("SVOGI_QUADRANT_WALLS=") + (s.quadrantWalls ? "1" : "0")};
         if (records == TraceRecords::Costs) defines.push_back("SVOGI_COUNT=1");
         if (records == TraceRecords::Probe) defines.push_back("SVOGI_PROBE=1");
         auto program = std::make_unique<gl::Program>(
@@ -63,6 +66,7 @@ gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSetti
         v.steps = steps;
         v.entrySide = s.entrySide;
         v.levelBlend = s.levelBlend;
+        v.quadrantWalls = s.quadrantWalls;
         registry_.add(v.program.get());
     }
     return *v.program;

@@ -39,6 +39,7 @@ struct GiSettings {
     bool entrySide = true;
     bool levelBlend = true;
     bool stopAtWall = true;
+    bool quadrantWalls = true;  // since 2026-12-25: docs/quality.md, "The quadrant walls"
     float wallTransmittance = 0.5f;
     float wallMargin = 1.25f;
     bool wallFill = true;
@@ -164,6 +165,14 @@ struct GiSettings {
                  .label = "stop cones at walls",
                  .help = "end each cone just past the first wall its axis meets (less leaking)",
                  .cli = "stop-at-wall"}),
+            field<&S::quadrantWalls>(
+                {.key = "quadrant_walls",
+                 .label = "a wall per quadrant",
+                 .help = "each quarter of a cone's cross-section ends at its own wall, met by a ray through "
+                         "its footprint sample, with its own front-to-back sum (soft shadows of objects "
+                         "smaller than the cone); off: the whole cone ends at its axis' wall, about 1.25x "
+                         "faster and less accurate",
+                 .cli = "quadrant-walls"}),
             field<&S::wallTransmittance>({.key = "wall_transmittance",
                                           .label = "wall transmittance",
                                           .help = "transmittance along the axis that counts as a wall",
@@ -260,9 +269,10 @@ struct ConeProbe {
         glm::vec3 radiance{0.0f};   // what it gathered
         float opacity = 0;          // its opacity at the end
         float nearField = 0;        // opacity the near-field probes gave it
-        float wallDistance = 0;     // distance to the wall its axis met (0: none), world
-        int steps = 0;              // march steps
-        float wallFill = 0;         // opacity the wall fill added
+        float wallDistance =
+            0;               // distance to the nearest wall its axis (or its quadrants) met (0: none), world
+        int steps = 0;       // march steps
+        float wallFill = 0;  // opacity the wall fill added (the quadrants' mean)
     };
     glm::vec3 albedo{0.0f};
     float apertureRad = 0;    // the diffuse cones'
@@ -313,7 +323,8 @@ class GiPass {
     // pixel's cones (SVOGI_PROBE).
     enum class TraceRecords { None = 0, Costs = 1, Probe = 2 };
     // The trace for a tree with `steps` levels below its top map (SVOGI_DESCENT_STEPS), with what it records
-    // and the settings compiled in (entry side, level blend); rebuilt when any of these changes.
+    // and the settings compiled in (entry side, level blend, quadrant walls); rebuilt when any of these
+    // changes.
     gl::Program& traceProgram(int steps, TraceRecords records, const GiSettings& s);
     // A spread trace: swaps this frame's targets with the last's (made at tw x th), decides whether the last
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
@@ -326,6 +337,7 @@ class GiPass {
         int steps = 0;
         bool entrySide = false;
         bool levelBlend = false;
+        bool quadrantWalls = false;
         std::unique_ptr<gl::Program> program;
     };
     TraceVariant trace_[3];                            // [TraceRecords]

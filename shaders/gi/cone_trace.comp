@@ -3,8 +3,8 @@
 // roughness, and ambient occlusion from the opacity the diffuse cones gather near the surface.
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
-#if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND)
-#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE and SVOGI_LEVEL_BLEND (GiPass::traceProgram)"
+#if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND) || !defined(SVOGI_QUADRANT_WALLS)
+#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE, SVOGI_LEVEL_BLEND and SVOGI_QUADRANT_WALLS (GiPass::traceProgram)"
 #endif
 #include "sample.glsl"
 

@@ -34,6 +34,12 @@ layout(std430, binding = kSsboTopMap) readonly buffer TopMapBlock { uint topMap[
 #define SVOGI_LEVEL_BLEND 1
 #endif
 
+// Each cone's cross-section in four quadrants, each ending at its own wall (GiSettings::quadrantWalls):
+// compiled in by the cone trace; other readers do not march cones.
+#ifndef SVOGI_QUADRANT_WALLS
+#define SVOGI_QUADRANT_WALLS 0
+#endif
+
 // Levels a look-up descends below the top map: the program that knows its tree's levels says how many
 // (SVOGI_DESCENT_STEPS, levels - topMapLevel(levels)); else enough for every tree (kMaxDescentSteps).
 #ifndef SVOGI_DESCENT_STEPS
@@ -353,20 +359,28 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 // samples are closer to the flat disc the cone covers.
 // Cones narrower than about six voxels take one sample: spreading them there too moved the figures in
 // docs/quality.md by at most 0.003 (at 128^3 and 256^3) and cost a fifth of the trace.
+// The cross-section's axes: e1 along the surface, e2 in the plane of the cone's axis and the normal.
+void footprintBasis(vec3 dir, vec3 surfaceNormal, out vec3 e1, out vec3 e2) {
+    vec3 side = cross(dir, surfaceNormal);
+    e1 = normalize(dot(side, side) > 1e-4 ? side : cross(dir, abs(dir.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
+    e2 = cross(dir, e1);
+}
+// Tap k's corner of the cross-section: the signs of its offsets along e1 and e2.
+vec2 footprintCorner(int k) { return vec2((k & 1) == 0 ? 1.0 : -1.0, k < 2 ? 1.0 : -1.0); }
+// Four taps where the cone is wider than this (r = 0.35 of its diameter, in world units).
+bool footprintIsWide(float r, bool wide) { return wide && r >= 2.0 * octree.side / float(octree.resolution); }
 Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
                        bool wide) {
     float r = 0.35 * diameter;
-    int taps = wide && r >= 2.0 * octree.side / float(octree.resolution) ? 4 : 1;
+    int taps = footprintIsWide(r, wide) ? 4 : 1;
     vec3 e1 = vec3(0.0), e2 = vec3(0.0);
     if (taps > 1) {
-        vec3 side = cross(dir, surfaceNormal);
-        e1 = normalize(dot(side, side) > 1e-4 ? side : cross(dir, abs(dir.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0)));
-        e2 = cross(dir, e1);
+        footprintBasis(dir, surfaceNormal, e1, e2);
         r *= 0.70710678;  // the diagonals
     }
     Sample acc = Sample(vec3(0.0), 0.0);
     for (int k = 0; k < taps; ++k) {
-        vec2 d = vec2((k & 1) == 0 ? r : -r, k < 2 ? r : -r);
+        vec2 d = r * footprintCorner(k);
         Sample s = sampleOctree(centre + d.x * e1 + d.y * e2, level, apex);
         acc.radiance += s.radiance;
         acc.opacity += s.opacity;
@@ -591,26 +605,53 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     gPlanePoint = surface;
     gPlaneNormal = surfaceNormal;
     // A cone sees nothing beyond the first wall its axis meets: coarse nodes past it would mix in what lies
-    // on the wall's other side (the main source of light leaking into closed rooms).
-    float hit = maxDist;
-    bool walled = false;
+    // on the wall's other side (the main source of light leaking into closed rooms). With the quadrant walls
+    // (SVOGI_QUADRANT_WALLS) the cone is four sub-cones, the quarters of its cross-section that the wide
+    // footprint's four taps sample: each has its own wall, met by a ray from the apex through its tap, and its
+    // own front-to-back sum, and the cone's light is their mean. With one wall for the whole cone, a block
+    // that its axis meets hid everything behind it and a block beside the axis hid almost nothing, so each
+    // cone drew the block's outline sharply on the walls around it (twelve offset copies of a blurred shadow:
+    // docs/quality.md, "The quadrant walls"). Without them, one sub-cone along the axis whose sample is the
+    // footprint's mean.
+    const int kQuadrants = SVOGI_QUADRANT_WALLS != 0 ? 4 : 1;
+    vec3 e1, e2;
+    footprintBasis(dir, surfaceNormal, e1, e2);
+    // A tap's offset along e1 and e2 per unit of distance (footprintSample: 0.35 of the diameter, diagonal).
+    float spread = kQuadrants > 1 ? 0.35 * 0.70710678 * 2.0 * tanHalf : 0.0;
+    // The quadrants' state, one component each (those the cone has: `quadrants`; the rest stay 0).
+    vec4 quadrants = kQuadrants > 1 ? vec4(1.0) : vec4(1.0, 0.0, 0.0, 0.0);
+    vec4 wallAt = vec4(maxDist);  // distance to each quadrant's wall (maxDist: none)
+    vec4 endAt = vec4(maxDist);   // where each quadrant's march ends
+    vec4 quadAlpha = quadrants * alpha, quadAo = vec4(0.0), quadFill = vec4(0.0);
+    vec4 quadR = quadrants * color.r, quadG = quadrants * color.g, quadB = quadrants * color.b;
+    bool walledAny = false;
     if (m.stopAtWall) {
-        hit = axisHitDistance(origin, dir, startDist, maxDist, m.wallTransmittance);
-        walled = hit < maxDist;
-        SVOGI_PROBE_SET(y, walled ? hit : 0.0);
-        maxDist = min(maxDist, hit * m.wallMargin + leaf);
+        for (int q = 0; q < kQuadrants; ++q) {
+            vec3 v = dir + spread * (footprintCorner(q).x * e1 + footprintCorner(q).y * e2);
+            float scale = length(v);  // the ray's distance per unit of the cone's
+            float hit = axisHitDistance(origin, v / scale, startDist * scale, maxDist * scale, m.wallTransmittance) / scale;
+            if (hit < maxDist) {
+                walledAny = true;
+                wallAt[q] = hit;
+                endAt[q] = min(maxDist, hit * m.wallMargin + leaf);
+            }
+        }
     }
+    SVOGI_PROBE_SET(y, walledAny ? min(min(wallAt.x, wallAt.y), min(wallAt.z, wallAt.w)) : 0.0);
+    float marchEnd = max(max(endAt.x, endAt.y), max(endAt.z, endAt.w));
     gClipBehind = m.clipBehind;
     gEntrySide = SVOGI_ENTRY_SIDE != 0;
-    for (int i = 0; i < 256 && dist < maxDist && alpha < 0.99; ++i) {
+    for (int i = 0; i < 256 && dist < marchEnd; ++i) {
+        // Still gathering: before its end and not yet opaque.
+        vec4 open = quadrants * vec4(lessThan(vec4(dist), endAt)) * vec4(lessThan(quadAlpha, vec4(0.99)));
+        if (open == vec4(0.0)) break;
         float diameter = max(leaf, 2.0 * tanHalf * dist);
         // Nodes of the cone's radius rather than its diameter: the trilinear footprint (one node each way)
         // then stays clear of the surface the cone left, which would otherwise occlude it at coarse levels.
         float nodeSize = max(leaf, 0.5 * diameter);
         float level = L - log2(nodeSize / leaf);
         // Pushed off the surface by the node size too, so coarse samples do not straddle it.
-        Sample s = footprintSample(origin + dir * dist + surfaceNormal * (0.5 * nodeSize), dir, surfaceNormal,
-                                   diameter, level, origin, m.wideFootprint);
+        vec3 centre = origin + dir * dist + surfaceNormal * (0.5 * nodeSize);
         float step = max(diameter * stepFactor, 0.5 * leaf);
         SVOGI_TALLY(kCountSteps, 1);
         // Opacity is that of a node of size nodeSize (without the blend, of the nearest level's node size); a
@@ -618,41 +659,76 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
 #if !SVOGI_LEVEL_BLEND
         nodeSize = leaf * exp2(L - float(nearestLevel(level)));
 #endif
-        float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
-        vec3 c = s.opacity > 0.0 ? s.radiance / s.opacity : vec3(0.0);
-        color += (1.0 - alpha) * a * c;
-        alpha += (1.0 - alpha) * a;
-        if (dist < aoDist) aoAlpha = alpha;
+#if SVOGI_QUADRANT_WALLS
+        // Each quadrant its own tap where the footprint is wide; one sample for all of them where it is not.
+        float r = 0.35 * diameter;
+        bool four = footprintIsWide(r, m.wideFootprint);
+        r *= 0.70710678;
+        int taps = four ? 4 : 1;
+        for (int k = 0; k < taps; ++k) {
+            vec4 adds = four ? open * vec4(equal(ivec4(0, 1, 2, 3), ivec4(k))) : open;
+            if (adds == vec4(0.0)) continue;
+            vec2 d = four ? r * footprintCorner(k) : vec2(0.0);
+            Sample s = sampleOctree(centre + d.x * e1 + d.y * e2, level, origin);
+#else
+        {
+            vec4 adds = open;
+            Sample s = footprintSample(centre, dir, surfaceNormal, diameter, level, origin, m.wideFootprint);
+#endif
+            float a = 1.0 - pow(max(1.0 - s.opacity, 0.0), step / nodeSize);
+            vec3 c = s.opacity > 0.0 ? s.radiance / s.opacity : vec3(0.0);
+            vec4 w = adds * (1.0 - quadAlpha) * a;
+            quadR += w * c.r;
+            quadG += w * c.g;
+            quadB += w * c.b;
+            quadAlpha += w;
+        }
+        if (dist < aoDist) quadAo = quadAlpha;
         dist += step;
         SVOGI_PROBE_SET(z, float(i + 1));
     }
     gClipBehind = gEntrySide = false;
-    // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit are
-    // what the whole cone sees. The march, which starts off the surface, misses such walls (a ceiling
-    // right beside an emitter's edge).
-    if (walled && 2.0 * tanHalf * hit <= 2.0 * leaf && alpha < 0.99) {
-        Sample s = sampleOctree(origin + dir * hit, L, origin);
-        if (s.opacity > 0.0) color += (1.0 - alpha) * s.radiance / s.opacity;
-        alpha = 1.0;
-    } else if (walled && m.wallFill && alpha < 0.99) {
-        // A wider cone stopped at a wall sees the wall in what its march left open: the march under-occludes a
-        // wall one node thick (its trilinear ramp composites to 0.75-1.0 of it), and what lies there is the
-        // wall, not darkness (the sunlit rooms' deficit, docs/quality.md, "The wall fill"). The wall as the
-        // octree shows it at the cone's width, half a node past the hit, with the clip and the entry-side
-        // test; only the opacity the march has not gathered yet, in the wall's colour, so that a small bright
-        // panel the march has already seen is not counted again.
-        float nodeSize = max(leaf, tanHalf * hit);
-        gClipBehind = m.clipBehind;
-        gEntrySide = SVOGI_ENTRY_SIDE != 0;
-        Sample s = sampleOctree(origin + dir * (hit + 0.5 * nodeSize), L - log2(nodeSize / leaf), origin);
-        gClipBehind = gEntrySide = false;
-        if (s.opacity > alpha) {
-            color += (s.opacity - alpha) * s.radiance / s.opacity;
-            SVOGI_PROBE_SET(w, s.opacity - alpha);
-            alpha = s.opacity;
+    for (int q = 0; q < kQuadrants; ++q) {
+        float hit = wallAt[q];
+        bool walled = hit < maxDist;
+        vec3 v = dir + spread * (footprintCorner(q).x * e1 + footprintCorner(q).y * e2);
+        vec3 added = vec3(0.0);
+        if (walled && 2.0 * tanHalf * hit <= 2.0 * leaf && quadAlpha[q] < 0.99) {
+            // A wall met while the cone is still no wider than two voxels ends it: the nodes around the hit
+            // are what the whole cone sees. The march, which starts off the surface, misses such walls (a
+            // ceiling right beside an emitter's edge).
+            Sample s = sampleOctree(origin + v * hit, L, origin);
+            if (s.opacity > 0.0) added = (1.0 - quadAlpha[q]) * s.radiance / s.opacity;
+            quadAlpha[q] = 1.0;
+        } else if (walled && m.wallFill && quadAlpha[q] < 0.99) {
+            // A wider cone stopped at a wall sees the wall in what its march left open: the march
+            // under-occludes a wall one node thick (its trilinear ramp composites to 0.75-1.0 of it), and what
+            // lies there is the wall, not darkness (the sunlit rooms' deficit, docs/quality.md, "The wall
+            // fill"). The wall as the octree shows it at the cone's width, half a node past the quadrant's hit,
+            // with the clip and the entry-side test; only the opacity the march has not gathered yet, in the
+            // wall's colour, so that a small bright panel the march has already seen is not counted again.
+            float nodeSize = max(leaf, tanHalf * hit);
+            gClipBehind = m.clipBehind;
+            gEntrySide = SVOGI_ENTRY_SIDE != 0;
+            Sample s = sampleOctree(origin + v * (hit + 0.5 * nodeSize), L - log2(nodeSize / leaf), origin);
+            gClipBehind = gEntrySide = false;
+            if (s.opacity > quadAlpha[q]) {
+                added = (s.opacity - quadAlpha[q]) * s.radiance / s.opacity;
+                quadFill[q] = s.opacity - quadAlpha[q];
+                quadAlpha[q] = s.opacity;
+            }
         }
+        quadR[q] += added.r;
+        quadG[q] += added.g;
+        quadB[q] += added.b;
+        if (min(dist, endAt[q]) < aoDist) quadAo[q] = quadAlpha[q];  // stopped early: fully occluded
     }
-    if (dist < aoDist) aoAlpha = alpha;  // stopped early: fully occluded
+    // The mean of the quadrants.
+    float share = 1.0 / float(kQuadrants);
+    color = share * vec3(dot(quadR, vec4(1.0)), dot(quadG, vec4(1.0)), dot(quadB, vec4(1.0)));
+    alpha = share * dot(quadAlpha, vec4(1.0));
+    aoAlpha = share * dot(quadAo, vec4(1.0));
+    SVOGI_PROBE_SET(w, share * dot(quadFill, vec4(1.0)));
     SVOGI_PROBE_ALPHA(alpha);
     return ConeResult(color, aoAlpha);
 }

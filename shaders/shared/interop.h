@@ -530,8 +530,9 @@ SVOGI_CONST(uint, kProbeNone, 0xFFFFFFFFu);  // ConeParams::probeX when no pixel
 struct ProbeCone {
     vec4 direction;  // xyz: the cone's axis (world), w: its weight (diffuse: cosine-weighted share, sum pi)
     vec4 radiance;   // rgb: the radiance it gathered, a: its opacity at the end
-    vec4 march;      // x: opacity the near-field probes gave, y: distance to the wall its axis met (0: none),
-                     // z: march steps, w: opacity the wall fill added
+    vec4 march;      // x: opacity the near-field probes gave, y: distance to the nearest wall its axis
+                     // (with the quadrant walls: its quadrants' rays) met (0: none), z: march steps,
+                     // w: opacity the wall fill added (the quadrants' mean)
 };
 struct ProbeRecord {
     uvec4 header;   // x: 1 once written, y: diffuse cones, z: 1 with a specular cone, w: unused

@@ -3,9 +3,10 @@
 //
 // The targets (#10): a relative mean absolute error of at most 0.25 in both Cornell rooms and a sealed-room
 // leak of at most 1.5 %, at the default cones (12 x 45 degrees; docs/quality.md has the figures). Measured
-// 2026-12-24, later, with the faces' mean irradiance and the wall fill: cornell-sun 0.231, cornell-emissive
-// 0.2486, sealed room 1.28 % (before them 0.222, 0.2502, just over its target, and 1.30 %; with the 6 x 60
-// degree cones before that: 0.284, 0.283 and 1.84 %). cornell-emissive needs both the
+// 2026-12-25 with the quadrant walls: cornell-sun 0.234, cornell-emissive 0.2158, sealed room 1.20 % (with
+// one wall per cone 0.231, 0.2486 and 1.28 %; before the faces' mean irradiance and the wall fill 0.222,
+// 0.2502, just over its target, and 1.30 %; with the 6 x 60 degree cones before that: 0.284, 0.283 and
+// 1.84 %). cornell-emissive needs both the
 // wide footprint and the near-field probe to come near its target (6 x 60 degree cones, 2026-12-15: 0.296;
 // 0.328 without the probe, 0.398 with the narrow footprint).
 #include <gtest/gtest.h>

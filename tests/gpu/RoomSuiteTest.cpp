@@ -28,29 +28,32 @@ struct HandfulBound {
     double mae;
 };
 // Rooms of both halves and every lighting kind: their relative MAE with the default 12 x 45 degree cones
-// (docs/quality.md, "Twelve cones") plus 0.05, or less where a bound is to catch one change; after the arrow,
-// with the faces' mean irradiance and the wall fill (the default since 2026-12-24, later). In brackets: the
-// figure with 6 x 60 degree cones and the clip by the share in front, then with the all-or-nothing clip,
-// before the near field's tilted and side probes, and when the suite was made (2026-12-15). Room 10's wall
-// beside a low strip light is what those probes are for: it failed without either with six cones (0.509;
-// 0.411 with the tilted probe alone). Room 16 failed with six cones and the probe's leaves opaque from every
-// side (0.451), which its bound no longer separates from today's 0.426 (0.445 before the wall fill);
-// Shaders.ALeafIsAsOpaqueAsTheRay- CrossesItsSurface catches that change. Room 11, whose floor panel stands
-// in the nodes that straddle the floor, failed with the all-or-nothing clip (0.404).
+// (docs/quality.md, "Twelve cones") plus 0.05, or less where a bound is to catch one change; after the
+// arrows, with the faces' mean irradiance and the wall fill (the default since 2026-12-24, later), then with
+// the quadrant walls (since 2026-12-25). In brackets: the figure with 6 x 60 degree cones and the clip by the
+// share in front, then with the all-or-nothing clip, before the near field's tilted and side probes, and when
+// the suite was made (2026-12-15). Room 10's wall beside a low strip light is what those probes are for: it
+// failed without either with six cones (0.509; 0.411 with the tilted probe alone). Room 16 failed with six
+// cones and the probe's leaves opaque from every side (0.451), which its bound no longer separates from
+// today's 0.411 (0.445 before the wall fill); Shaders.ALeafIsAsOpaqueAsTheRay- CrossesItsSurface catches that
+// change. Room 11, whose floor panel stands in the nodes that straddle the floor, failed with the
+// all-or-nothing clip (0.404).
 constexpr HandfulBound kHandful[] = {
-    {6, 0.24},   // tuning: sun, ceiling opening, wall strip, 0.193 -> 0.183 (0.204; 0.196, 0.208, 0.221)
-    {9, 0.36},   // tuning: ceiling panel, 0.312 -> 0.315 (0.268; 0.282, 0.334, 0.331)
-    {10, 0.34},  // tuning: a strip low on the back wall, 0.287 -> 0.298 (0.306; 0.326, 0.531, 0.512)
-    {11, 0.37},  // tuning: floor panel, 0.320 -> 0.319 (0.347; 0.404, 0.392, 0.508)
-    {16, 0.50},  // tuning: a strip low on the left wall, 0.445 -> 0.426 (0.420; 0.438, 0.509, 0.512)
-    {18, 0.27},  // held out: sun, ceiling opening, wall strip, 0.220 -> 0.206 (0.242; 0.241, 0.257, 0.299)
-    {20, 0.27},  // held out: sun through a wall opening, 0.214 -> 0.221 (0.261; 0.299, 0.307, 0.383)
-    {22, 0.29},  // held out: wall strip, 0.242 -> 0.245 (0.235; 0.255, 0.334, 0.336)
-    {23, 0.27},  // held out: floor panel, 0.217 -> 0.204 (0.266; 0.239, 0.269, 0.273)
+    {6,
+     0.24},  // tuning: sun, ceiling opening, wall strip, 0.193 -> 0.183 -> 0.182 (0.204; 0.196, 0.208, 0.221)
+    {9, 0.36},   // tuning: ceiling panel, 0.312 -> 0.315 -> 0.327 (0.268; 0.282, 0.334, 0.331)
+    {10, 0.34},  // tuning: a strip low on the back wall, 0.287 -> 0.298 -> 0.284 (0.306; 0.326, 0.531, 0.512)
+    {11, 0.37},  // tuning: floor panel, 0.320 -> 0.319 -> 0.317 (0.347; 0.404, 0.392, 0.508)
+    {16, 0.50},  // tuning: a strip low on the left wall, 0.445 -> 0.426 -> 0.411 (0.420; 0.438, 0.509, 0.512)
+    {18, 0.27},  // held out: sun, ceiling opening, wall strip, 0.220 -> 0.206 -> 0.197 (0.242; 0.241, 0.257,
+                 // 0.299)
+    {20, 0.27},  // held out: sun through a wall opening, 0.214 -> 0.221 -> 0.233 (0.261; 0.299, 0.307, 0.383)
+    {22, 0.29},  // held out: wall strip, 0.242 -> 0.245 -> 0.234 (0.235; 0.255, 0.334, 0.336)
+    {23, 0.27},  // held out: floor panel, 0.217 -> 0.204 -> 0.210 (0.266; 0.239, 0.269, 0.273)
 };
-// The target, which the sealed room and the four sealed variants meet with the default cones: 0.50 -
-// 1.37 % (0.52 - 1.30 % before the wall fill; 1.84 % and 0.75 - 2.32 % with 6 x 60 degree cones;
-// docs/quality.md).
+// The target, which the sealed room and the four sealed variants meet with the default cones: 0.44 -
+// 1.42 % (0.50 - 1.37 % with one wall per cone, 0.52 - 1.30 % before the wall fill; 1.84 % and 0.75 - 2.32 %
+// with 6 x 60 degree cones; docs/quality.md).
 constexpr double kSealedLeakBound = 0.015;
 
 const nlohmann::json& manifest() {
@@ -280,6 +283,22 @@ TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
     printRow(with);
     EXPECT_LT(with.mae, without.mae - 0.02);
     EXPECT_GT(with.energy, without.energy + 0.02);
+}
+
+// The quadrant walls (--quadrant-walls, on by default since 2026-12-25): each quarter of a cone's
+// cross-section ends at its own wall, met by a ray through its footprint tap, with its own front-to-back sum.
+// With one wall per cone, a cone whose axis met the block ended there and one whose axis passed beside it saw
+// almost all that lies behind it: tuning room-05 (a floor panel before a block) showed the block's outline
+// twelve times over, sharp, on the back wall (docs/quality.md, "The quadrant walls"): 0.295 (energy 0.89)
+// with one wall, 0.273 (0.95) with the quadrants'. It fails when the quadrants share the axis' wall (0.286,
+// 0.93) or take one wall fill sample at the cone's axis (0.284, 0.97): shader copies, measured.
+TEST_F(RoomSuite, TheQuadrantWallsSoftenTheOutlinesOfBlocks) {
+    const RoomResult one = measureRoom(5, voxel::LeafModel::Blended, {.quadrantWalls = false});
+    const RoomResult quadrants = measureRoom(5);
+    printRow(one);
+    printRow(quadrants);
+    EXPECT_LT(quadrants.mae, one.mae - 0.015);
+    EXPECT_GT(quadrants.energy, one.energy + 0.03);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'

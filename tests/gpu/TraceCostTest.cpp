@@ -17,7 +17,7 @@ struct Traced {
     gi::TraceCosts costs;
 };
 
-Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true) {
+Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true, bool quadrantWalls = false) {
     const scene::Scene s =
         scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
     frame::Renderer r(test::glContext().info(), s);
@@ -28,6 +28,9 @@ Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true) {
     // default twelve 45-degree cones march 383 diffuse steps per traced pixel here.
     r.gi().settings.coneCount = 6;
     r.gi().settings.apertureDeg = 60.0f;
+    // And with one wall per cone: the quadrant walls, the default since 2026-12-25, march four rays to their
+    // walls where this marched one (337 diffuse steps per traced pixel here, against 171).
+    r.gi().settings.quadrantWalls = quadrantWalls;
     r.gi().setCounting(counting);
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     return {gl::readRgbaFloat(r.gi().diffuse()), gl::readRgbaFloat(r.gi().specular()), r.gi().lastCosts()};
@@ -43,6 +46,14 @@ TEST_F(TraceCost, CountingChangesNoPixelAndTheCountsHangTogether) {
     EXPECT_EQ(plain.diffuse.rgba, counted.diffuse.rgba);
     EXPECT_EQ(plain.specular.rgba, counted.specular.rgba);
     EXPECT_EQ(plain.costs.pixels, 0u);  // nothing counted without counting
+    const Traced plainQuadrants = trace(gi::Footprint::Wide, false, true, true);
+    const Traced countedQuadrants = trace(gi::Footprint::Wide, true, true, true);
+    EXPECT_NE(plainQuadrants.diffuse.rgba, plain.diffuse.rgba);
+    EXPECT_EQ(plainQuadrants.diffuse.rgba, countedQuadrants.diffuse.rgba);
+    EXPECT_EQ(plainQuadrants.specular.rgba, countedQuadrants.specular.rgba);
+    // Four rays to their walls, not one: more steps, and more samples (a wall fill for each quadrant).
+    EXPECT_GT(countedQuadrants.costs.diffuse.steps, 1.5 * counted.costs.diffuse.steps);
+    EXPECT_GT(countedQuadrants.costs.diffuse.samples, counted.costs.diffuse.samples);
 
     const gi::TraceCosts& c = counted.costs;
     EXPECT_GT(c.pixels, 48u * 48u / 2);  // the room fills most of the view
