@@ -353,12 +353,6 @@ Sample sampleOctree(vec3 p, float level, vec3 apex) {
 #endif
 }
 
-// The cone's footprint at one step: one quadrilinear sample, or (wide) four at the diagonals of the cone's
-// cross-section, 0.35 of its diameter from the axis. A single sample of nodes half the cone's diameter sees
-// a small bright object with up to twice its share near the axis and almost none near the rim; four spread
-// samples are closer to the flat disc the cone covers.
-// Cones narrower than about six voxels take one sample: spreading them there too moved the figures in
-// docs/quality.md by at most 0.003 (at 128^3 and 256^3) and cost a fifth of the trace.
 // The cross-section's axes: e1 along the surface, e2 in the plane of the cone's axis and the normal.
 void footprintBasis(vec3 dir, vec3 surfaceNormal, out vec3 e1, out vec3 e2) {
     vec3 side = cross(dir, surfaceNormal);
@@ -369,6 +363,13 @@ void footprintBasis(vec3 dir, vec3 surfaceNormal, out vec3 e1, out vec3 e2) {
 vec2 footprintCorner(int k) { return vec2((k & 1) == 0 ? 1.0 : -1.0, k < 2 ? 1.0 : -1.0); }
 // Four taps where the cone is wider than this (r = 0.35 of its diameter, in world units).
 bool footprintIsWide(float r, bool wide) { return wide && r >= 2.0 * octree.side / float(octree.resolution); }
+
+// The cone's footprint at one step: one quadrilinear sample, or (wide) four at the diagonals of the cone's
+// cross-section, 0.35 of its diameter from the axis. A single sample of nodes half the cone's diameter sees
+// a small bright object with up to twice its share near the axis and almost none near the rim; four spread
+// samples are closer to the flat disc the cone covers.
+// Cones narrower than about six voxels take one sample: spreading them there too moved the figures in
+// docs/quality.md by at most 0.003 (at 128^3 and 256^3) and cost a fifth of the trace.
 Sample footprintSample(vec3 centre, vec3 dir, vec3 surfaceNormal, float diameter, float level, vec3 apex,
                        bool wide) {
     float r = 0.35 * diameter;
@@ -628,7 +629,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     if (m.stopAtWall) {
         for (int q = 0; q < kQuadrants; ++q) {
             vec3 v = dir + spread * (footprintCorner(q).x * e1 + footprintCorner(q).y * e2);
-            float scale = length(v);  // the ray's distance per unit of the cone's
+            float scale = kQuadrants > 1 ? length(v) : 1.0;  // the ray's distance per unit of the cone's
             float hit = axisHitDistance(origin, v / scale, startDist * scale, maxDist * scale, m.wallTransmittance) / scale;
             if (hit < maxDist) {
                 walledAny = true;
@@ -639,6 +640,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     }
     SVOGI_PROBE_SET(y, walledAny ? min(min(wallAt.x, wallAt.y), min(wallAt.z, wallAt.w)) : 0.0);
     float marchEnd = max(max(endAt.x, endAt.y), max(endAt.z, endAt.w));
+    vec4 reached = vec4(dist);  // how far each quadrant marched: the first step it no longer took
     gClipBehind = m.clipBehind;
     gEntrySide = SVOGI_ENTRY_SIDE != 0;
     for (int i = 0; i < 256 && dist < marchEnd; ++i) {
@@ -685,6 +687,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         }
         if (dist < aoDist) quadAo = quadAlpha;
         dist += step;
+        reached = mix(reached, vec4(dist), open);
         SVOGI_PROBE_SET(z, float(i + 1));
     }
     gClipBehind = gEntrySide = false;
@@ -721,7 +724,7 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         quadR[q] += added.r;
         quadG[q] += added.g;
         quadB[q] += added.b;
-        if (min(dist, endAt[q]) < aoDist) quadAo[q] = quadAlpha[q];  // stopped early: fully occluded
+        if (reached[q] < aoDist) quadAo[q] = quadAlpha[q];  // stopped early: fully occluded
     }
     // The mean of the quadrants.
     float share = 1.0 / float(kQuadrants);
