@@ -148,6 +148,17 @@ void printRow(const RoomResult& r) {
     std::fflush(stdout);
 }
 
+// Room `seed` with the default settings against the settings `without` one change: the defaults' relative MAE
+// lower by more than `mae`, their energy higher by more than `energy`.
+void expectTheDefaultGains(std::uint32_t seed, const gi::GiSettings& without, double mae, double energy) {
+    const RoomResult before = measureRoom(seed, voxel::LeafModel::Blended, without);
+    const RoomResult now = measureRoom(seed);
+    printRow(before);
+    printRow(now);
+    EXPECT_LT(now.mae, before.mae - mae);
+    EXPECT_GT(now.energy, before.energy + energy);
+}
+
 }  // namespace
 
 class RoomSuite : public test::GpuTest {};
@@ -271,18 +282,14 @@ TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
 
 // The wall fill (--wall-fill, on by default since 2026-12-24): a cone stopped at a wall takes the opacity its
 // march left open from the wall itself, where it had stayed dark. Tuning room-12 (the sun through the ceiling
-// and a strip low on the right wall): 0.311 (energy 0.84) without, 0.276 (0.87) with it. It fails when the
-// fill is lost. A fill that takes all the opacity left, counting again what the march saw, passes here
-// (0.244, 0.94): that one the leak and cornell-emissive tests catch
+// and a strip low on the right wall): 0.324 (energy 0.80) without, 0.292 (0.83) with it (with one wall per
+// cone: 0.311, 0.84 and 0.276, 0.87). It fails when the fill is lost. A fill that takes all the opacity left,
+// counting again what the march saw, passes here (one wall per cone: 0.244, 0.94): that one the leak and
+// cornell-emissive tests catch
 // (IndirectAccuracy.SealedRoomDoesNotLeak: 1.65 % against 1.5 %; cornell-emissive 0.278 against 0.25, .hdr
 // figures of a shader copy).
 TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
-    const RoomResult without = measureRoom(12, voxel::LeafModel::Blended, {.wallFill = false});
-    const RoomResult with = measureRoom(12);
-    printRow(without);
-    printRow(with);
-    EXPECT_LT(with.mae, without.mae - 0.02);
-    EXPECT_GT(with.energy, without.energy + 0.02);
+    expectTheDefaultGains(12, {.wallFill = false}, 0.02, 0.02);
 }
 
 // The quadrant walls (--quadrant-walls, on by default since 2026-12-25): each quarter of a cone's
@@ -293,12 +300,7 @@ TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
 // with one wall, 0.273 (0.95) with the quadrants'. It fails when the quadrants share the axis' wall (0.286,
 // 0.93) or take one wall fill sample at the cone's axis (0.284, 0.97): shader copies, measured.
 TEST_F(RoomSuite, TheQuadrantWallsSoftenTheOutlinesOfBlocks) {
-    const RoomResult one = measureRoom(5, voxel::LeafModel::Blended, {.quadrantWalls = false});
-    const RoomResult quadrants = measureRoom(5);
-    printRow(one);
-    printRow(quadrants);
-    EXPECT_LT(quadrants.mae, one.mae - 0.015);
-    EXPECT_GT(quadrants.energy, one.energy + 0.03);
+    expectTheDefaultGains(5, {.quadrantWalls = false}, 0.015, 0.03);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
