@@ -483,12 +483,20 @@ bool neverEntersGrid(ivec3 c, int n, vec3 dir) {
 // leaves (nearest node per step); maxDist when it meets none. Empty space is skipped: when the descent ends in
 // an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
 // without skipping, minus the empty ones); outside the cube and moving away from it, nothing is left to meet.
+// At most kAxisMaxSteps steps, then no wall: with the default cones a pixel marches 52 of these rays (13
+// cones, 4 quadrants), and at 2048^3, where nothing is skipped, they could spend llvmpipe's loop budget
+// (65,535 iterations an invocation, DEVELOPERS.md), which then ends every later loop. Up to 512^3 no ray
+// takes that many (its steps lie half a node apart along at most the cube's side: the resolution's count,
+// 4 % more for a quadrant's tilted ray, less every empty node skipped); at 1024^3 only one that crosses
+// nearly the whole cube without skipping.
+const int kAxisMaxSteps = 1024;
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
     uint level = octree.levels > 0u ? octree.levels - 1u : 0u;
     float size = octree.side / float(1u << level);
     float stride = 0.5 * size;
     float transmit = 1.0;
-    for (float k = 0.0; startDist + k * stride < maxDist; k += 1.0) {
+    int taken = 0;
+    for (float k = 0.0; startDist + k * stride < maxDist && taken < kAxisMaxSteps; k += 1.0, ++taken) {
         float t = startDist + k * stride;
         SVOGI_TALLY(kCountSteps, 1);
         vec3 u = (origin + dir * t - octree.origin) / size;
