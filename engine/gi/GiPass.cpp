@@ -48,8 +48,8 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
 
 gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSettings& s) {
     TraceVariant& v = trace_[static_cast<int>(records)];
-    if (!v.program || v.steps != steps || v.entrySide != s.entrySide || v.levelBlend != s.levelBlend ||
-        v.quadrantWalls != s.quadrantWalls) {
+    const TraceDefines wanted{steps, s.entrySide, s.levelBlend, s.quadrantWalls};
+    if (!v.program || v.defines != wanted) {
         // The entry-side test, the level blend and the quadrant walls compiled in or out: llvmpipe would run
         // both sides of a branch on a uniform for every node.
         std::vector<std::string> defines{
@@ -63,10 +63,7 @@ gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSetti
             std::vector<gl::ShaderStage>{{GL_COMPUTE_SHADER, "gi/cone_trace.comp"}}, defines);
         if (v.program) registry_.remove(v.program.get());
         v.program = std::move(program);
-        v.steps = steps;
-        v.entrySide = s.entrySide;
-        v.levelBlend = s.levelBlend;
-        v.quadrantWalls = s.quadrantWalls;
+        v.defines = wanted;
         registry_.add(v.program.get());
     }
     return *v.program;

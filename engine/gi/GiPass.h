@@ -269,10 +269,9 @@ struct ConeProbe {
         glm::vec3 radiance{0.0f};   // what it gathered
         float opacity = 0;          // its opacity at the end
         float nearField = 0;        // opacity the near-field probes gave it
-        float wallDistance =
-            0;               // distance to the nearest wall its axis (or its quadrants) met (0: none), world
-        int steps = 0;       // march steps
-        float wallFill = 0;  // opacity the wall fill added (the quadrants' mean)
+        float wallDistance = 0;     // to the nearest wall its quadrants (or axis) met, world; 0: none
+        int steps = 0;              // march steps
+        float wallFill = 0;         // opacity the wall fill added (the quadrants' mean)
     };
     glm::vec3 albedo{0.0f};
     float apertureRad = 0;    // the diffuse cones'
@@ -333,11 +332,16 @@ class GiPass {
 
     gl::ProgramRegistry& registry_;
     gl::Program inject_, radianceMipmap_, upsample_, reproject_, fillHoles_;
-    struct TraceVariant {
+    // What a trace program is compiled for, besides what it records.
+    struct TraceDefines {
         int steps = 0;
         bool entrySide = false;
         bool levelBlend = false;
         bool quadrantWalls = false;
+        bool operator==(const TraceDefines&) const = default;
+    };
+    struct TraceVariant {
+        TraceDefines defines;
         std::unique_ptr<gl::Program> program;
     };
     TraceVariant trace_[3];                            // [TraceRecords]
