@@ -80,6 +80,10 @@ grep -q '"rebuild_dispatch_ms"' "$out/bench-dispatch.json" && grep -q '"voxel/le
 grep -q '"voxelizer": "raster"' "$out/bench-raster.json" || { echo "FAIL --voxelizer raster did not reach the build"; fail=1; }
 "$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --trace half --json "$out/bench-half.json" --log-level warn >/dev/null || { echo "FAIL bench --trace half"; fail=1; }
 grep -q '"upsample"' "$out/bench-half.json" || { echo "FAIL bench --trace half has no upsample stage"; fail=1; }
+# The default trace is adaptive: it traces some of the surface pixels, and --count says how many.
+"$svogi" bench "$scene" --size 64x64 --frames 1 --warmup 0 --count --json "$out/bench-adaptive.json" --log-level warn >/dev/null || { echo "FAIL bench --count (adaptive)"; fail=1; }
+grep -q '"sampling": "adaptive"' "$out/bench-adaptive.json" && grep -q '"surface_pixels"' "$out/bench-adaptive.json" ||
+    { echo "FAIL bench: the default trace is not adaptive, or --count has no surface pixels"; fail=1; }
 # The scene clock: render --frames steps an animated scene 1/30 s per frame; bench --animate times posing it.
 moving="$root/assets/scenes/cornell-moving.gltf"
 "$svogi" render "$moving" --size 32x32 --resolution 32 --time 0.5 --view direct-diffuse --out "$out/moving1.hdr" --log-level warn >/dev/null &&
@@ -118,5 +122,6 @@ expect_error "--probe-ideal on a moving scene" "the scene as loaded" render "$mo
 expect_error "--probe not a pixel" "is not X,Y" render "$scene" --size 32x32 --probe 16x28 --out "$out/x.png" --log-level warn
 expect_error "--probe outside" "lies outside the 32x32 image" render "$scene" --size 32x32 --probe 16,32 --out "$out/x.png" --log-level warn
 expect_error "--probe at half resolution" "needs the full-resolution trace" render "$scene" --size 32x32 --probe 1,1 --trace half --out "$out/x.png" --log-level warn
+expect_error "--probe with the adaptive trace" "needs the full-resolution trace" render "$scene" --size 32x32 --probe 1,1 --trace adaptive --out "$out/x.png" --log-level warn
 [ $fail -eq 0 ] && echo "cli: all passed"
 exit $fail

@@ -300,12 +300,15 @@ int runRender(const RenderOptions& o) {
     frame::Renderer renderer(ctx.info(), s);
     frame::applyOptions(o.common.frame, renderer, false);
     if (probe) {
+        // A probe records one pixel's cones as the full trace traces them; the adaptive default interpolates
+        // most pixels.
+        if (!o.common.frame.given.count("trace")) renderer.gi().settings.sampling = gi::TraceSampling::Full;
         const gi::GiSettings& gi = renderer.gi().settings;
         if (!gi.enabled) throw std::invalid_argument("--probe needs GI on (--gi off traces no cones)");
-        if (gi.halfResolution || gi.spreadFrames > 1)
+        if (gi.sampling != gi::TraceSampling::Full || gi.spreadFrames > 1)
             throw std::invalid_argument(
                 "--probe needs the full-resolution trace, each pixel traced every frame "
-                "(not --trace half or --spread)");
+                "(--trace full, not --spread)");
         // The trace's pixels are GL's, y up.
         renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y));
     }
@@ -603,9 +606,16 @@ int runBench(const BenchOptions& o) {
                 {"steps", k.steps},        {"descents", k.descents},       {"levels_descended", k.levels},
                 {"octree_words", k.words}, {"texture_fetches", k.fetches}, {"octree_samples", k.samples}};
         };
-        j["counts_per_traced_pixel"] = {
-            {"pixels", costs.pixels}, {"diffuse", kind(costs.diffuse)}, {"specular", kind(costs.specular)}};
+        j["counts_per_traced_pixel"] = {{"pixels", costs.pixels},
+                                        {"surface_pixels", costs.surfacePixels},
+                                        {"diffuse", kind(costs.diffuse)},
+                                        {"specular", kind(costs.specular)}};
         if (!o.common.quiet) {
+            std::printf("traced %llu of %llu surface pixels (%.1f %%)\n",
+                        static_cast<unsigned long long>(costs.pixels),
+                        static_cast<unsigned long long>(costs.surfacePixels),
+                        100.0 * static_cast<double>(costs.pixels) /
+                            static_cast<double>(std::max<std::uint64_t>(costs.surfacePixels, 1)));
             std::printf("per traced pixel (%llu pixels)  %10s %10s %10s %10s %12s %10s\n",
                         static_cast<unsigned long long>(costs.pixels), "steps", "samples", "descents",
                         "levels", "words", "fetches");

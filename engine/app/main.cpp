@@ -182,19 +182,23 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::from_str(logLevel));
     render.common.quiet = view.common.quiet = bench.common.quiet = quiet;
     spdlog::set_pattern("[%^%l%$] %v");
+    // What the user set: the software-renderer preset of `view` and render's --probe leave those alone.
+    const auto recordGiven = [](const CLI::App* cmd, frame::FrameOptions& frame) {
+        for (const CLI::Option* opt : cmd->get_options())
+            if (opt->count() > 0 && opt->get_name().rfind("--", 0) == 0)
+                frame.given.insert(opt->get_name().substr(2));
+    };
     try {
         if (*renderCmd) {
             finishCommon(render.common, renderStrings);
+            recordGiven(renderCmd, render.common.frame);
             if (!frame::parseView(render.view))
                 throw std::invalid_argument("unknown view '" + render.view + "'");
             return app::runRender(render);
         }
         if (*viewCmd) {
             finishCommon(view.common, viewStrings);
-            // What the user set: the software-renderer preset of `view` leaves those alone.
-            for (const CLI::Option* opt : viewCmd->get_options())
-                if (opt->count() > 0 && opt->get_name().rfind("--", 0) == 0)
-                    view.common.frame.given.insert(opt->get_name().substr(2));
+            recordGiven(viewCmd, view.common.frame);
             return app::runView(view);
         }
         if (*benchCmd) {

@@ -42,7 +42,20 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
     // window usable (docs/performance.md measures the preset).
     const bool preset = interactive && r.softwareRenderer();
     const bool autoHalf = o.trace == TraceResolution::Auto && preset;
-    r.gi().settings.halfResolution = o.trace == TraceResolution::Half || autoHalf;
+    switch (o.trace) {
+        case TraceResolution::Auto:
+            if (autoHalf) r.gi().settings.sampling = gi::TraceSampling::Half;
+            break;
+        case TraceResolution::Full:
+            r.gi().settings.sampling = gi::TraceSampling::Full;
+            break;
+        case TraceResolution::Half:
+            r.gi().settings.sampling = gi::TraceSampling::Half;
+            break;
+        case TraceResolution::Adaptive:
+            r.gi().settings.sampling = gi::TraceSampling::Adaptive;
+            break;
+    }
     std::vector<std::string> chose;
     if (autoHalf) chose.push_back("half-resolution trace (--trace)");
     if (preset && !o.given.count("resolution") && r.octree().settings.levels > kSoftwarePreset.levels) {

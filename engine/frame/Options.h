@@ -18,7 +18,7 @@
 
 namespace svogi::frame {
 
-enum class TraceResolution : std::uint32_t { Auto = 0, Full = 1, Half = 2 };
+enum class TraceResolution : std::uint32_t { Auto = 0, Full = 1, Half = 2, Adaptive = 3 };
 enum class PoseOn : std::uint32_t { Auto = 0, Gpu = 1, Cpu = 2 };
 
 struct FrameOptions {
@@ -37,10 +37,13 @@ struct FrameOptions {
             settings::field<&FrameOptions::trace>(
                 {.key = "trace",
                  .label = "trace resolution",
-                 .help = "cone-tracing resolution: full, half (upsampled by depth and normal), or auto (half "
-                         "in an interactive window on a software renderer, else full)",
+                 .help =
+                     "which pixels are traced: full (all), half (every other one along each axis, "
+                     "upsampled by depth and normal), adaptive (a coarse grid, refined where the light is "
+                     "smooth, traced where not: --adaptive-levels, --adaptive-tolerance), or auto (half in "
+                     "an interactive window on a software renderer, else the GI pass's default)",
                  .cli = "trace",
-                 .choices = "auto|full|half"}),
+                 .choices = "auto|full|half|adaptive"}),
             settings::field<&FrameOptions::pose>(
                 {.key = "pose",
                  .label = "animation posed on",

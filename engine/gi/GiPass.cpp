@@ -31,6 +31,12 @@ void GiPass::drawUi() {
     if (settings.spreadFrames > 1 && traceList_)
         ImGui::Text("spread: the last frame traced %.0f %% of the surface pixels",
                     100.0 * lastTracedFraction());
+    else if (settings.sampling == TraceSampling::Adaptive && adaptiveCountsWritten_ >= 2) {
+        gpu::TraceList header{};  // the last frame's (this one's may still be in flight)
+        adaptiveCounts_[adaptiveCountNext_].download(0, sizeof header, &header);
+        ImGui::Text("adaptive: the finest grid traced %.0f %% of its surface pixels",
+                    header.surfaces > 0 ? 100.0 * header.count / header.surfaces : 0.0);
+    }
 }
 
 GiPass::GiPass(gl::ProgramRegistry& programs)
@@ -39,8 +45,9 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
       radianceMipmap_({{GL_COMPUTE_SHADER, "gi/radiance_mipmap.comp"}}),
       upsample_({{GL_COMPUTE_SHADER, "gi/upsample.comp"}}),
       reproject_({{GL_COMPUTE_SHADER, "gi/reproject.comp"}}),
-      fillHoles_({{GL_COMPUTE_SHADER, "gi/fill_holes.comp"}}) {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
+      fillHoles_({{GL_COMPUTE_SHADER, "gi/fill_holes.comp"}}),
+      refine_({{GL_COMPUTE_SHADER, "gi/refine.comp"}}) {
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_, &refine_})
         registry_.add(p);
     // Built now, so that a shader error shows at start: the steps of every tree up to 256^3.
     traceProgram(static_cast<int>(kDefaultTreeSteps), TraceRecords::None, GiSettings{});
@@ -70,7 +77,7 @@ gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSetti
 }
 
 GiPass::~GiPass() {
-    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_})
+    for (gl::Program* p : {&inject_, &radianceMipmap_, &upsample_, &reproject_, &fillHoles_, &refine_})
         registry_.remove(p);
     for (TraceVariant& v : trace_)
         if (v.program) registry_.remove(v.program.get());
@@ -133,7 +140,7 @@ void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, pl
     }
 }
 
-void GiPass::readCosts() {
+void GiPass::readCosts(bool listed) {
     std::uint32_t raw[2 * gpu::kCountSlots] = {};
     counts_.download(0, sizeof(raw), raw);
     auto sum = [&](std::uint32_t slot) {
@@ -142,6 +149,12 @@ void GiPass::readCosts() {
     };
     costs_ = TraceCosts{};
     costs_.pixels = sum(gpu::kCountSlotPixels);
+    costs_.surfacePixels = costs_.pixels;
+    if (listed) {  // the list's header counted the surface pixels of the grid it was made for
+        gpu::TraceList header{};
+        traceList_.download(0, sizeof header, &header);
+        costs_.surfacePixels = header.surfaces;
+    }
     const double n = costs_.pixels > 0 ? static_cast<double>(costs_.pixels) : 1.0;
     auto kind = [&](std::uint32_t first) {
         TraceCosts::Kind k;
@@ -196,10 +209,6 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
             t.specular = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.spread.specular");
             t.surface = gl::Texture({GL_TEXTURE_2D, GL_RGBA32UI, tw, th, 1, 1}, "gi.spread.surface");
         }
-        traceList_ =
-            gl::Buffer(sizeof(gpu::TraceList) + sizeof(std::uint32_t) * static_cast<std::size_t>(tw) *
-                                                    static_cast<std::size_t>(th),
-                       nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.traceList");
         historyValid_ = false;
     }
     // Light traced with other cone settings, or through another octree resolution, is not this light: trace
@@ -211,6 +220,7 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
     current_ = 1 - current_;
     const Traced& now = spread_[current_];
     const Traced& last = spread_[1 - current_];
+    ensureTraceList(static_cast<std::size_t>(tw) * static_cast<std::size_t>(th));
     gpu::ReprojectParams p{};
     p.previousViewProj = previousViewProj_;
     p.spreadFrames = static_cast<std::uint32_t>(spread);
@@ -220,9 +230,7 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
     p.fillHoles = settings.spreadFillHoles ? 1u : 0u;
     reprojectParams_.update(p);
     reprojectParams_.bind(gpu::kUboPassExtra);
-    const gpu::TraceList empty{0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u};
-    traceList_.upload(0, sizeof empty, &empty);
-    traceList_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceList);
+    resetTraceList();
     glBindImageTexture(gpu::kImageDiffuseOut, now.diffuse.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(gpu::kImageSpecularOut, now.specular.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     glBindImageTexture(gpu::kImageDiffuseIn, last.diffuse.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
@@ -238,8 +246,93 @@ void GiPass::reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int t
     historyValid_ = true;
 }
 
+void GiPass::ensureTraceList(std::size_t pixels) {
+    const std::size_t bytes = sizeof(gpu::TraceList) + sizeof(std::uint32_t) * pixels;
+    if (!traceList_ || traceList_.size() < bytes)
+        traceList_ = gl::Buffer(bytes, nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.traceList");
+}
+
+void GiPass::resetTraceList() {
+    const gpu::TraceList empty{0u, 1u, 1u, 0u, 0u, 0u, 0u, 0u};
+    traceList_.upload(0, sizeof empty, &empty);
+    traceList_.bindBase(GL_SHADER_STORAGE_BUFFER, gpu::kSsboTraceList);
+}
+
+void GiPass::dispatchTraceList() {
+    // The list's header is the dispatch: groups counted as pixels were appended.
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, traceList_.id());
+    glDispatchComputeIndirect(0);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+}
+
+void GiPass::traceAdaptive(gl::Program& program, gpu::ConeParams c, int w, int h) {
+    const int levels = std::clamp(settings.adaptiveLevels, 1, static_cast<int>(gpu::kMaxAdaptiveLevels));
+    // Grid k traces every 2^k-th pixel; grid 0 is the image.
+    for (int k = 1; k <= levels; ++k) {
+        const int gw = (w + (1 << k) - 1) >> k, gh = (h + (1 << k) - 1) >> k;
+        Traced& g = adaptive_[k - 1];
+        if (!g.diffuse || g.diffuse.desc().width != gw || g.diffuse.desc().height != gh) {
+            g.diffuse = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, gw, gh, 1, 1}, "gi.adaptive.diffuse");
+            g.specular = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, gw, gh, 1, 1}, "gi.adaptive.specular");
+        }
+    }
+    ensureTraceList(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    const auto bindTargets = [](const gl::Texture& diffuse, const gl::Texture& specular) {
+        glBindImageTexture(gpu::kImageDiffuseOut, diffuse.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(gpu::kImageSpecularOut, specular.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+    };
+    // The coarsest grid, traced whole.
+    const Traced& coarsest = adaptive_[levels - 1];
+    c.pixelScale = 1u << levels;
+    c.pixelList = 0u;
+    coneParams_.update(c);
+    coneParams_.bind(gpu::kUboPassExtra);
+    bindTargets(coarsest.diffuse, coarsest.specular);
+    program.use();
+    glDispatchCompute(gl::groupCount(coarsest.diffuse.desc().width, gpu::kTraceGroupSize),
+                      gl::groupCount(coarsest.diffuse.desc().height, gpu::kTraceGroupSize), 1);
+    glMemoryBarrier(kBarriers);
+    // Each finer grid: interpolated where its coarse neighbours agree, the rest listed and traced.
+    for (int k = levels; k >= 1; --k) {
+        const Traced& coarse = adaptive_[k - 1];
+        const gl::Texture& diffuse = k == 1 ? diffuse_ : adaptive_[k - 2].diffuse;
+        const gl::Texture& specular = k == 1 ? specular_ : adaptive_[k - 2].specular;
+        resetTraceList();
+        gpu::RefineParams r{};
+        r.fineScale = 1u << (k - 1);
+        r.modulate = k == 1 ? 1u : 0u;
+        r.tolerance = settings.adaptiveTolerance;
+        refineParams_.update(r);
+        refineParams_.bind(gpu::kUboPassExtra);
+        bindTargets(diffuse, specular);
+        glBindImageTexture(gpu::kImageDiffuseIn, coarse.diffuse.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                           GL_RGBA16F);
+        glBindImageTexture(gpu::kImageSpecularIn, coarse.specular.id(), 0, GL_FALSE, 0, GL_READ_ONLY,
+                           GL_RGBA16F);
+        refine_.use();
+        glDispatchCompute(gl::groupCount(diffuse.desc().width, gpu::kTraceGroupSize),
+                          gl::groupCount(diffuse.desc().height, gpu::kTraceGroupSize), 1);
+        glMemoryBarrier(kBarriers);
+        c.pixelScale = 1u << (k - 1);
+        c.pixelList = 1u;
+        coneParams_.update(c);
+        coneParams_.bind(gpu::kUboPassExtra);
+        program.use();
+        dispatchTraceList();
+        glMemoryBarrier(kBarriers);
+    }
+    // The finest grid's count for the panel, read a frame later so that reading it does not wait for the GPU.
+    for (gl::Buffer& b : adaptiveCounts_)
+        if (!b) b = gl::Buffer(sizeof(gpu::TraceList), nullptr, GL_DYNAMIC_STORAGE_BIT, "gi.adaptiveCount");
+    glCopyNamedBufferSubData(traceList_.id(), adaptiveCounts_[adaptiveCountNext_].id(), 0, 0,
+                             sizeof(gpu::TraceList));
+    adaptiveCountNext_ ^= 1;
+    ++adaptiveCountsWritten_;
+}
+
 double GiPass::lastTracedFraction() const {
-    if (settings.spreadFrames <= 1 || !traceList_) return 1.0;
+    if ((settings.spreadFrames <= 1 && settings.sampling != TraceSampling::Adaptive) || !traceList_)
+        return 1.0;
     gpu::TraceList header{};
     traceList_.download(0, sizeof header, &header);
     return header.surfaces > 0 ? static_cast<double>(header.count) / header.surfaces : 1.0;
@@ -252,9 +345,11 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         diffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.diffuse");
         specular_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, w, h, 1, 1}, "gi.specular");
     }
-    const int scale = settings.halfResolution ? 2 : 1;
+    const int scale = settings.sampling == TraceSampling::Half ? 2 : 1;
     const int tw = (w + scale - 1) / scale, th = (h + scale - 1) / scale;
     const bool spread = settings.spreadFrames > 1;
+    // Spread over frames, every pixel of the grid is traced in turn: no adaptive grids.
+    const bool adaptive = settings.sampling == TraceSampling::Adaptive && !spread;
     if (scale > 1 && !spread &&
         (!halfDiffuse_ || halfDiffuse_.desc().width != tw || halfDiffuse_.desc().height != th)) {
         halfDiffuse_ = gl::Texture({GL_TEXTURE_2D, GL_RGBA16F, tw, th, 1, 1}, "gi.diffuse.half");
@@ -281,8 +376,9 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     c.nearField = settings.nearField ? 1u : 0u;
     c.clipBehind = settings.clipBehind ? 1u : 0u;
     c.pixelList = spread ? 1u : 0u;
-    // A probe names a pixel of the image; a trace at half resolution or spread over frames has other pixels.
-    const bool probing = probe_ && !counting_ && scale == 1 && !spread;
+    // A probe names a pixel of the image; a trace at half resolution, spread over frames or adaptive has
+    // other pixels or traces it in another dispatch.
+    const bool probing = probe_ && !counting_ && scale == 1 && !spread && !adaptive;
     c.probeX = probing ? static_cast<std::uint32_t>(probe_->x) : gpu::kProbeNone;
     c.probeY = probing ? static_cast<std::uint32_t>(probe_->y) : gpu::kProbeNone;
     lastProbe_.reset();
@@ -328,17 +424,16 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
         glBindImageTexture(gpu::kImageSpecularOut, specularTarget.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                            GL_RGBA16F);
         program->use();
-        if (spread) {
-            // The list's header is the dispatch: groups counted as the reprojection appended pixels.
-            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, traceList_.id());
-            glDispatchComputeIndirect(0);
-            glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+        if (adaptive) {
+            traceAdaptive(*program, c, w, h);
+        } else if (spread) {
+            dispatchTraceList();
         } else {
             glDispatchCompute(gl::groupCount(tw, gpu::kTraceGroupSize),
                               gl::groupCount(th, gpu::kTraceGroupSize), 1);
         }
         glMemoryBarrier(kBarriers);
-        if (counting_) readCosts();
+        if (counting_) readCosts(adaptive || spread);
         if (probing) readProbe();
     }
     if (spread && settings.spreadFillHoles) {

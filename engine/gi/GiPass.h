@@ -19,6 +19,9 @@
 namespace svogi::gi {
 
 enum class Footprint : std::uint32_t { Narrow = gpu::kFootprintNarrow, Wide = gpu::kFootprintWide };
+// Which pixels are traced: all; every other one along each axis, upsampled (gi/upsample.comp); or a coarse
+// grid, refined level by level where the light is smooth and traced where it is not (gi/refine.comp).
+enum class TraceSampling : std::uint32_t { Full = 0, Half = 1, Adaptive = 2 };
 
 // Defaults here; range, unit and help in fields().
 struct GiSettings {
@@ -30,7 +33,10 @@ struct GiSettings {
     float startOffset = 1.5f;
     float aoDistance = 0.0f;
     bool specular = true;
-    bool halfResolution = false;
+    TraceSampling sampling =
+        TraceSampling::Adaptive;  // since 2026-12-25: docs/performance.md, "The adaptive trace"
+    int adaptiveLevels = 2;
+    float adaptiveTolerance = 0.1f;
     int spreadFrames = 1;
     bool spreadFillHoles = true;
     Footprint footprint = Footprint::Wide;
@@ -107,10 +113,29 @@ struct GiSettings {
                                  .label = "specular cone",
                                  .help = "trace the specular cone",
                                  .cli = "specular"}),
-            field<&S::halfResolution>({.key = "half_resolution",
-                                       .label = "half resolution",
-                                       .help = "trace at half width and height, upsampled by depth and "
-                                               "normal (the command line's --trace)"}),
+            field<&S::sampling>(
+                {.key = "sampling",
+                 .label = "traced pixels",
+                 .help = "full: every pixel; half: every other one along each axis, upsampled by depth and "
+                         "normal; adaptive: a coarse grid, each finer grid interpolated where its neighbours "
+                         "agree and traced where they do not (the command line's --trace)",
+                 .choices = "full|half|adaptive"}),
+            field<&S::adaptiveLevels>({.key = "adaptive_levels",
+                                       .label = "adaptive levels",
+                                       .help = "adaptive trace: the coarse grid traces every 2^levels-th "
+                                               "pixel along each axis",
+                                       .min = 1,
+                                       .max = gpu::kMaxAdaptiveLevels,
+                                       .cli = "adaptive-levels"}),
+            field<&S::adaptiveTolerance>(
+                {.key = "adaptive_tolerance",
+                 .label = "adaptive tolerance",
+                 .help =
+                     "adaptive trace: a pixel takes its neighbours' mean where each one's light is within "
+                     "this fraction of that mean (and each lies on its surface); else it is traced",
+                 .min = 0,
+                 .max = 1,
+                 .cli = "adaptive-tolerance"}),
             field<&S::spreadFrames>(
                 {.key = "spread_frames",
                  .label = "spread over frames",
@@ -257,7 +282,8 @@ struct TraceCosts {
         double steps = 0, descents = 0, levels = 0, words = 0, fetches = 0;
         double samples = 0;  // quadrilinear samples of the octree (kCountSamples)
     };
-    std::uint64_t pixels = 0;  // traced pixels that hit a surface
+    std::uint64_t pixels = 0;         // traced pixels that hit a surface
+    std::uint64_t surfacePixels = 0;  // the image's pixels that hit one (spread: the traced grid's)
     Kind diffuse, specular;
 };
 
@@ -316,7 +342,7 @@ class GiPass {
     static void coneSet(int count, float apertureRad, glm::vec4* out);
 
   private:
-    void readCosts();
+    void readCosts(bool listed);  // listed: the trace was spread or adaptive
     void readProbe();
     // What a trace program records besides its images: nothing, the cost counters (SVOGI_COUNT) or one
     // pixel's cones (SVOGI_PROBE).
@@ -329,9 +355,15 @@ class GiPass {
     // frame's can be reprojected, and runs gi/reproject.comp, which lists the pixels the trace must trace.
     void reprojectHistory(const res::GBufferTextures& gbuffer, int tw, int th, const gpu::ConeParams& cone,
                           int treeLevels, const glm::mat4& viewProj, platform::Profiler& profiler);
+    // The adaptive trace into diffuse_ and specular_ (w x h): the coarsest grid traced whole, then each finer
+    // one refined (gi/refine.comp) and its listed pixels traced, with `program` and the cone settings `c`.
+    void traceAdaptive(gl::Program& program, gpu::ConeParams c, int w, int h);
+    void ensureTraceList(std::size_t pixels);  // room for this many entries
+    void resetTraceList();                     // empty, and bound
+    void dispatchTraceList();                  // one group per kTraceGroupSize^2 listed pixels
 
     gl::ProgramRegistry& registry_;
-    gl::Program inject_, radianceMipmap_, upsample_, reproject_, fillHoles_;
+    gl::Program inject_, radianceMipmap_, upsample_, reproject_, fillHoles_, refine_;
     // What a trace program is compiled for, besides what it records.
     struct TraceDefines {
         int steps = 0;
@@ -358,7 +390,13 @@ class GiPass {
     };
     Traced spread_[2];
     int current_ = 0;
-    gl::Buffer traceList_;  // gpu::TraceList + a pixel per traced pixel
+    gl::Buffer traceList_;                      // gpu::TraceList + a pixel per traced pixel
+    Traced adaptive_[gpu::kMaxAdaptiveLevels];  // the adaptive trace's grids 1, 2, ...: every 2nd, 4th, ...
+                                                // pixel
+    gl::UniformBlock<gpu::RefineParams> refineParams_;
+    gl::Buffer adaptiveCounts_[2];  // the finest grid's list header, copied each frame in turn (the panel)
+    int adaptiveCountNext_ = 0;
+    std::uint64_t adaptiveCountsWritten_ = 0;
     gl::UniformBlock<gpu::ReprojectParams> reprojectParams_;
     gpu::ConeParams previousCone_{};  // what traced the history: other settings make it stale
     int previousLevels_ = 0;          // and the octree's levels

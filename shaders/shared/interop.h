@@ -296,7 +296,7 @@ SVOGI_CONST(uint, kSsboDrawArgs, 26u);
 SVOGI_CONST(uint, kSsboTileData, 27u);
 SVOGI_CONST(uint, kSsboTraceCounts, 28u);   // svogi bench --count: the trace's cost counters
 SVOGI_CONST(uint, kSsboVoxelizeWork, 29u);  // the compute voxelizer's work tiles (VoxelizeWork)
-SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread trace traces this frame (TraceList)
+SVOGI_CONST(uint, kSsboTraceList, 30u);     // the pixels a spread or adaptive trace traces (TraceList)
 SVOGI_CONST(uint, kSsboOccupancy, 31u);  // a bit per voxel of a coarser grid: the node check, the top cells
 SVOGI_CONST(uint, kSsboCellNodes, 21u);  // the top cells' parents' nodes, a word per cell of cellLevel - 1
 SVOGI_CONST(uint, kMaxCellLevel, 7u);    // 128^3 cells: a 256 KB grid, a 1 MB node map
@@ -477,7 +477,7 @@ SVOGI_CONST(uint, kTraceGroupSize, 8u);  // the trace and upsample work groups a
 // Image units of the trace and the upsample.
 SVOGI_CONST(uint, kImageDiffuseOut, 0u);   // rgb indirect diffuse, a AO
 SVOGI_CONST(uint, kImageSpecularOut, 1u);  // rgb indirect specular
-SVOGI_CONST(uint, kImageDiffuseIn, 2u);    // the half-resolution trace, read by the upsample
+SVOGI_CONST(uint, kImageDiffuseIn, 2u);    // the half-resolution trace (upsample), a coarser grid (refine)
 SVOGI_CONST(uint, kImageSpecularIn, 3u);
 SVOGI_CONST(uint, kImageSurfaceOut, 4u);  // spread trace: the surface each traced pixel holds light for
 SVOGI_CONST(uint, kImageSurfaceIn, 5u);   // the same of the previous frame (rgba32ui: position, normal)
@@ -508,6 +508,22 @@ struct ReprojectParams {
 };
 // The specular alpha a hole carries from gi/reproject.comp through gi/fill_holes.comp (else 1; the sky 0).
 SVOGI_CONST(float, kHoleMarker, -1.0);
+
+// The adaptive trace (GiSettings::sampling): a grid of every 2^levels-th pixel is traced, then each finer
+// grid takes the mean of its coarse neighbours where they agree and traces the rest (gi/refine.comp, which
+// appends to the TraceList above). Neighbours agree when each lies on the pixel's surface and their light
+// is within the tolerance of their mean.
+SVOGI_CONST(uint, kMaxAdaptiveLevels, 3u);
+SVOGI_CONST(float, kRefineNormalCos, 0.95);  // normals within 18 degrees of the pixel's
+SVOGI_CONST(float, kRefinePlaneSlope, 0.2);  // the pixel within 0.2 x its distance to them of their plane
+SVOGI_CONST(float, kRefineRoughness, 0.1);   // roughness (the specular cone's aperture) within 0.1
+struct RefineParams {
+    uint fineScale;  // G-buffer pixels per pixel of the grid refined to (the coarse grid has twice as many)
+    uint modulate;   // 0/1: the finest grid, whose light takes its albedo and Fresnel (the trace's own)
+    float
+        tolerance;  // neighbours' light within this fraction of their mean (L1 over rgb, diffuse + specular)
+    uint _pad0;
+};
 
 // Hardware-independent cost of the trace (svogi bench --count; the trace compiled with SVOGI_COUNT): 64-bit
 // sums (lo, hi words) over the traced pixels, per slot.
@@ -558,7 +574,7 @@ struct ConeParams {
     uint footprint;             // kFootprint*
     uint nearField;             // 0/1: probe the first voxel from the surface point itself
     uint clipBehind;            // 0/1: weigh nodes by their share in front of the receiver's plane
-    uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread trace), not the whole grid
+    uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread, adaptive), not the grid
     uint wallFill;              // 0/1: a walled cone fills what its march left open from that wall
     uint probeX, probeY;        // the traced pixel a probing trace records (SVOGI_PROBE), kProbeNone: none
     uint _pad0;                 // std140: the cones start on 16 bytes
@@ -575,7 +591,7 @@ static_assert(sizeof(ConeParams) == 5 * 16 + kMaxCones * 16 && offsetof(ConePara
 static_assert(sizeof(InjectParams) == 20);
 static_assert(sizeof(ProbeCone) == 48 && sizeof(ProbeRecord) == 4 * 16 + (kMaxCones + 1) * 48);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
-static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96);
+static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96 && sizeof(RefineParams) == 16);
 static_assert(sizeof(LightingParams) == 32);
 static_assert(sizeof(ToneMapParams) == 16);
 static_assert(sizeof(GpuMaterial) == 80 && offsetof(GpuMaterial, emissive) == 16 &&

@@ -224,8 +224,9 @@ TEST_F(IndirectAccuracy, HalfResolutionTraceMatchesFullResolution) {
         frame::Renderer r(test::glContext().info(), s);
         r.octree().settings.levels = 7;
         const scene::Camera& cam = *s.findCamera("front");
+        r.gi().settings.sampling = gi::TraceSampling::Full;
         const auto full = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
-        r.gi().settings.halfResolution = true;
+        r.gi().settings.sampling = gi::TraceSampling::Half;
         const auto half = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse");
         const double mae = cpu::relativeMeanAbsoluteError(half.hdr, full.hdr);
         // Along silhouettes (a 4-neighbour more than 10 % nearer or farther) the upsample must keep each

@@ -148,7 +148,7 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.gi().settings.spreadFrames, frame::kSoftwarePreset.spreadFrames);
     EXPECT_EQ(r.gi().settings.levelBlend, frame::kSoftwarePreset.levelBlend);
     EXPECT_FALSE(r.gi().settings.levelBlend);
-    EXPECT_TRUE(r.gi().settings.halfResolution);
+    EXPECT_EQ(r.gi().settings.sampling, gi::TraceSampling::Half);
     for (const char* option :
          {"--trace", "--resolution", "--footprint", "--cones", "--aperture", "--level-blend", "--spread"})
         EXPECT_NE(line.find(option), std::string::npos) << line;
@@ -173,7 +173,7 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.gi().settings.footprint, gi::Footprint::Wide);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
     EXPECT_EQ(r.gi().settings.spreadFrames, 1);
-    EXPECT_FALSE(r.gi().settings.halfResolution);
+    EXPECT_EQ(r.gi().settings.sampling, gi::TraceSampling::Full);
     EXPECT_EQ(line, "");
 
     o.given.clear();
@@ -183,5 +183,9 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.octree().settings.levels, 8);
     EXPECT_EQ(r.gi().settings.coneCount, 6);
     EXPECT_EQ(r.gi().settings.spreadFrames, 1);
-    EXPECT_FALSE(r.gi().settings.halfResolution);
+    EXPECT_EQ(r.gi().settings.sampling, gi::TraceSampling::Adaptive);  // the GI pass's own default
+    o.trace = frame::TraceResolution::Adaptive;
+    o.gi.sampling = gi::TraceSampling::Full;
+    frame::applyOptions(o, r, true);
+    EXPECT_EQ(r.gi().settings.sampling, gi::TraceSampling::Adaptive);
 }

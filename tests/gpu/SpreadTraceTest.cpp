@@ -48,7 +48,7 @@ TEST_F(SpreadTrace, AStillCameraConvergesToTheFullTraceAndAMovedOneIsReprojected
         SCOPED_TRACE(half ? "half resolution" : "full resolution");
         frame::Renderer full(test::glContext().info(), s);
         full.octree().settings.levels = 6;
-        full.gi().settings.halfResolution = half;
+        full.gi().settings.sampling = half ? gi::TraceSampling::Half : gi::TraceSampling::Full;
         const cpu::ImageF reference = rendered(full, after);
         // Disoccluded pixels traced at once (--spread-fill off), or filled from their traced neighbours (on).
         for (const bool fill : {false, true}) {
@@ -57,7 +57,7 @@ TEST_F(SpreadTrace, AStillCameraConvergesToTheFullTraceAndAMovedOneIsReprojected
                 half ? (fill ? "half, filled" : "half, traced") : (fill ? "full, filled" : "full, traced");
             frame::Renderer spread(test::glContext().info(), s);
             spread.octree().settings.levels = 6;
-            spread.gi().settings.halfResolution = half;
+            spread.gi().settings.sampling = half ? gi::TraceSampling::Half : gi::TraceSampling::Full;
             spread.gi().settings.spreadFrames = 4;
             spread.gi().settings.spreadFillHoles = fill;
             // The first frame has no history: every pixel is traced.
@@ -107,6 +107,7 @@ TEST_F(SpreadTrace, OtherConeSettingsAreTracedWholeAtOnce) {
 
     frame::Renderer full(test::glContext().info(), s);
     full.octree().settings.levels = 6;
+    full.gi().settings.sampling = gi::TraceSampling::Full;  // a spread trace traces its whole grid in turn
     full.gi().settings.coneCount = 3;
     EXPECT_TRUE(identical(changed, rendered(full, camera)));
     rendered(spread, camera);

@@ -31,6 +31,9 @@ Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true, boo
     // And with one wall per cone: the quadrant walls, the default since 2026-12-25, march four rays to their
     // walls where this marched one (337 diffuse steps per traced pixel here, against 171).
     r.gi().settings.quadrantWalls = quadrantWalls;
+    // Every pixel traced: the adaptive default (2026-12-25, later) traces another set of pixels in each
+    // variant, whose counts per traced pixel would not compare.
+    r.gi().settings.sampling = gi::TraceSampling::Full;
     r.gi().setCounting(counting);
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     return {gl::readRgbaFloat(r.gi().diffuse()), gl::readRgbaFloat(r.gi().specular()), r.gi().lastCosts()};
@@ -129,6 +132,7 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
         scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
+    r.gi().settings.sampling = gi::TraceSampling::Full;  // a probe records a pixel of the full trace
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     const cpu::ImageF plain = gl::readRgbaFloat(r.gi().diffuse());
     EXPECT_FALSE(r.gi().lastProbe().has_value());
