@@ -7,6 +7,7 @@
 // traced at every edge, contact and change of material.
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
+#include "trace_list.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform RefineBlock { RefineParams refine; };
 layout(binding = kTexGbufAlbedo) uniform sampler2D uAlbedo;
@@ -17,18 +18,8 @@ layout(rgba16f, binding = kImageDiffuseOut) writeonly uniform image2D uDiffuseOu
 layout(rgba16f, binding = kImageSpecularOut) writeonly uniform image2D uSpecularOut;
 layout(rgba16f, binding = kImageDiffuseIn) readonly uniform image2D uCoarseDiffuse;
 layout(rgba16f, binding = kImageSpecularIn) readonly uniform image2D uCoarseSpecular;
-layout(std430, binding = kSsboTraceList) buffer TraceListBlock {
-    TraceList traceList;
-    uint tracePixels[];
-};
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
-
-void appendToTrace(ivec2 pix) {
-    uint i = atomicAdd(traceList.count, 1u);
-    if (i % (kTraceGroupSize * kTraceGroupSize) == 0u) atomicAdd(traceList.groupsX, 1u);
-    tracePixels[i] = uint(pix.x) | (uint(pix.y) << 16);
-}
 
 // The light as the final image holds it: the trace stores the coarse levels without albedo and Fresnel.
 void store(ivec2 pix, ivec2 texel, vec3 p, vec3 n, vec4 diffuse, vec3 specular) {

@@ -8,6 +8,7 @@
 // holds a trace of the current view: the full trace, exactly.
 #include "../common/frame.glsl"
 #include "surface.glsl"
+#include "trace_list.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform ReprojectBlock { ReprojectParams reproject; };
 layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
@@ -18,22 +19,12 @@ layout(rgba16f, binding = kImageDiffuseIn) readonly uniform image2D uDiffusePrev
 layout(rgba16f, binding = kImageSpecularIn) readonly uniform image2D uSpecularPrevious;
 layout(rgba32ui, binding = kImageSurfaceOut) writeonly uniform uimage2D uSurfaceOut;
 layout(rgba32ui, binding = kImageSurfaceIn) readonly uniform uimage2D uSurfacePrevious;
-layout(std430, binding = kSsboTraceList) buffer TraceListBlock {
-    TraceList traceList;
-    uint tracePixels[];
-};
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
 
 // The pattern's phases 0..3; a checkerboard for two frames (phases 0 and 2 share a colour).
 uint patternIndex(ivec2 pix) {
     return uint((pix.x ^ pix.y) & 1) | (uint(pix.y & 1) << 1);
-}
-
-void appendToTrace(ivec2 pix) {
-    uint i = atomicAdd(traceList.count, 1u);
-    if (i % (kTraceGroupSize * kTraceGroupSize) == 0u) atomicAdd(traceList.groupsX, 1u);
-    tracePixels[i] = uint(pix.x) | (uint(pix.y) << 16);
 }
 
 // The previous frame's light for surface point p (normal n), or false when its pixel there held another.
