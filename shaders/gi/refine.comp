@@ -8,6 +8,7 @@
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
 #include "trace_list.glsl"
+#include "group_pixel.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform RefineBlock { RefineParams refine; };
 layout(binding = kTexGbufAlbedo) uniform sampler2D uAlbedo;
@@ -40,7 +41,7 @@ float departure(vec3 value, vec3 mean) {
 }
 
 void main() {
-    ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
     ivec2 size = imageSize(uDiffuseOut);
     if (any(greaterThanEqual(pix, size))) return;
     ivec2 gbufSize = textureSize(uDepth, 0);
