@@ -29,6 +29,10 @@ for r in 256 512; do
   $svogi bench "$scene" --egl device --resolution $r --size 1920x1080 --frames 10 --warmup 2 --count \
     --json "$out/sponza-1080p-$r-count.json" >>"$out/log.txt" 2>&1
 done
+# Every pixel traced (--trace full, the default until 2026-12-25) beside the adaptive default: what a GPU's
+# warps make of the listed pixels, against the counted 0.45 of the cone steps.
+$svogi bench "$scene" --egl device --resolution 256 --size 1920x1080 --frames 10 --warmup 2 --count \
+  --trace full --json "$out/sponza-1080p-256-full-count.json" >>"$out/log.txt" 2>&1
 # The six 60-degree cones (the default until 2026-12-24, now the faster setting) beside the default twelve.
 $svogi bench "$scene" --egl device --resolution 256 --size 1920x1080 --frames 10 --warmup 2 --count \
   --cones 6 --aperture 60 --json "$out/sponza-1080p-256-six-cones-count.json" >>"$out/log.txt" 2>&1
