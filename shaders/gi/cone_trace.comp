@@ -47,9 +47,11 @@ void flushCounts(uint firstSlot) {
 void main() {
     ivec2 pix = groupPixel(gl_LocalInvocationIndex);
     if (cone.pixelList != 0u) {
-        // Spread over frames: the pixels gi/reproject.comp listed, dispatched indirectly, one group per
-        // kTraceGroupSize^2 entries (contiguous, so that no SIMD lane idles on a pixel not due).
-        uint i = gl_WorkGroupID.x * (kTraceGroupSize * kTraceGroupSize) + gl_LocalInvocationIndex;
+        // Spread over frames or adaptive: the pixels gi/reproject.comp or gi/refine.comp listed, dispatched
+        // indirectly, one group per kTraceGroupSize^2 entries (contiguous, so that no SIMD lane idles on a
+        // pixel not due), in rows of kTraceListRowGroups groups.
+        uint group = gl_WorkGroupID.y * kTraceListRowGroups + gl_WorkGroupID.x;
+        uint i = group * (kTraceGroupSize * kTraceGroupSize) + gl_LocalInvocationIndex;
         if (i >= traceList.count) return;
         pix = ivec2(tracePixels[i] & 0xFFFFu, tracePixels[i] >> 16);
     } else if (any(greaterThanEqual(pix, imageSize(uDiffuseOut)))) {

@@ -7,6 +7,10 @@ layout(std430, binding = kSsboTraceList) buffer TraceListBlock {
 
 void appendToTrace(ivec2 pix) {
     uint i = atomicAdd(traceList.count, 1u);
-    if (i % (kTraceGroupSize * kTraceGroupSize) == 0u) atomicAdd(traceList.groupsX, 1u);
+    uint group = i / (kTraceGroupSize * kTraceGroupSize);
+    if (i % (kTraceGroupSize * kTraceGroupSize) == 0u) {  // a new group: the dispatch grows to hold it
+        atomicMax(traceList.groupsX, min(group + 1u, kTraceListRowGroups));
+        atomicMax(traceList.groupsY, group / kTraceListRowGroups + 1u);
+    }
     tracePixels[i] = uint(pix.x) | (uint(pix.y) << 16);
 }

@@ -487,11 +487,15 @@ SVOGI_CONST(uint, kImageUnits, 6u);
 // traces the traced pixels of one phase of a 2x2 pattern and those whose history does not hold their
 // surface; the others take the last frame's light at their surface's place in it (gi/reproject.comp).
 SVOGI_CONST(uint, kMaxSpreadFrames, 4u);
-// The list the reprojection writes and the trace reads, dispatched indirectly: groups of
-// kTraceGroupSize^2 list entries, each entry a pixel (x | y << 16).
+// The list the reprojection or the refine writes and the trace reads, dispatched indirectly: groups of
+// kTraceGroupSize^2 list entries, each entry a pixel (x | y << 16). The groups are laid out in rows of
+// kTraceListRowGroups, so that no dispatch exceeds the 65,535 groups along an axis that GL promises (an
+// 8192^2 image lists up to a million groups).
+SVOGI_CONST(uint, kTraceListRowGroups, 32768u);
 struct TraceList {
-    uint groupsX;   // ceil(count / kTraceGroupSize^2): counted as entries are appended
-    uint groupsY;   // 1
+    uint groupsX;   // min(groups, kTraceListRowGroups), groups = ceil(count / kTraceGroupSize^2): counted
+                    // as entries are appended
+    uint groupsY;   // ceil(groups / kTraceListRowGroups)
     uint groupsZ;   // 1
     uint count;     // entries in `pixels`, which follows the header in the buffer
     uint surfaces;  // traced pixels that see a surface (not the sky): what a frame traced whole traces

@@ -57,14 +57,17 @@ TEST_F(AdaptiveTrace, StaysCloseToTheFullTraceTracesItsSilhouettesAndTracesLess)
         SCOPED_TRACE(file);
         const scene::Scene s = scene::loadScene(kScenes / file);
         const scene::Camera& cam = *s.findCamera("front");
-        frame::Renderer r(test::glContext().info(), s);
-        r.octree().settings.levels = 7;
-        r.gi().settings.sampling = gi::TraceSampling::Full;
-        const Traced full = trace(r, cam);
+        frame::Renderer whole(test::glContext().info(), s);
+        whole.octree().settings.levels = 7;
+        whole.gi().settings.sampling = gi::TraceSampling::Full;
+        const Traced full = trace(whole, cam);
         EXPECT_DOUBLE_EQ(full.tracedShare, 1.0);
-        const cpu::ImageF depth = test::renderView(r, cam, kPixels, kPixels, "depth").hdr;
+        const cpu::ImageF depth = test::renderView(whole, cam, kPixels, kPixels, "depth").hdr;
         for (const gi::TraceSampling sampling : {gi::TraceSampling::Adaptive, gi::TraceSampling::Half}) {
             const bool adaptive = sampling == gi::TraceSampling::Adaptive;
+            // A renderer of its own: no pixel the trace misses can keep another trace's light.
+            frame::Renderer r(test::glContext().info(), s);
+            r.octree().settings.levels = 7;
             r.gi().settings.sampling = sampling;
             const Traced t = trace(r, cam);
             const double mae = cpu::relativeMeanAbsoluteError(t.hdr, full.hdr);
@@ -95,11 +98,13 @@ TEST_F(AdaptiveTrace, APixelWhoseNeighboursLieOnAnotherSurfaceIsTracedWhateverTh
     // farther, must be traced, and then holds the full trace's light to the bit.
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
     const scene::Camera& cam = *s.findCamera("front");
+    frame::Renderer whole(test::glContext().info(), s);
+    whole.octree().settings.levels = 6;
+    whole.gi().settings.sampling = gi::TraceSampling::Full;
+    const cpu::ImageF full = test::renderView(whole, cam, kPixels, kPixels, "indirect-diffuse").hdr;
+    const cpu::ImageF depth = test::renderView(whole, cam, kPixels, kPixels, "depth").hdr;
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
-    r.gi().settings.sampling = gi::TraceSampling::Full;
-    const cpu::ImageF full = test::renderView(r, cam, kPixels, kPixels, "indirect-diffuse").hdr;
-    const cpu::ImageF depth = test::renderView(r, cam, kPixels, kPixels, "depth").hdr;
     r.gi().settings.sampling = gi::TraceSampling::Adaptive;
     r.gi().settings.adaptiveLevels = 1;
     r.gi().settings.adaptiveTolerance = 1.0f;
@@ -133,17 +138,19 @@ TEST_F(AdaptiveTrace, WithNoToleranceEveryLevelCountIsTheFullTrace) {
     // level, through every grid, so the image is the full trace's but for the coarse grids' half-float store.
     const scene::Scene s = scene::loadScene(kScenes / "cornell-sun.gltf");
     const scene::Camera& cam = *s.findCamera("front");
-    frame::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = 6;
-    r.gi().settings.sampling = gi::TraceSampling::Full;
+    frame::Renderer whole(test::glContext().info(), s);
+    whole.octree().settings.levels = 6;
+    whole.gi().settings.sampling = gi::TraceSampling::Full;
     for (const char* view : {"indirect-diffuse", "indirect-specular", "ao"}) {
         SCOPED_TRACE(view);
-        r.gi().settings.sampling = gi::TraceSampling::Full;
-        const cpu::ImageF full = test::renderView(r, cam, kPixels, kPixels, view).hdr;
-        r.gi().settings.sampling = gi::TraceSampling::Adaptive;
-        r.gi().settings.adaptiveTolerance = 0.0f;
+        const cpu::ImageF full = test::renderView(whole, cam, kPixels, kPixels, view).hdr;
         for (int levels = 1; levels <= static_cast<int>(gpu::kMaxAdaptiveLevels); ++levels) {
             SCOPED_TRACE(levels);
+            // A renderer of its own for each: no pixel a grid misses can keep an earlier trace's light.
+            frame::Renderer r(test::glContext().info(), s);
+            r.octree().settings.levels = 6;
+            r.gi().settings.sampling = gi::TraceSampling::Adaptive;
+            r.gi().settings.adaptiveTolerance = 0.0f;
             r.gi().settings.adaptiveLevels = levels;
             const Traced t = trace(r, cam, view);
             const double mae = cpu::relativeMeanAbsoluteError(t.hdr, full);
