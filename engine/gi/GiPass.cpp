@@ -331,8 +331,7 @@ void GiPass::traceAdaptive(gl::Program& program, gpu::ConeParams c, int w, int h
 }
 
 double GiPass::lastTracedFraction() const {
-    if ((settings.spreadFrames <= 1 && settings.sampling != TraceSampling::Adaptive) || !traceList_)
-        return 1.0;
+    if (settings.spreadFrames <= 1 || !traceList_) return 1.0;
     gpu::TraceList header{};
     traceList_.download(0, sizeof header, &header);
     return header.surfaces > 0 ? static_cast<double>(header.count) / header.surfaces : 1.0;

@@ -33,8 +33,8 @@ struct GiSettings {
     float startOffset = 1.5f;
     float aoDistance = 0.0f;
     bool specular = true;
-    TraceSampling sampling =
-        TraceSampling::Adaptive;  // since 2026-12-25: docs/performance.md, "The adaptive trace"
+    // Adaptive since 2026-12-25: docs/performance.md, "The adaptive trace".
+    TraceSampling sampling = TraceSampling::Adaptive;
     int adaptiveLevels = 2;
     float adaptiveTolerance = 0.1f;
     int spreadFrames = 1;
@@ -391,8 +391,7 @@ class GiPass {
     Traced spread_[2];
     int current_ = 0;
     gl::Buffer traceList_;                      // gpu::TraceList + a pixel per traced pixel
-    Traced adaptive_[gpu::kMaxAdaptiveLevels];  // the adaptive trace's grids 1, 2, ...: every 2nd, 4th, ...
-                                                // pixel
+    Traced adaptive_[gpu::kMaxAdaptiveLevels];  // the adaptive trace's grids of every 2nd, 4th, ... pixel
     gl::UniformBlock<gpu::RefineParams> refineParams_;
     gl::Buffer adaptiveCounts_[2];  // the finest grid's list header, copied each frame in turn (the panel)
     int adaptiveCountNext_ = 0;

@@ -53,7 +53,7 @@ void main() {
         imageStore(uSpecularOut, pix, vec4(0.0));
         return;
     }
-    atomicAdd(traceList.surfaces, 1u);
+    if (refine.modulate != 0u) atomicAdd(traceList.surfaces, 1u);  // only the image's count is read
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(gbufSize), depth);
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
     ivec2 coarseSize = imageSize(uCoarseDiffuse);

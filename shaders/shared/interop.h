@@ -499,6 +499,7 @@ struct TraceList {
     uint groupsZ;   // 1
     uint count;     // entries in `pixels`, which follows the header in the buffer
     uint surfaces;  // traced pixels that see a surface (not the sky): what a frame traced whole traces
+                    // (the adaptive trace: counted on the image's grid only)
     uint _pad0, _pad1, _pad2;
 };
 struct ReprojectParams {
