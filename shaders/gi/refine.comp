@@ -40,10 +40,8 @@ float departure(vec3 value, vec3 mean) {
     return d.r + d.g + d.b;
 }
 
-void main() {
-    ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
-    ivec2 size = imageSize(uDiffuseOut);
-    if (any(greaterThanEqual(pix, size))) return;
+// Whether fine pixel pix is traced; the others get their light here.
+bool needsTrace(ivec2 pix) {
     ivec2 gbufSize = textureSize(uDepth, 0);
     int fineScale = int(refine.fineScale);
     ivec2 texel = min(pix * fineScale, gbufSize - 1);
@@ -51,7 +49,7 @@ void main() {
     if (depth >= 1.0) {  // the sky: what the trace writes there
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0));
-        return;
+        return false;
     }
     if (refine.modulate != 0u) atomicAdd(traceList.surfaces, 1u);  // only the image's count is read
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(gbufSize), depth);
@@ -60,12 +58,11 @@ void main() {
     ivec2 lo = pix >> 1, odd = pix & 1;
     if (odd == ivec2(0)) {  // traced there
         store(pix, texel, p, n, imageLoad(uCoarseDiffuse, lo), imageLoad(uCoarseSpecular, lo).rgb);
-        return;
+        return false;
     }
     // Between coarse pixels lo and lo + odd along each axis; one past the coarse grid's edge: trace it.
     if (any(greaterThanEqual(lo + odd, coarseSize))) {
-        appendToTrace(pix);
-        return;
+        return true;
     }
     float roughness = texelFetch(uMaterial, texel, 0).r;
     vec4 diffuse[4];
@@ -120,8 +117,14 @@ void main() {
         }
         if (agree) {
             store(pix, texel, p, n, meanDiffuse, meanSpecular);
-            return;
+            return false;
         }
     }
-    appendToTrace(pix);
+    return true;
+}
+
+void main() {
+    ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
+    bool listed = all(lessThan(pix, imageSize(uDiffuseOut))) && needsTrace(pix);
+    listForTrace(listed, pix);
 }

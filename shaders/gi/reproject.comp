@@ -9,6 +9,7 @@
 #include "../common/frame.glsl"
 #include "surface.glsl"
 #include "trace_list.glsl"
+#include "group_pixel.glsl"
 
 layout(std140, binding = kUboPassExtra) uniform ReprojectBlock { ReprojectParams reproject; };
 layout(binding = kTexGbufNormal) uniform sampler2D uNormal;
@@ -46,10 +47,8 @@ bool reprojected(vec3 p, vec3 n, ivec2 size, ivec2 traced, out ivec2 previous) {
     return abs(dot(q - p, n)) < 0.01 * d && distance(q, p) < 0.03 * d && dot(m, n) > 0.9;
 }
 
-void main() {
-    ivec2 pix = ivec2(gl_GlobalInvocationID.xy);
-    ivec2 traced = imageSize(uDiffuseOut);
-    if (any(greaterThanEqual(pix, traced))) return;
+// Whether pixel pix is traced this frame; the others get their light here.
+bool needsTrace(ivec2 pix, ivec2 traced) {
     ivec2 size = textureSize(uDepth, 0);
     ivec2 texel = min(pix * int(reproject.pixelScale), size - 1);
     float depth = texelFetch(uDepth, texel, 0).r;
@@ -57,7 +56,7 @@ void main() {
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0));
         imageStore(uSurfaceOut, pix, uvec4(0u, 0u, 0u, kNoSurface));
-        return;
+        return false;
     }
     atomicAdd(traceList.surfaces, 1u);
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(size), depth);
@@ -69,12 +68,18 @@ void main() {
         imageStore(uDiffuseOut, pix, imageLoad(uDiffusePrevious, previous));
         // A filled hole of the last frame is light like any other now (alpha 1: a source for the fill).
         imageStore(uSpecularOut, pix, vec4(imageLoad(uSpecularPrevious, previous).rgb, 1.0));
-        return;
+        return false;
     }
     if (!due && reproject.fillHoles != 0u) {  // gi/fill_holes.comp fills it after the trace
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0, 0.0, 0.0, kHoleMarker));
-        return;
+        return false;
     }
-    appendToTrace(pix);
+    return true;
+}
+
+void main() {
+    ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
+    ivec2 traced = imageSize(uDiffuseOut);
+    listForTrace(all(lessThan(pix, traced)) && needsTrace(pix, traced), pix);
 }

@@ -5,12 +5,34 @@ layout(std430, binding = kSsboTraceList) buffer TraceListBlock {
     uint tracePixels[];
 };
 
-void appendToTrace(ivec2 pix) {
-    uint i = atomicAdd(traceList.count, 1u);
-    uint group = i / (kTraceGroupSize * kTraceGroupSize);
-    if (i % (kTraceGroupSize * kTraceGroupSize) == 0u) {  // a new group: the dispatch grows to hold it
-        atomicMax(traceList.groupsX, min(group + 1u, kTraceListRowGroups));
-        atomicMax(traceList.groupsY, group / kTraceListRowGroups + 1u);
+const uint kListGroupSize = kTraceGroupSize * kTraceGroupSize;
+shared uint sListSlot[kListGroupSize];  // first a flag per invocation, then its place among the group's
+shared uint sListBase;
+
+// Appends the pixels of a kTraceGroupSize^2 group that are `listed`, in invocation order, in one range of
+// the list: one atomic per group, and the trace's SIMD vectors take neighbours. (Appended one by one, the
+// pixels of groups that ran at once interleaved: 0.92-0.97x the adaptive trace on llvmpipe,
+// docs/performance.md.) Every invocation of the group calls it, in uniform control flow.
+void listForTrace(bool listed, ivec2 pix) {
+    uint li = gl_LocalInvocationIndex;
+    sListSlot[li] = listed ? 1u : 0u;
+    barrier();
+    if (li == 0u) {
+        uint n = 0u;
+        for (uint k = 0u; k < kListGroupSize; ++k) {
+            uint flag = sListSlot[k];
+            sListSlot[k] = n;
+            n += flag;
+        }
+        sListBase = 0u;
+        if (n > 0u) {
+            sListBase = atomicAdd(traceList.count, n);
+            // The dispatch grows to hold the range's last entry.
+            uint groups = (sListBase + n + kListGroupSize - 1u) / kListGroupSize;
+            atomicMax(traceList.groupsX, min(groups, kTraceListRowGroups));
+            atomicMax(traceList.groupsY, (groups - 1u) / kTraceListRowGroups + 1u);
+        }
     }
-    tracePixels[i] = uint(pix.x) | (uint(pix.y) << 16);
+    barrier();
+    if (listed) tracePixels[sListBase + sListSlot[li]] = uint(pix.x) | (uint(pix.y) << 16);
 }
