@@ -40,18 +40,18 @@ float departure(vec3 value, vec3 mean) {
     return d.r + d.g + d.b;
 }
 
-// Whether fine pixel pix is traced; the others get their light here.
-bool needsTrace(ivec2 pix) {
+// Whether fine pixel pix is traced; the others get their light here. `surface`: it sees no sky.
+bool needsTrace(ivec2 pix, out bool surface) {
     ivec2 gbufSize = textureSize(uDepth, 0);
     int fineScale = int(refine.fineScale);
     ivec2 texel = min(pix * fineScale, gbufSize - 1);
     float depth = texelFetch(uDepth, texel, 0).r;
-    if (depth >= 1.0) {  // the sky: what the trace writes there
+    surface = depth < 1.0;
+    if (!surface) {  // the sky: what the trace writes there
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0));
         return false;
     }
-    if (refine.modulate != 0u) atomicAdd(traceList.surfaces, 1u);  // only the image's count is read
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(gbufSize), depth);
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
     ivec2 coarseSize = imageSize(uCoarseDiffuse);
@@ -125,6 +125,7 @@ bool needsTrace(ivec2 pix) {
 
 void main() {
     ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
-    bool listed = all(lessThan(pix, imageSize(uDiffuseOut))) && needsTrace(pix);
-    listForTrace(listed, pix);
+    bool surface = false;
+    bool listed = all(lessThan(pix, imageSize(uDiffuseOut))) && needsTrace(pix, surface);
+    listForTrace(listed, surface && refine.modulate != 0u, pix);  // only the image's count is read
 }

@@ -47,18 +47,18 @@ bool reprojected(vec3 p, vec3 n, ivec2 size, ivec2 traced, out ivec2 previous) {
     return abs(dot(q - p, n)) < 0.01 * d && distance(q, p) < 0.03 * d && dot(m, n) > 0.9;
 }
 
-// Whether pixel pix is traced this frame; the others get their light here.
-bool needsTrace(ivec2 pix, ivec2 traced) {
+// Whether pixel pix is traced this frame; the others get their light here. `surface`: it sees no sky.
+bool needsTrace(ivec2 pix, ivec2 traced, out bool surface) {
     ivec2 size = textureSize(uDepth, 0);
     ivec2 texel = min(pix * int(reproject.pixelScale), size - 1);
     float depth = texelFetch(uDepth, texel, 0).r;
-    if (depth >= 1.0) {  // the sky: what the trace writes there, without tracing
+    surface = depth < 1.0;
+    if (!surface) {  // the sky: what the trace writes there, without tracing
         imageStore(uDiffuseOut, pix, vec4(0.0, 0.0, 0.0, 1.0));
         imageStore(uSpecularOut, pix, vec4(0.0));
         imageStore(uSurfaceOut, pix, uvec4(0u, 0u, 0u, kNoSurface));
         return false;
     }
-    atomicAdd(traceList.surfaces, 1u);
     vec3 p = worldPosition((vec2(texel) + 0.5) / vec2(size), depth);
     vec3 n = normalize(texelFetch(uNormal, texel, 0).xyz);
     imageStore(uSurfaceOut, pix, packSurface(p, n));
@@ -81,5 +81,7 @@ bool needsTrace(ivec2 pix, ivec2 traced) {
 void main() {
     ivec2 pix = groupPixel(gl_LocalInvocationIndex);  // lists the pixels to trace in 2 x 4 blocks
     ivec2 traced = imageSize(uDiffuseOut);
-    listForTrace(all(lessThan(pix, traced)) && needsTrace(pix, traced), pix);
+    bool surface = false;
+    bool listed = all(lessThan(pix, traced)) && needsTrace(pix, traced, surface);
+    listForTrace(listed, surface, pix);
 }
