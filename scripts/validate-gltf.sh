@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every glTF the project writes or ships, through the Khronos glTF-Validator: assets/scenes, the demo object
 # (assets/demo, written by scripts/make-demo-mover.py), the generated room
-# suite (and the rooms the tests write, such as a room whose faces are cut finer), Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
+# suite, the small-emitter scenes (scripts/small-emitter.py) (and the rooms the tests write, such as a room whose faces are cut finer), Sponza; 0 errors expected. The validator is the npm package gltf-validator (Debian's nodejs and npm),
 # installed on first use into build/tools (a developer tool: the build itself downloads nothing). With
 # --optional (scripts/test.sh), a machine that cannot install it says so and the check is skipped.
 #   bash scripts/validate-gltf.sh [BUILD_DIR] [--optional]
@@ -21,6 +21,7 @@ fi
 rooms=$(mktemp -d)
 trap 'rm -rf "$rooms"' EXIT
 "$build_dir/tests/svogi_suite" write "$rooms" >/dev/null
+python3 scripts/small-emitter.py --write "$rooms/small-emitter"
 # The demo object is written by a script: check that it is what the script writes, then validate it.
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     python3 scripts/make-demo-mover.py >/dev/null
@@ -36,4 +37,4 @@ done
 for d in alpha-mask animation limits octree punctual raytracer shaders suite-rooms; do
     for f in "$build_dir/test-output/$d"/*.gltf; do [ -f "$f" ] && written+=("$f"); done
 done
-node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf "${written[@]}"
+node scripts/validate-gltf.mjs "$tools/node_modules" assets/scenes/*.gltf assets/demo/*.gltf assets/sponza/Sponza.gltf "$rooms"/*.gltf "$rooms"/small-emitter/*.gltf "${written[@]}"
