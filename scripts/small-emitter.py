@@ -80,7 +80,7 @@ def exact(distance, side):
     """albedo/pi x the irradiance at the origin of a parallel square of radiance 1 centred above it."""
     x = side / 2 / distance  # four corner rectangles of half-side x (in units of the distance)
     corner = (x / math.sqrt(1 + x * x) * math.atan(x / math.sqrt(1 + x * x))) / math.pi  # view factor
-    return ALBEDO / math.pi * math.pi * 4 * corner
+    return ALBEDO * 4 * corner  # albedo/pi x E, with E = pi x the view factor for radiance 1
 
 
 def scenes(folder):
@@ -100,7 +100,9 @@ def probe(svogi, path, extra):
                          capture_output=True, text=True)
     text = out.stdout + out.stderr
     total = re.search(r"^pixel 64,64: indirect diffuse (\S+)", text, re.M)
-    cones = re.findall(r"^(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)", text, re.M)
+    # The probe's own table of cones only (--probe-ideal, if given, prints a second one after it).
+    table = text.split("diffuse cones of")[0]
+    cones = re.findall(r"^(\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)", table, re.M)
     if out.returncode != 0 or not total or not cones:
         sys.exit("small-emitter.py: %s: svogi render --probe failed: %s" % (path, text.strip()[-300:]))
     weighted = [float(w) * float(r) for _, _, _, _, w, r in cones]  # weight x red radiance
@@ -114,11 +116,15 @@ def main(argv):
         argv = argv[:argv.index("--")]
     i = 0
     while i < len(argv):
-        if argv[i] in ("--build", "--write") and i + 1 < len(argv):
-            build, write_only = (argv[i + 1], write_only) if argv[i] == "--build" else (build, argv[i + 1])
-            i += 2
-        else:
+        if argv[i] not in ("--build", "--write"):
             sys.exit("small-emitter.py: unknown option '%s' (svogi's own options go after --)" % argv[i])
+        if i + 1 == len(argv):
+            sys.exit("small-emitter.py: %s needs a folder" % argv[i])
+        if argv[i] == "--build":
+            build = argv[i + 1]
+        else:
+            write_only = argv[i + 1]
+        i += 2
     if write_only:
         os.makedirs(write_only, exist_ok=True)
         scenes(write_only)

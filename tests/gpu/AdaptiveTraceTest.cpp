@@ -164,8 +164,8 @@ TEST_F(AdaptiveTrace, WithNoToleranceEveryLevelCountIsTheFullTrace) {
 }
 
 TEST_F(AdaptiveTrace, AStaticSceneGivesTheSameFrameEveryTime) {
-    // The refine appends pixels to the trace's list in whatever order its invocations run; each pixel's
-    // light must not depend on it.
+    // The refine's work groups append their ranges of the trace's list in whatever order they run; each
+    // pixel's light must not depend on it.
     const scene::Scene s = scene::loadScene(kScenes / "cornell-emissive.gltf");
     const scene::Camera& cam = *s.findCamera("front");
     frame::Renderer r(test::glContext().info(), s);
