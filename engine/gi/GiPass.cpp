@@ -360,7 +360,9 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     const float aperture = glm::radians(settings.apertureDeg);
     c.coneCount = static_cast<std::uint32_t>(count);
     c.aperture = aperture;
-    c.maxDistance = settings.maxDistance > 0.0f ? settings.maxDistance : side;
+    // No chord of the cube is longer than its diagonal; its side cut short the tilted cones that cross a room
+    // (docs/quality.md, "The cones' reach").
+    c.maxDistance = settings.maxDistance > 0.0f ? settings.maxDistance : side * std::sqrt(3.0f);
     c.stepFactor = settings.stepFactor;
     c.startOffset = settings.startOffset;
     c.aoDistance = settings.aoDistance > 0.0f ? settings.aoDistance : side / 8.0f;

@@ -87,7 +87,7 @@ struct GiSettings {
                                     .min = 0.01,
                                     .max = 100,
                                     .cli = "max-distance",
-                                    .zeroMeans = "the cube's side"}),
+                                    .zeroMeans = "the cube's diagonal"}),
             field<&S::stepFactor>({.key = "step_factor",
                                    .label = "step factor",
                                    .help = "march step as a fraction of the cone's diameter",

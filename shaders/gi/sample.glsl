@@ -486,9 +486,9 @@ bool neverEntersGrid(ivec3 c, int n, vec3 dir) {
 // At most kAxisMaxSteps steps, then no wall: with the default cones a pixel marches 52 of these rays (13
 // cones, 4 quadrants), and at 2048^3, where nothing is skipped, they could spend llvmpipe's loop budget
 // (65,535 iterations an invocation, DEVELOPERS.md), which then ends every later loop. Up to 512^3 no ray
-// takes that many (its steps lie half a node apart along at most the cube's side: the resolution's count,
-// 4 % more for a quadrant's tilted ray, less every empty node skipped); at 1024^3 only one that crosses
-// nearly the whole cube without skipping.
+// takes that many (its steps lie half a node apart along at most the cube's diagonal, the march's default
+// reach: sqrt(3) x the resolution's count, 887 at 512^3 and 4 % more for a quadrant's tilted ray, less every
+// empty node skipped); at 1024^3 only one that crosses more than half the cube without skipping.
 const int kAxisMaxSteps = 1024;
 float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
     uint level = octree.levels > 0u ? octree.levels - 1u : 0u;

@@ -303,6 +303,17 @@ TEST_F(RoomSuite, TheQuadrantWallsSoftenTheOutlinesOfBlocks) {
     expectTheDefaultGains(5, {.quadrantWalls = false}, 0.015, 0.03);
 }
 
+// Cones march as far as the cube's diagonal (--max-distance 0), which no chord of the cube exceeds. They
+// stopped at its side until 2026-12-25: a tilted cone crossing the room (the back wall's towards the sunlit
+// floor and ceiling by the opening) ended before what it was to see. Tuning room-08, sun through the back
+// wall: 0.300 (energy 0.91) with the side, 0.285 (0.94) with the diagonal; its back wall, where the light
+// was missing, 0.151 -> 0.138 of the MAE (docs/quality.md, "The cones' reach").
+TEST_F(RoomSuite, TheConesReachAcrossTheCube) {
+    const scene::Scene room = scene::loadScene(test::writeSuiteRoom(8, roomsDir()).gltf);
+    const float side = octree::Grid::around(room.bounds, kLevels).side;
+    expectTheDefaultGains(8, {.maxDistance = side}, 0.008, 0.015);
+}
+
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
 // shares (gpu::leafCoverage), not their mean, which made a surface cut into several triangles inside a voxel
 // partly transparent. Tuning room-07 with every box face cut into 8 x 8 quads (64 times the triangles): its
