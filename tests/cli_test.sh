@@ -117,6 +117,16 @@ if [ "$(grep -cE '^[0-9]+ ' <<<"$ideal")" -ne 24 ] || ! grep -q '^ideal indirect
 else
     echo "ok   render --probe-ideal: the cones beside the ideal ones"
 fi
+# --probe-steps N prints cone N's march, a row per step.
+steps=$("$svogi" render "$scene" --size 32x32 --resolution 32 --probe 16,28 --probe-steps 5 --out "$out/probe.png" --log-level warn --quiet) ||
+    { echo "FAIL render --probe-steps"; fail=1; }
+if ! grep -q '^cone 5, step by step' <<<"$steps" || ! grep -q '^walls at (per quadrant)' <<<"$steps"; then
+    echo "FAIL render --probe-steps: $steps"; fail=1
+else
+    echo "ok   render --probe-steps: cone 5's march"
+fi
+expect_error "--probe-steps without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-steps 1 --out "$out/x.png" --log-level warn
+expect_error "--probe-steps past the cones" "the cones are 0..11 and 12 (the specular one)" render "$scene" --size 32x32 --probe 16,28 --probe-steps 13 --out "$out/x.png" --log-level warn
 expect_error "--probe-ideal without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-ideal 16 --out "$out/x.png" --log-level warn
 expect_error "--probe-ideal on a moving scene" "the scene as loaded" render "$moving" --size 32x32 --probe 1,1 --probe-ideal 16 --frames 2 --out "$out/x.png" --log-level warn
 expect_error "--probe not a pixel" "is not X,Y" render "$scene" --size 32x32 --probe 16x28 --out "$out/x.png" --log-level warn

@@ -245,6 +245,47 @@ void printProbe(const std::optional<gi::ConeProbe>& probe, glm::ivec2 imagePixel
     }
     std::printf("diffuse cones of %.1f degrees, specular cone of %.1f degrees\n", glm::degrees(p.apertureRad),
                 glm::degrees(p.specularApertureRad));
+    if (p.stepsCone < 0) return;
+    const bool specular = p.specularTraced && p.stepsCone + 1 == static_cast<int>(p.cones.size());
+    const std::string name = specular ? "the specular cone" : "cone " + std::to_string(p.stepsCone);
+    if (p.quadrants == 0) {
+        std::printf("%s did not march: its near field filled it\n", name.c_str());
+        return;
+    }
+    std::printf(
+        "%s, step by step (%d steps%s; opacity and light, premultiplied (mean of r, g, b), so far, "
+        "per quadrant; * still gathering):\n",
+        name.c_str(), p.stepsMarched,
+        p.stepsMarched > static_cast<int>(p.steps.size())
+            ? (", the first " + std::to_string(p.steps.size()) + " shown").c_str()
+            : "");
+    std::printf("%-4s %9s %6s %9s  %-36s %-40s\n", "step", "distance", "level", "diameter", "opacity",
+                "light");
+    for (std::size_t i = 0; i < p.steps.size(); ++i) {
+        const gi::ConeProbe::Step& s = p.steps[i];
+        std::string opacity, light;
+        for (int q = 0; q < p.quadrants; ++q) {
+            char o[16], l[16];
+            std::snprintf(o, sizeof(o), "%7.3f%c ", s.opacity[q], (s.open >> q) & 1u ? '*' : ' ');
+            std::snprintf(l, sizeof(l), "%9.4g ", s.light[q]);
+            opacity += o;
+            light += l;
+        }
+        std::printf("%-4zu %9.4g %6.2f %9.4g  %-36s %-40s\n", i, s.distance, s.level, s.diameter,
+                    opacity.c_str(), light.c_str());
+    }
+    std::string walls, fill;
+    for (int q = 0; q < p.quadrants; ++q) {
+        char w[16], f[16];
+        if (p.quadrantWalls[q] > 0.0f)
+            std::snprintf(w, sizeof(w), "%.4g ", p.quadrantWalls[q]);
+        else
+            std::snprintf(w, sizeof(w), "none ");
+        std::snprintf(f, sizeof(f), "%.3f ", p.quadrantFill[q]);
+        walls += w;
+        fill += f;
+    }
+    std::printf("walls at (per quadrant): %s; wall fill: %s\n", walls.c_str(), fill.c_str());
 }
 
 // Each diffuse cone of the probe beside the ideal cone tracer's exact mean radiance for it (the cone set and
@@ -291,6 +332,7 @@ int runRender(const RenderOptions& o) {
     std::optional<glm::ivec2> probe;
     if (!o.probe.empty()) probe = parseProbePixel(o.probe, o.common.width, o.common.height);
     if (o.probeIdeal > 0 && !probe) throw std::invalid_argument("--probe-ideal goes with --probe X,Y");
+    if (o.probeSteps >= 0 && !probe) throw std::invalid_argument("--probe-steps goes with --probe X,Y");
     scene::Scene s = loadAll(o.common);
     // The ideal cones trace the scene as loaded, which a moving scene stays only while one frame is drawn.
     if (o.probeIdeal > 0 && !s.rig.empty() && (o.frames > 1 || o.ui))
@@ -309,8 +351,15 @@ int runRender(const RenderOptions& o) {
             throw std::invalid_argument(
                 "--probe needs the full-resolution trace, each pixel traced every frame "
                 "(--trace full, not --spread)");
+        const int cones = std::clamp(gi.coneCount, 1, static_cast<int>(gpu::kMaxCones));
+        if (o.probeSteps > cones || (o.probeSteps == cones && !gi.specular))
+            throw std::invalid_argument("--probe-steps " + std::to_string(o.probeSteps) +
+                                        ": the cones are 0.." + std::to_string(cones - 1) +
+                                        (gi.specular ? " and " + std::to_string(cones) + " (the specular one)"
+                                                     : std::string(" (--specular off)")));
         // The trace's pixels are GL's, y up.
-        renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y));
+        renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y),
+                               o.probeSteps >= 0 ? std::optional<int>(o.probeSteps) : std::nullopt);
     }
     const scene::Camera cam = pickCamera(o.common, s);
     std::unique_ptr<ui::ImGuiLayer> ui;

@@ -31,8 +31,9 @@ struct RenderOptions {
     std::string view = "final";
     int frames = 1;  // an animated scene steps 1/30 s per frame from --time
     bool ui = false;
-    std::string probe;   // "X,Y": print that pixel's cones (image coordinates, from the top left)
-    int probeIdeal = 0;  // with --probe: each cone's exact mean radiance beside it, rays a cone
+    std::string probe;    // "X,Y": print that pixel's cones (image coordinates, from the top left)
+    int probeIdeal = 0;   // with --probe: each cone's exact mean radiance beside it, rays a cone
+    int probeSteps = -1;  // with --probe: that cone's march step by step (the cone count: the specular one)
 };
 
 struct ViewOptions {

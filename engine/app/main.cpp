@@ -133,6 +133,13 @@ int main(int argc, char** argv) {
                      "with --probe: beside each cone its exact mean radiance from this many rays (the ideal "
                      "cone tracer on the CPU; the scene as loaded)")
         ->check(CLI::Range(1, 1 << 20));
+    renderCmd
+        ->add_option(
+            "--probe-steps", render.probeSteps,
+            "with --probe: that cone's march step by step (0 the first diffuse cone; the cone count: "
+            "the specular one): distance, level, and each quadrant's opacity and light so far, then "
+            "its walls and wall fill")
+        ->check(CLI::Range(0, 64));
 
     app::ViewOptions view;
     CommonStrings viewStrings;

@@ -194,6 +194,22 @@ void GiPass::readProbe() {
                            .steps = static_cast<int>(c.march.z),
                            .wallFill = c.march.w});
     }
+    if (raw.stepHeader.x < cones) {
+        p.stepsCone = static_cast<int>(raw.stepHeader.x);
+        p.stepsMarched = static_cast<int>(raw.stepHeader.y);
+        p.quadrants = static_cast<int>(raw.stepHeader.z);
+        p.quadrantWalls = raw.quadrantWalls;
+        p.quadrantFill = raw.quadrantFill;
+        for (std::uint32_t i = 0; i < std::min(raw.stepHeader.y, gpu::kProbeSteps); ++i) {
+            const gpu::ProbeStep& s = raw.steps[i];
+            p.steps.push_back({.distance = s.where.x,
+                               .level = s.where.y,
+                               .diameter = s.where.z,
+                               .open = static_cast<unsigned>(s.where.w),
+                               .opacity = s.opacity,
+                               .light = s.light});
+        }
+    }
     lastProbe_ = std::move(p);
 }
 
@@ -382,6 +398,7 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     const bool probing = probe_ && !counting_ && scale == 1 && !spread && !adaptive;
     c.probeX = probing ? static_cast<std::uint32_t>(probe_->x) : gpu::kProbeNone;
     c.probeY = probing ? static_cast<std::uint32_t>(probe_->y) : gpu::kProbeNone;
+    c.probeCone = probing && probeCone_ ? static_cast<std::uint32_t>(*probeCone_) : gpu::kProbeNone;
     lastProbe_.reset();
     coneSet(count, aperture, c.cones);
     if (spread)

@@ -307,6 +307,21 @@ struct ConeProbe {
     float specularApertureRad = 0;
     std::vector<Cone> cones;  // the diffuse cones, then the specular one when it was traced
     bool specularTraced = false;
+    // The march of one cone step by step (setProbe's `cone`; gpu::ProbeStep), after each step's samples.
+    struct Step {
+        float distance = 0;       // along the axis, world
+        float level = 0;          // sampled (continuous: 0 the root .. the leaves' level)
+        float diameter = 0;       // the cone's, world
+        unsigned open = 0;        // the quadrants still gathering (bit q: quadrant q)
+        glm::vec4 opacity{0.0f};  // each quadrant's so far (one quadrant without the quadrant walls: x)
+        glm::vec4 light{0.0f};    // each quadrant's light so far, premultiplied (mean of r, g, b)
+    };
+    int stepsCone = -1;             // the cone recorded (-1: none; cones.size() - 1 with the specular: it)
+    int stepsMarched = 0;           // the steps it took; `steps` holds the first gpu::kProbeSteps of them
+    int quadrants = 0;              // 4 with the quadrant walls, 1 without, 0 where it did not march
+    glm::vec4 quadrantWalls{0.0f};  // each quadrant's wall distance (world; 0: none)
+    glm::vec4 quadrantFill{0.0f};   // the opacity each took from the wall fill
+    std::vector<Step> steps;
 };
 
 class GiPass {
@@ -329,7 +344,12 @@ class GiPass {
     // With a pixel to probe (the traced grid's, GL's y up), traces run a variant compiled with SVOGI_PROBE
     // (same images) that records that pixel's cones in lastProbe(): empty where the pixel holds no surface,
     // and for a trace at half resolution or spread over frames, whose pixels are not the image's.
-    void setProbe(std::optional<glm::ivec2> tracedPixel) { probe_ = tracedPixel; }
+    // `cone` (diffuse 0 .. coneCount - 1, coneCount: the specular one) also records that cone's march step by
+    // step.
+    void setProbe(std::optional<glm::ivec2> tracedPixel, std::optional<int> cone = std::nullopt) {
+        probe_ = tracedPixel;
+        probeCone_ = cone;
+    }
     const std::optional<ConeProbe>& lastProbe() const { return lastProbe_; }
 
     const gl::Texture& diffuse() const { return *diffuseOut_; }    // rgb indirect diffuse, a AO
@@ -406,6 +426,7 @@ class GiPass {
     gl::Buffer counts_;
     TraceCosts costs_;
     std::optional<glm::ivec2> probe_;
+    std::optional<int> probeCone_;
     gl::Buffer probeRecord_;  // gpu::ProbeRecord
     std::optional<ConeProbe> lastProbe_;
 };

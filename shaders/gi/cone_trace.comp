@@ -6,6 +6,10 @@
 #if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND) || !defined(SVOGI_QUADRANT_WALLS)
 #error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE, SVOGI_LEVEL_BLEND and SVOGI_QUADRANT_WALLS (GiPass::traceProgram)"
 #endif
+#ifdef SVOGI_PROBE
+// Before sample.glsl, whose march records the probed cone's steps into it.
+layout(std430, binding = kSsboTraceProbe) writeonly buffer ProbeBlock { ProbeRecord probe; };
+#endif
 #include "sample.glsl"
 #include "group_pixel.glsl"
 
@@ -23,10 +27,6 @@ layout(std430, binding = kSsboTraceList) readonly buffer TraceListBlock {
 };
 
 layout(local_size_x = kTraceGroupSize, local_size_y = kTraceGroupSize) in;
-
-#ifdef SVOGI_PROBE
-layout(std430, binding = kSsboTraceProbe) writeonly buffer ProbeBlock { ProbeRecord probe; };
-#endif
 
 #ifdef SVOGI_COUNT
 layout(std430, binding = kSsboTraceCounts) buffer CountBlock { uint traceCounts[2u * kCountSlots]; };
@@ -89,6 +89,7 @@ void main() {
 
 #ifdef SVOGI_PROBE
     bool probed = uvec2(pix) == uvec2(cone.probeX, cone.probeY);
+    uint probedSteps = 0u;
 #endif
     ConeMarch march = ConeMarch(cone.maxDistance, cone.stepFactor, startDist, cone.aoDistance, cone.stopAtWall != 0u,
                                 cone.wallTransmittance, cone.wallMargin, cone.footprint == kFootprintWide,
@@ -98,11 +99,16 @@ void main() {
     for (uint i = 0u; i < cone.coneCount; ++i) {
         vec4 c = cone.cones[i];
         vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
+#ifdef SVOGI_PROBE
+        gProbeSteps = probed && i == cone.probeCone;
+#endif
         ConeResult r = traceCone(p, origin, dir, n, cone.aperture, march);
         gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
         occlusion += c.w * r.aoOcclusion;
 #ifdef SVOGI_PROBE
         if (probed) probe.cones[i] = ProbeCone(vec4(dir, c.w), vec4(r.radiance, gProbeAlpha), gProbeMarch);
+        if (gProbeSteps) probedSteps = uint(gProbeMarch.z);
+        gProbeSteps = false;
 #endif
     }
 #ifdef SVOGI_COUNT
@@ -116,6 +122,9 @@ void main() {
         vec3 rdir = reflect(-v, n);
         float aperture = clamp(rm.x * rm.x * PI * 0.5, cone.minSpecularAperture, PI * 0.5);
         march.aoDistance = 0.0;
+#ifdef SVOGI_PROBE
+        gProbeSteps = probed && cone.probeCone == cone.coneCount;
+#endif
         ConeResult r = traceCone(p, origin, rdir, n, aperture, march);
         specular = (demodulated ? vec3(1.0) : specularReflectance(albedo, rm.y, n, v)) * r.radiance;
 #ifdef SVOGI_PROBE
@@ -123,6 +132,8 @@ void main() {
             probe.cones[cone.coneCount] = ProbeCone(vec4(rdir, 1.0), vec4(r.radiance, gProbeAlpha), gProbeMarch);
             probe.specular.a = aperture;
         }
+        if (gProbeSteps) probedSteps = uint(gProbeMarch.z);
+        gProbeSteps = false;
 #endif
     }
 #ifdef SVOGI_COUNT
@@ -131,6 +142,7 @@ void main() {
 #ifdef SVOGI_PROBE
     if (probed) {
         probe.header = uvec4(1u, cone.coneCount, cone.specular != 0u ? 1u : 0u, 0u);
+        probe.stepHeader.xy = uvec2(cone.probeCone, probedSteps);
         probe.albedo = vec4(albedo, cone.aperture);
         probe.light = vec4(diffuse, ao);
         probe.specular.rgb = specular;

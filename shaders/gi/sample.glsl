@@ -543,9 +543,12 @@ vec3 outerProbeDirection(vec3 dir, vec3 normal, float extra) {
 // What the last cone's march did, for a probing trace (SVOGI_PROBE, svogi render --probe): the near field's
 // opacity, the distance to the wall its axis met (0: none), its steps and the opacity the wall fill added.
 // gProbeAlpha: its opacity at the end.
+// gProbeSteps: the cone being marched is the one whose steps the probe records (svogi render --probe-steps),
+// into the record's `steps` (the trace declares `probe` before it includes this file).
 #ifdef SVOGI_PROBE
 vec4 gProbeMarch = vec4(0.0);
 float gProbeAlpha = 0.0;
+bool gProbeSteps = false;
 #define SVOGI_PROBE_SET(component, value) gProbeMarch.component = (value)
 #define SVOGI_PROBE_ALPHA(value) gProbeAlpha = (value)
 #else
@@ -694,6 +697,11 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
             quadAlpha += w;
         }
         if (dist < aoDist) quadAo = quadAlpha;
+#ifdef SVOGI_PROBE
+        if (gProbeSteps && i < int(kProbeSteps))
+            probe.steps[i] = ProbeStep(vec4(dist, level, diameter, dot(open, vec4(1.0, 2.0, 4.0, 8.0))), quadAlpha,
+                                       (quadR + quadG + quadB) / 3.0);
+#endif
         dist += step;
         reached = mix(reached, vec4(dist), open);
         SVOGI_PROBE_SET(z, float(i + 1));
@@ -734,6 +742,13 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
         quadB[q] += added.b;
         if (reached[q] < aoDist) quadAo[q] = quadAlpha[q];  // stopped early: fully occluded
     }
+#ifdef SVOGI_PROBE
+    if (gProbeSteps) {
+        probe.quadrantWalls = mix(vec4(0.0), wallAt, lessThan(wallAt, vec4(maxDist)));
+        probe.quadrantFill = quadFill;
+        probe.stepHeader.z = uint(kQuadrants);
+    }
+#endif
     // The mean of the quadrants.
     float share = 1.0 / float(kQuadrants);
     color = share * vec3(dot(quadR, vec4(1.0)), dot(quadG, vec4(1.0)), dot(quadB, vec4(1.0)));

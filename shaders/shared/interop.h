@@ -555,12 +555,27 @@ struct ProbeCone {
                      // (with the quadrant walls: its quadrants' rays) met (0: none), z: march steps,
                      // w: opacity the wall fill added (the quadrants' mean)
 };
+// One march step of the cone whose steps a probe records (svogi render --probe-steps N,
+// ConeParams::probeCone), after the step's samples were composited.
+SVOGI_CONST(uint, kProbeSteps, 32u);  // the steps recorded, the first ones (the march takes up to 256)
+struct ProbeStep {
+    vec4 where;  // x: distance along the axis (world), y: level sampled (continuous, 0 root .. leaves),
+                 // z: the cone's diameter there (world), w: the quadrants still gathering (bit q: quadrant q)
+    vec4 opacity;  // each quadrant's opacity so far (without the quadrant walls: x alone)
+    vec4 light;    // each quadrant's light so far, premultiplied (the mean of its r, g and b)
+};
 struct ProbeRecord {
     uvec4 header;   // x: 1 once written, y: diffuse cones, z: 1 with a specular cone, w: unused
     vec4 albedo;    // the surface's albedo (rgb), a: the cone aperture (radians)
     vec4 light;     // what the trace stored: indirect diffuse (rgb, albedo applied) and AO
     vec4 specular;  // indirect specular (rgb), a: the specular cone's aperture (radians)
     ProbeCone cones[kMaxCones + 1u];  // the diffuse cones, then the specular one
+    // The recorded cone (ConeParams::probeCone): x: its index (kProbeNone: none), y: the steps it marched,
+    // z: its quadrants (4 with the quadrant walls, else 1), w: unused
+    uvec4 stepHeader;
+    vec4 quadrantWalls;  // each quadrant's wall distance (world; 0: none met)
+    vec4 quadrantFill;   // the opacity each quadrant took from the wall fill
+    ProbeStep steps[kProbeSteps];
 };
 
 struct ConeParams {
@@ -582,7 +597,7 @@ struct ConeParams {
     uint pixelList;             // 0/1: trace the pixels of kSsboTraceList (spread, adaptive), not the grid
     uint wallFill;              // 0/1: a walled cone fills what its march left open from that wall
     uint probeX, probeY;        // the traced pixel a probing trace records (SVOGI_PROBE), kProbeNone: none
-    uint _pad0;                 // std140: the cones start on 16 bytes
+    uint probeCone;             // the cone of that pixel whose steps it records (coneCount: the specular one)
     vec4 cones[kMaxCones];      // xyz direction in the normal's frame (z = normal), w weight (sum = pi)
 };
 
@@ -594,7 +609,8 @@ static_assert(sizeof(VoxelizeWork) == 8 && sizeof(BuildCounters) == 48 && sizeof
 static_assert(sizeof(OctreeParams) == 64);
 static_assert(sizeof(ConeParams) == 5 * 16 + kMaxCones * 16 && offsetof(ConeParams, cones) == 80);
 static_assert(sizeof(InjectParams) == 20);
-static_assert(sizeof(ProbeCone) == 48 && sizeof(ProbeRecord) == 4 * 16 + (kMaxCones + 1) * 48);
+static_assert(sizeof(ProbeCone) == 48 && sizeof(ProbeStep) == 48 &&
+              sizeof(ProbeRecord) == 4 * 16 + (kMaxCones + 1) * 48 + 3 * 16 + kProbeSteps * 48);
 static_assert(sizeof(PoseMesh) == 48 && sizeof(PoseSkinVertex) == 32);
 static_assert(sizeof(TraceList) == 32 && sizeof(ReprojectParams) == 96 && sizeof(RefineParams) == 16);
 static_assert(sizeof(LightingParams) == 32);

@@ -178,3 +178,57 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
     EXPECT_GT(walled, 0) << "inside a closed room some cone's axis meets a wall";
     EXPECT_GT(marched, 0);
 }
+
+// The probe's steps (svogi render --probe X,Y --probe-steps N): one cone's march, step by step, as the trace
+// composited it. The steps recorded are the cone's own (as many as its record says it marched, up to
+// kProbeSteps), their distances grow by the step factor's share of the cone's diameter and their level falls
+// as the cone widens, each quadrant's opacity only grows and stays under 1, and the quadrants' mean at the
+// last step plus their wall fill is the cone's final opacity. It fails when the steps are another cone's,
+// another pixel's, or recorded before the step's samples.
+TEST_F(TraceCost, AProbedConesStepsAddUpToItsMarch) {
+    const scene::Scene s =
+        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    frame::Renderer r(test::glContext().info(), s);
+    r.octree().settings.levels = 6;
+    r.gi().settings.sampling = gi::TraceSampling::Full;
+    const int cones = r.gi().settings.coneCount;
+    int checked = 0;
+    for (const int cone : {0, 5, cones}) {               // the normal's, a tilted one, the specular one
+        r.gi().setProbe(glm::ivec2(24, 47 - 20), cone);  // the back wall
+        test::renderView(r, s.cameras.front(), 48, 48, "final");
+        ASSERT_TRUE(r.gi().lastProbe().has_value());
+        const gi::ConeProbe& p = *r.gi().lastProbe();
+        ASSERT_EQ(p.stepsCone, cone);
+        const gi::ConeProbe::Cone& c = p.cones[static_cast<size_t>(cone)];
+        EXPECT_EQ(p.stepsMarched, c.steps);
+        if (p.quadrants == 0) continue;  // its near field filled it
+        ASSERT_EQ(p.quadrants, 4);
+        ASSERT_EQ(p.steps.size(), static_cast<size_t>(std::min<int>(c.steps, gpu::kProbeSteps)));
+        ASSERT_GE(p.steps.size(), 3u);
+        for (size_t i = 0; i < p.steps.size(); ++i) {
+            const gi::ConeProbe::Step& st = p.steps[i];
+            EXPECT_GT(st.diameter, 0.0f);
+            for (int q = 0; q < 4; ++q) {
+                EXPECT_GE(st.opacity[q], 0.0f);
+                EXPECT_LE(st.opacity[q], 1.0f + 1e-5f);
+                EXPECT_GE(st.light[q], 0.0f);
+            }
+            if (i == 0) continue;
+            const gi::ConeProbe::Step& before = p.steps[i - 1];
+            EXPECT_GT(st.distance, before.distance) << "step " << i;
+            EXPECT_LE(st.level, before.level + 1e-5f) << "step " << i;
+            for (int q = 0; q < 4; ++q) EXPECT_GE(st.opacity[q], before.opacity[q] - 1e-6f) << "step " << i;
+        }
+        if (c.steps <= static_cast<int>(gpu::kProbeSteps)) {
+            const glm::vec4 last = p.steps.back().opacity + p.quadrantFill;
+            EXPECT_NEAR((last.x + last.y + last.z + last.w) / 4.0f, c.opacity, 2e-3f) << "cone " << cone;
+        }
+        ++checked;
+    }
+    EXPECT_GE(checked, 2);
+    r.gi().setProbe(glm::ivec2(24, 47 - 20));  // without a cone: no steps
+    test::renderView(r, s.cameras.front(), 48, 48, "final");
+    ASSERT_TRUE(r.gi().lastProbe().has_value());
+    EXPECT_EQ(r.gi().lastProbe()->stepsCone, -1);
+    EXPECT_TRUE(r.gi().lastProbe()->steps.empty());
+}
