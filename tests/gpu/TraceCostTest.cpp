@@ -181,10 +181,10 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
 
 // The probe's steps (svogi render --probe X,Y --probe-steps N): one cone's march, step by step, as the trace
 // composited it. The steps recorded are the cone's own (as many as its record says it marched, up to
-// kProbeSteps), their distances grow by the step factor's share of the cone's diameter and their level falls
-// as the cone widens, each quadrant's opacity only grows and stays under 1, and the quadrants' mean at the
-// last step plus their wall fill is the cone's final opacity. It fails when the steps are another cone's,
-// another pixel's, or recorded before the step's samples.
+// kProbeSteps), their distances grow and their level falls as the cone widens, each quadrant's opacity only
+// grows and stays under 1, and the quadrants' mean at the last step plus their wall fill is the cone's final
+// opacity. It fails (shader copies, measured) when the steps are the next cone's or the next pixel's, when
+// they are recorded before the step's samples, and when their opacities are off by a tenth.
 TEST_F(TraceCost, AProbedConesStepsAddUpToItsMarch) {
     const scene::Scene s =
         scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
