@@ -48,6 +48,15 @@ tmp=$(mktemp -d)
 same=$("$build/tests/svogi_suite" compare "$root/tests/suite/references/room-09-ideal.hdr" "$tmp/ideal.hdr")
 rm -rf "$tmp"
 check "ideal 9 12 45 is the cached room-09 ideal: $same" grep -q 'relative MAE 0.000, energy 1.00' <<<"$same"
+# ideal-rings splits that image by ring and loses no cone: its rings together are `ideal`'s image.
+tmp=$(mktemp -d)
+"$build/tests/svogi_suite" ideal 9 12 45 "$tmp/ideal.hdr" 64
+"$build/tests/svogi_suite" ideal-rings 9 "$tmp/room-09" 64
+same=$("$build/tests/svogi_suite" compare "$tmp/ideal.hdr" "$tmp/room-09-all.hdr")
+outer=$("$build/tests/svogi_suite" compare "$tmp/ideal.hdr" "$tmp/room-09-ring2.hdr")
+rm -rf "$tmp"
+check "ideal-rings 9: the rings together are ideal's image: $same" grep -q 'relative MAE 0.00[0-2], energy 1.00' <<<"$same"
+check "ideal-rings 9: the outer ring alone is not: $outer" grep -vq 'energy 1.00' <<<"$outer"
 msg=$("$build/tests/svogi_suite" ideal 9 17 45 /dev/null 2>&1 >/dev/null); rc=$?
 check "ideal with 17 cones: $msg" test $rc -ne 0 -a "$(grep -c . <<<"$msg")" -eq 1
 msg=$("$build/tests/svogi_suite" ideal 9 12x 45 /dev/null 2>&1 >/dev/null); rc=$?

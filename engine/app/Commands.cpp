@@ -361,6 +361,14 @@ int runRender(const RenderOptions& o) {
         renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y),
                                o.probeSteps >= 0 ? std::optional<int>(o.probeSteps) : std::nullopt);
     }
+    if (o.coneRing >= 0) {
+        const int rings = gi::GiPass::coneRings(renderer.gi().settings.coneCount);
+        if (o.coneRing >= rings)
+            throw std::invalid_argument("--cone-ring " + std::to_string(o.coneRing) + ": a set of " +
+                                        std::to_string(renderer.gi().settings.coneCount) +
+                                        " cones has rings 0.." + std::to_string(rings - 1));
+        renderer.gi().setConeRing(o.coneRing);
+    }
     const scene::Camera cam = pickCamera(o.common, s);
     std::unique_ptr<ui::ImGuiLayer> ui;
     PanelState panel;

@@ -34,6 +34,7 @@ struct RenderOptions {
     std::string probe;    // "X,Y": print that pixel's cones (image coordinates, from the top left)
     int probeIdeal = 0;   // with --probe: each cone's exact mean radiance beside it, rays a cone
     int probeSteps = -1;  // with --probe: that cone's march step by step (the cone count: the specular one)
+    int coneRing = -1;    // >= 0: only that ring of the cone set is traced (GiPass::setConeRing)
 };
 
 struct ViewOptions {

@@ -140,6 +140,12 @@ int main(int argc, char** argv) {
             "the specular one): distance, level, and each quadrant's opacity and light so far, then "
             "its walls and wall fill")
         ->check(CLI::Range(0, 64));
+    renderCmd
+        ->add_option("--cone-ring", render.coneRing,
+                     "trace only that ring of the diffuse cones (0 the centre cone, 1 the inner ring, 2 the "
+                     "outer one; up to 8 cones have one ring): its share of the indirect light, the rings' "
+                     "images adding up to the whole")
+        ->check(CLI::Range(0, 2));
 
     app::ViewOptions view;
     CommonStrings viewStrings;

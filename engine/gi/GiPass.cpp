@@ -117,6 +117,16 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
     }
 }
 
+int GiPass::coneRings(int count) {
+    count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
+    return count == 1 ? 1 : count <= 8 ? 2 : 3;
+}
+int GiPass::coneRingOf(int count, int cone) {
+    count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
+    if (cone == 0) return 0;
+    return count > 8 && cone > count / 3 ? 2 : 1;  // coneSet: a third of the cones in the inner ring
+}
+
 void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, platform::Profiler& profiler) {
     if (!tree.built) return;
     const std::uint32_t L = static_cast<std::uint32_t>(tree.levels());
@@ -401,6 +411,9 @@ void GiPass::trace(const res::OctreeGpu& tree, const res::GBufferTextures& gbuff
     c.probeCone = probing && probeCone_ ? static_cast<std::uint32_t>(*probeCone_) : gpu::kProbeNone;
     lastProbe_.reset();
     coneSet(count, aperture, c.cones);
+    if (coneRing_)
+        for (int i = 0; i < count; ++i)
+            if (coneRingOf(count, i) != *coneRing_) c.cones[i].w = 0.0f;
     if (spread)
         reprojectHistory(gbuffer, tw, th, c, tree.levels(), viewProj, profiler);
     else

@@ -351,6 +351,10 @@ class GiPass {
         probeCone_ = cone;
     }
     const std::optional<ConeProbe>& lastProbe() const { return lastProbe_; }
+    // With a ring (0 .. coneRings(coneCount) - 1), traces give the other cones no weight and skip them, so
+    // that the image holds that ring's share of the light: the rings' images add up to the whole set's
+    // (svogi render --cone-ring, the voxel estimate's error ring by ring: docs/quality.md).
+    void setConeRing(std::optional<int> ring) { coneRing_ = ring; }
 
     const gl::Texture& diffuse() const { return *diffuseOut_; }    // rgb indirect diffuse, a AO
     const gl::Texture& specular() const { return *specularOut_; }  // rgb indirect specular
@@ -360,6 +364,10 @@ class GiPass {
 
     // The cosine-weighted cone set: directions in the normal's frame (z = normal), weights summing to pi.
     static void coneSet(int count, float apertureRad, glm::vec4* out);
+    // Its rings, in the order of the set: the centre cone (0), then the ring (up to 8 cones) or the inner and
+    // the outer ring (more).
+    static int coneRings(int count);
+    static int coneRingOf(int count, int cone);
 
   private:
     void readCosts(bool listed);  // listed: the trace was spread or adaptive
@@ -427,6 +435,7 @@ class GiPass {
     TraceCosts costs_;
     std::optional<glm::ivec2> probe_;
     std::optional<int> probeCone_;
+    std::optional<int> coneRing_;
     gl::Buffer probeRecord_;  // gpu::ProbeRecord
     std::optional<ConeProbe> lastProbe_;
 };

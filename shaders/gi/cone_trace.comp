@@ -98,6 +98,7 @@ void main() {
     float occlusion = 0.0;
     for (uint i = 0u; i < cone.coneCount; ++i) {
         vec4 c = cone.cones[i];
+        if (c.w <= 0.0) continue;  // outside the ring asked for (GiPass::setConeRing)
         vec3 dir = normalize(t * c.x + b * c.y + n * c.z);
 #ifdef SVOGI_PROBE
         gProbeSteps = probed && i == cone.probeCone;

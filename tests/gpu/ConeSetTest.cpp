@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "gi/GiPass.h"
 
@@ -47,5 +48,28 @@ TEST(ConeSet, ManyNarrowConesCoverTheHemisphere) {
                 worst = std::max(worst, nearest);
             }
         EXPECT_LE(worst, 1.35f * 0.5f * apertureDeg) << count << " cones of " << apertureDeg << " degrees";
+    }
+}
+
+TEST(ConeSet, RingsAreTheConesOfOnePolarAngle) {
+    // coneRingOf names the rings as coneSet lays them: one polar angle each, growing from the centre out.
+    for (int count = 1; count <= static_cast<int>(gpu::kMaxCones); ++count) {
+        glm::vec4 cones[gpu::kMaxCones];
+        gi::GiPass::coneSet(count, glm::radians(45.0f), cones);
+        const int rings = gi::GiPass::coneRings(count);
+        std::vector<float> polar(static_cast<size_t>(rings), -1.0f);
+        int distinct = 0;
+        for (int i = 0; i < count; ++i) {
+            const int r = gi::GiPass::coneRingOf(count, i);
+            ASSERT_GE(r, 0);
+            ASSERT_LT(r, rings) << count << " cones, cone " << i;
+            if (i > 0) {
+                EXPECT_GE(r, gi::GiPass::coneRingOf(count, i - 1)) << count << " cones, cone " << i;
+            }
+            if (i == 0 || std::abs(cones[i].z - cones[i - 1].z) > 1e-5f) ++distinct;
+            if (polar[static_cast<size_t>(r)] < 0.0f) polar[static_cast<size_t>(r)] = cones[i].z;
+            EXPECT_NEAR(cones[i].z, polar[static_cast<size_t>(r)], 1e-5f) << count << " cones, cone " << i;
+        }
+        EXPECT_EQ(distinct, rings) << count << " cones";
     }
 }

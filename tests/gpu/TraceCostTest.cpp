@@ -17,9 +17,18 @@ struct Traced {
     gi::TraceCosts costs;
 };
 
+scene::Scene cornellSun() {
+    return scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+}
+// 64^3, every pixel traced: a probe records a pixel of the full trace, and the adaptive trace would pick
+// another set of pixels for each ring.
+void traceEveryPixel(frame::Renderer& r) {
+    r.octree().settings.levels = 6;
+    r.gi().settings.sampling = gi::TraceSampling::Full;
+}
+
 Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true, bool quadrantWalls = false) {
-    const scene::Scene s =
-        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    const scene::Scene s = cornellSun();
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = 6;
     r.gi().settings.footprint = footprint;
@@ -128,11 +137,9 @@ TEST_F(TraceCost, TheAxisMarchSkipsEmptySpace) {
 // fails when the record and the trace part ways (another pixel, a cone recorded in another slot, the weights
 // left out, the march's figures not recorded).
 TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
-    const scene::Scene s =
-        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    const scene::Scene s = cornellSun();
     frame::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = 6;
-    r.gi().settings.sampling = gi::TraceSampling::Full;  // a probe records a pixel of the full trace
+    traceEveryPixel(r);
     test::renderView(r, s.cameras.front(), 48, 48, "final");
     const cpu::ImageF plain = gl::readRgbaFloat(r.gi().diffuse());
     EXPECT_FALSE(r.gi().lastProbe().has_value());
@@ -186,11 +193,9 @@ TEST_F(TraceCost, AProbedPixelsConesAddUpToItsLight) {
 // opacity. It fails (shader copies, measured) when the steps are the next cone's or the next pixel's, when
 // they are recorded before the step's samples, and when their opacities are off by a tenth.
 TEST_F(TraceCost, AProbedConesStepsAddUpToItsMarch) {
-    const scene::Scene s =
-        scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
+    const scene::Scene s = cornellSun();
     frame::Renderer r(test::glContext().info(), s);
-    r.octree().settings.levels = 6;
-    r.gi().settings.sampling = gi::TraceSampling::Full;
+    traceEveryPixel(r);
     const int cones = r.gi().settings.coneCount;
     int checked = 0;
     for (const int cone : {0, 5, cones}) {               // the normal's, a tilted one, the specular one
@@ -231,4 +236,35 @@ TEST_F(TraceCost, AProbedConesStepsAddUpToItsMarch) {
     ASSERT_TRUE(r.gi().lastProbe().has_value());
     EXPECT_EQ(r.gi().lastProbe()->stepsCone, -1);
     EXPECT_TRUE(r.gi().lastProbe()->steps.empty());
+}
+
+TEST_F(TraceCost, TheRingsLightAddsUpToTheWholeSets) {
+    // svogi render --cone-ring: each ring's share of the indirect light, traced alone; the three add up to
+    // the whole set's light, and each brings some (the sunlit floor is in every ring's view somewhere).
+    const scene::Scene s = cornellSun();
+    frame::Renderer r(test::glContext().info(), s);
+    traceEveryPixel(r);
+    ASSERT_EQ(gi::GiPass::coneRings(r.gi().settings.coneCount), 3);
+    const auto diffuse = [&](std::optional<int> ring) {
+        r.gi().setConeRing(ring);
+        test::renderView(r, s.cameras.front(), 48, 48, "final");
+        return gl::readRgbaFloat(r.gi().diffuse());
+    };
+    const cpu::ImageF whole = diffuse(std::nullopt);
+    const cpu::ImageF rings[3] = {diffuse(0), diffuse(1), diffuse(2)};
+    double total = 0.0, error = 0.0, share[3] = {0.0, 0.0, 0.0};
+    for (size_t i = 0; i < whole.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;  // AO
+        const double sum = double(rings[0].rgba[i]) + rings[1].rgba[i] + rings[2].rgba[i];
+        total += whole.rgba[i];
+        error += std::abs(sum - whole.rgba[i]);
+        for (int k = 0; k < 3; ++k) share[k] += rings[k].rgba[i];
+    }
+    ASSERT_GT(total, 0.0);
+    EXPECT_LT(error / total, 1e-3);  // half floats: each ring's pixel rounds by up to 2^-11 of itself
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_GT(share[k] / total, 0.02) << "ring " << k;
+        EXPECT_LT(share[k] / total, 0.9) << "ring " << k;
+        std::printf("ring %d: %.3f of the light\n", k, share[k] / total);
+    }
 }

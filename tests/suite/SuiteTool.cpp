@@ -16,6 +16,12 @@
 //                                         GiPass::coneSet lays them) and RAYS rays per cone (the cache's
 //                                         1,024 unless told): the error of that set without the voxels, plus
 //                                         its own noise
+//   svogi_suite ideal-rings SEED PREFIX [RAYS]   the ideal cone tracer's image of room SEED with the
+//                                         default cones, ring by ring (PREFIX-ring0.hdr the centre cone,
+//                                         -ring1 the inner ring, -ring2 the outer; -all their sum,
+//                                         `ideal`'s image with the default cones): with `svogi render
+//                                         --cone-ring`, the voxel estimate's error ring by ring
+//                                         (scripts/ring-errors.py)
 //   svogi_suite references [FIRST LAST]   indirect-diffuse references and the ideal cone tracer's images
 //                                         of rooms FIRST..LAST into tests/suite/references, and the manifest
 //
@@ -31,6 +37,7 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 
 #include "cpu/Image.h"
@@ -355,12 +362,60 @@ int main(int argc, char** argv) {
             cpu::writeHdr(argv[5], idealImage(rt, frontCamera(s, room.gltf), cones, aperture, rays));
             return 0;
         }
+        if (cmd == "ideal-rings" && (argc == 4 || argc == 5)) {  // SEED OUT_PREFIX [RAYS]
+            const int rays = argc == 5 ? intArg(argv[4], "RAYS") : kIdealRaysPerCone;
+            if (rays < 1) throw std::runtime_error("ideal-rings: RAYS must be at least 1");
+            const auto room = scratchRoom(argv[2]);
+            const scene::Scene s = scene::loadScene(room.gltf);
+            const cpu::RayTracer rt(s);
+            const auto cam = frontCamera(s, room.gltf);
+            const gi::GiSettings defaults;
+            std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
+            gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
+            const int rings = gi::GiPass::coneRings(defaults.coneCount);
+            std::vector<cpu::ImageF> images(static_cast<size_t>(rings));
+            for (auto& im : images) {
+                im.width = im.height = kPixels;
+                im.rgba.assign(static_cast<size_t>(kPixels * kPixels * 4), 0.0f);
+            }
+            const auto rows = [&](int first, int step) {
+                for (int y = first; y < kPixels; y += step)
+                    for (int x = 0; x < kPixels; ++x) {
+                        const auto ideal = cpu::idealConesAtPixel(rt, cam, x, y, kPixels, kPixels, cones,
+                                                                  glm::radians(defaults.apertureDeg), rays);
+                        for (auto& im : images) im.at(x, y)[3] = 1.0f;
+                        if (!ideal) continue;
+                        for (size_t i = 0; i < cones.size(); ++i) {
+                            const glm::vec3 c =
+                                ideal->albedo / glm::pi<float>() *
+                                glm::vec3(static_cast<double>(cones[i].w) * ideal->radiance(i));
+                            float* px = images[static_cast<size_t>(gi::GiPass::coneRingOf(
+                                                   defaults.coneCount, static_cast<int>(i)))]
+                                            .at(x, y);
+                            for (int k = 0; k < 3; ++k) px[k] += c[k];
+                        }
+                    }
+            };
+            std::thread other(rows, 1, 2);
+            rows(0, 2);
+            other.join();
+            cpu::ImageF all = images[0];
+            for (int r = 0; r < rings; ++r) {
+                cpu::writeHdr(std::string(argv[3]) + "-ring" + std::to_string(r) + ".hdr",
+                              images[static_cast<size_t>(r)]);
+                if (r > 0)
+                    for (size_t i = 0; i < all.rgba.size(); ++i)
+                        if (i % 4 != 3) all.rgba[i] += images[static_cast<size_t>(r)].rgba[i];
+            }
+            cpu::writeHdr(std::string(argv[3]) + "-all.hdr", all);  // the rings together: `ideal`'s image
+            return 0;
+        }
         std::fprintf(stderr,
                      "usage: svogi_suite write DIR | references [FIRST LAST] | noise ROOM SAMPLES | compare "
                      "ROOM|REF.hdr IMAGE.hdr [OUT.png] | breakdown ROOM IMAGE.hdr NORMAL.png | leak "
                      "INSIDE.hdr OUTSIDE.hdr | reference FILE CAMERA "
                      "SAMPLES OUT.hdr | show OUT.png EXPOSURE IMAGE.hdr... | ideal SEED CONES APERTURE "
-                     "OUT.hdr [RAYS]\n");
+                     "OUT.hdr [RAYS] | ideal-rings SEED PREFIX [RAYS]\n");
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "svogi_suite: %s\n", e.what());
