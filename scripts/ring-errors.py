@@ -81,6 +81,16 @@ def run(cmd):
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
 
 
+def whole_numbers(text, what):
+    try:
+        numbers = [int(n) for n in text.split(',')]
+    except ValueError:
+        sys.exit(f"ring-errors.py: {what} '{text}' is not a list of whole numbers")
+    if any(n < 1 for n in numbers):
+        sys.exit(f"ring-errors.py: {what} '{text}' must be 1 or more")
+    return numbers
+
+
 def main(argv):
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     build, half, rooms, rays, extra = os.path.join(root, 'build'), 'tuning', None, 1024, []
@@ -92,9 +102,9 @@ def main(argv):
         elif a in ('--held-out', '--all'):
             half = a[2:]
         elif a == '--rooms' and args:
-            rooms = {int(n) for n in args.pop(0).split(',')}
+            rooms = set(whole_numbers(args.pop(0), '--rooms'))
         elif a == '--rays' and args:
-            rays = int(args.pop(0))
+            rays = whole_numbers(args.pop(0), '--rays')[0]
         elif a == '--':
             extra = args
             break

@@ -62,6 +62,11 @@ check "ideal with 17 cones: $msg" test $rc -ne 0 -a "$(grep -c . <<<"$msg")" -eq
 msg=$("$build/tests/svogi_suite" ideal 9 12x 45 /dev/null 2>&1 >/dev/null); rc=$?
 check "ideal with 12x cones: $msg" test $rc -ne 0 -a "$msg" = "svogi_suite: CONES '12x' is not a whole number"
 
+# scripts/ring-errors.py: a room's row and the mean, nine figures each (few rays: only that it runs through).
+rings=$(python3 "$root/scripts/ring-errors.py" --build "$build" --rooms 7 --rays 8 2>&1)
+check "ring-errors.py --rooms 7: a row and the mean" test "$(grep -cE '^(room-07|mean) +([-+]?[0-9.]+[ |,]+){8}[0-9.]+$' <<<"$rings")" -eq 2
+msg=$(python3 "$root/scripts/ring-errors.py" --build "$build" --rays 8x 2>&1 >/dev/null); rc=$?
+check "ring-errors.py --rays 8x: $msg" test $rc -ne 0 -a "$msg" = "ring-errors.py: --rays '8x' is not a list of whole numbers"
 msg=$(bash "$sweep" --build "$build" --rooms 23 2>&1 >/dev/null); rc=$?
 check "the held-out half only when asked: $msg" test $rc -eq 2 -a "$msg" = "suite-sweep.sh: no room of the tuning half among rooms 23"
 msg=$(bash "$sweep" --build "$build" --bogus 2>&1 >/dev/null); rc=$?

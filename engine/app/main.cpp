@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
     renderCmd
         ->add_option("--cone-ring", render.coneRing,
                      "trace only that ring of the diffuse cones (0 the centre cone, 1 the inner ring, 2 the "
-                     "outer one; up to 8 cones have one ring): its share of the indirect light, the rings' "
-                     "images adding up to the whole")
+                     "outer one; a set of up to 8 cones has the centre cone and one ring): its share of the "
+                     "indirect light, the rings' images adding up to the whole")
         ->check(CLI::Range(0, 2));
 
     app::ViewOptions view;
