@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "gl/Dispatch.h"
 #include "gl/State.h"
@@ -27,6 +29,26 @@ static_assert(descentStepsSuffice(), "shaders/gi/sample.glsl writes out kMaxDesc
 
 void GiPass::drawUi() {
     ui::drawSettings(settings);
+    // One ring's share of the light (setConeRing): what each ring of the cone set brings.
+    const int count = std::clamp(settings.coneCount, 1, static_cast<int>(gpu::kMaxCones));
+    const int rings = coneRings(count);
+    if (coneRing_ && *coneRing_ >= rings) coneRing_.reset();  // the cone count changed under it
+    glm::vec4 cones[gpu::kMaxCones];
+    coneSet(count, glm::radians(settings.apertureDeg), cones);
+    std::string labels = std::string("every cone") + '\0';
+    for (int r = 0, first = 0; r < rings; ++r) {
+        int members = 0;
+        for (int i = 0; i < count; ++i) members += coneRingOf(count, i) == r ? 1 : 0;
+        while (coneRingOf(count, first) != r) ++first;
+        char label[64];
+        std::snprintf(label, sizeof label, "%s at %.0f deg (%d cone%s)", r == 0 ? "the centre" : "a ring",
+                      glm::degrees(std::acos(std::clamp(cones[first].z, -1.0f, 1.0f))), members,
+                      members == 1 ? "" : "s");
+        labels += std::string(label) + '\0';
+    }
+    int shown = coneRing_ ? *coneRing_ + 1 : 0;
+    if (ImGui::Combo("light of", &shown, labels.c_str()))
+        coneRing_ = shown == 0 ? std::nullopt : std::optional<int>(shown - 1);
     // Reading the count waits for the last trace: a debug figure, shown only while the trace is spread.
     if (settings.spreadFrames > 1 && traceList_)
         ImGui::Text("spread: the last frame traced %.0f %% of the surface pixels",
