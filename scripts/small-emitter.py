@@ -161,7 +161,7 @@ def probe(svogi, path, extra, ideal=False):
                          (["--probe-ideal", "4096"] if ideal else []) + extra,
                          capture_output=True, text=True)
     text = out.stdout + out.stderr
-    total = re.search(r"^pixel 64,64: indirect diffuse (\S+)", text, re.M)
+    total = re.search(r"^pixel 64,64: indirect diffuse (\S+).*; albedo (\S+)", text, re.M)
     perfect = re.search(r"^ideal indirect diffuse (\S+)", text, re.M)
     # The probe's own table of cones only (--probe-ideal prints a second one after it).
     table = text.split("diffuse cones of")[0]
@@ -170,7 +170,13 @@ def probe(svogi, path, extra, ideal=False):
         sys.exit("small-emitter.py: %s: svogi render --probe failed: %s" % (path, text.strip()[-300:]))
     weighted = [(math.degrees(math.acos(max(-1.0, min(1.0, float(z))))), float(w) * float(r))
                 for _, _, _, z, w, r in cones]
-    return float(total.group(1)), weighted, float(perfect.group(1)) if ideal else None
+    # The G-buffer stores the wall's albedo in 8 bits (0.496 for 0.5): the traced light is the cones' light
+    # times the albedo that the trace saw, so it is put back on the wall's own albedo, which the exact light
+    # and the ideal cones use.
+    seen = float(total.group(2))
+    if seen <= 0.0:
+        sys.exit("small-emitter.py: %s: the probed pixel has no albedo: %s" % (path, text.strip()[-300:]))
+    return float(total.group(1)) * ALBEDO / seen, weighted, float(perfect.group(1)) if ideal else None
 
 
 def angles(svogi, folder, extra):
