@@ -126,6 +126,7 @@ else
     echo "ok   render --probe-steps: cone 5's march"
 fi
 expect_error "--probe-steps without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-steps 1 --out "$out/x.png" --log-level warn
+expect_error "--cone-ring with GI off" "needs GI on" render "$scene" --size 32x32 --gi off --cone-ring 1 --out "$out/x.png" --log-level warn
 expect_error "--cone-ring past the set's rings" "a set of 6 cones has rings 0..1" render "$scene" --size 32x32 --cones 6 --cone-ring 2 --out "$out/x.png" --log-level warn
 expect_error "--probe-steps past the cones" "the cones are 0..11 and 12 (the specular one)" render "$scene" --size 32x32 --probe 16,28 --probe-steps 13 --out "$out/x.png" --log-level warn
 expect_error "--probe-ideal without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-ideal 16 --out "$out/x.png" --log-level warn

@@ -362,6 +362,8 @@ int runRender(const RenderOptions& o) {
                                o.probeSteps >= 0 ? std::optional<int>(o.probeSteps) : std::nullopt);
     }
     if (o.coneRing >= 0) {
+        if (!renderer.gi().settings.enabled)
+            throw std::invalid_argument("--cone-ring needs GI on (--gi off traces no cones)");
         const int rings = gi::GiPass::coneRings(renderer.gi().settings.coneCount);
         if (o.coneRing >= rings)
             throw std::invalid_argument("--cone-ring " + std::to_string(o.coneRing) + ": a set of " +

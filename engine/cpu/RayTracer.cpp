@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <thread>
 
 namespace svogi::cpu {
@@ -534,16 +535,42 @@ std::optional<IdealCones> idealConesAtPixel(const RayTracer& rt, const Reference
 ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, int width, int height,
                                const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
                                std::uint32_t seed) {
-    return renderPixels(width, height, [&](int x, int y) {
-        const auto ideal =
-            idealConesAtPixel(rt, cam, x, y, width, height, cones, aperture, samplesPerCone, seed);
-        if (!ideal) return glm::vec3(0.0f);
-        glm::dvec3 irradiance(0.0);
-        for (size_t i = 0; i < cones.size(); ++i)
-            irradiance +=
-                static_cast<double>(cones[i].w) * ideal->sums[i] / static_cast<double>(samplesPerCone);
-        return ideal->albedo / kPi * glm::vec3(irradiance);
+    return std::move(renderIdealConeIndirectParts(rt, cam, width, height, cones,
+                                                  std::vector<int>(cones.size(), 0), aperture, samplesPerCone,
+                                                  seed)
+                         .front());
+}
+
+std::vector<ImageF> renderIdealConeIndirectParts(const RayTracer& rt, const ReferenceCamera& cam, int width,
+                                                 int height, const std::vector<glm::vec4>& cones,
+                                                 const std::vector<int>& partOf, float aperture,
+                                                 int samplesPerCone, std::uint32_t seed) {
+    if (partOf.size() != cones.size() || partOf.empty())
+        throw std::invalid_argument("renderIdealConeIndirectParts: a part for each cone");
+    const int parts = *std::max_element(partOf.begin(), partOf.end()) + 1;
+    std::vector<ImageF> out(
+        static_cast<size_t>(parts),
+        ImageF{width, height, std::vector<float>(static_cast<size_t>(width) * height * 4, 0.0f)});
+    parallelRows(height, [&](int y) {
+        for (int x = 0; x < width; ++x) {
+            const auto ideal =
+                idealConesAtPixel(rt, cam, x, y, width, height, cones, aperture, samplesPerCone, seed);
+            for (int k = 0; k < parts; ++k) {
+                glm::dvec3 irradiance(0.0);
+                for (size_t i = 0; ideal && i < cones.size(); ++i)
+                    if (partOf[i] == k)
+                        irradiance += static_cast<double>(cones[i].w) * ideal->sums[i] /
+                                      static_cast<double>(samplesPerCone);
+                const glm::vec3 L = ideal ? ideal->albedo / kPi * glm::vec3(irradiance) : glm::vec3(0.0f);
+                float* p = out[static_cast<size_t>(k)].at(x, y);
+                p[0] = L.x;
+                p[1] = L.y;
+                p[2] = L.z;
+                p[3] = 1.0f;
+            }
+        }
     });
+    return out;
 }
 
 }  // namespace svogi::cpu

@@ -78,6 +78,13 @@ ImageF renderIdealConeIndirect(const RayTracer& rt, const ReferenceCamera& cam, 
                                const std::vector<glm::vec4>& cones, float aperture, int samplesPerCone,
                                std::uint32_t seed = 1);
 
+// The same split into parts: image k holds the light of the cones i with partOf[i] == k (parts 0 .. the
+// largest; svogi_suite ideal-rings: the rings of the set). They add up to renderIdealConeIndirect's image.
+std::vector<ImageF> renderIdealConeIndirectParts(const RayTracer& rt, const ReferenceCamera& cam, int width,
+                                                 int height, const std::vector<glm::vec4>& cones,
+                                                 const std::vector<int>& partOf, float aperture,
+                                                 int samplesPerCone, std::uint32_t seed = 1);
+
 // The same for one pixel (row 0 at the top), cone by cone: each cone's exact mean radiance, and the surface's
 // albedo (indirect diffuse = albedo / pi x the sum of weight x radiance); nothing where the pixel holds no
 // surface. The same random numbers as that pixel of renderIdealConeIndirect, so the same figures.

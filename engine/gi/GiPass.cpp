@@ -105,6 +105,14 @@ GiPass::~GiPass() {
         if (v.program) registry_.remove(v.program.get());
 }
 
+namespace {
+// The cones of the set's first ring after the centre cone (coneSet, coneRingOf): all the others up to 8
+// cones, a third of them beyond.
+int innerRingCones(int count) {
+    return count <= 8 ? count - 1 : count / 3;
+}
+}  // namespace
+
 void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
     count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
     if (count == 1) {
@@ -120,7 +128,7 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
     const float half = std::min(0.5f * aperture, 1.2f);
     const float centreShare = twoRings ? 1.0f / static_cast<float>(count) : std::sin(half) * std::sin(half);
     out[0] = glm::vec4(0, 0, 1, kPi * centreShare);
-    const int inner = twoRings ? count / 3 : count - 1;
+    const int inner = innerRingCones(count);
     const int rings[2] = {inner, count - 1 - inner};
     float covered = centreShare;  // cosine-weighted measure (sin^2 of the polar angle) below the ring
     int k = 1;
@@ -141,12 +149,12 @@ void GiPass::coneSet(int count, float aperture, glm::vec4* out) {
 
 int GiPass::coneRings(int count) {
     count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
-    return count == 1 ? 1 : count <= 8 ? 2 : 3;
+    const int inner = innerRingCones(count);
+    return 1 + (inner > 0 ? 1 : 0) + (count - 1 - inner > 0 ? 1 : 0);
 }
 int GiPass::coneRingOf(int count, int cone) {
     count = std::clamp(count, 1, static_cast<int>(gpu::kMaxCones));
-    if (cone == 0) return 0;
-    return count > 8 && cone > count / 3 ? 2 : 1;  // coneSet: a third of the cones in the inner ring
+    return cone == 0 ? 0 : cone <= innerRingCones(count) ? 1 : 2;
 }
 
 void GiPass::inject(const res::OctreeGpu& tree, const res::ShadowMap& shadow, platform::Profiler& profiler) {

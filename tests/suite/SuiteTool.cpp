@@ -37,7 +37,6 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
-#include <thread>
 #include <type_traits>
 
 #include "cpu/Image.h"
@@ -372,33 +371,12 @@ int main(int argc, char** argv) {
             const gi::GiSettings defaults;
             std::vector<glm::vec4> cones(static_cast<size_t>(defaults.coneCount));
             gi::GiPass::coneSet(defaults.coneCount, glm::radians(defaults.apertureDeg), cones.data());
-            const int rings = gi::GiPass::coneRings(defaults.coneCount);
-            std::vector<cpu::ImageF> images(static_cast<size_t>(rings));
-            for (auto& im : images) {
-                im.width = im.height = kPixels;
-                im.rgba.assign(static_cast<size_t>(kPixels * kPixels * 4), 0.0f);
-            }
-            const auto rows = [&](int first, int step) {
-                for (int y = first; y < kPixels; y += step)
-                    for (int x = 0; x < kPixels; ++x) {
-                        const auto ideal = cpu::idealConesAtPixel(rt, cam, x, y, kPixels, kPixels, cones,
-                                                                  glm::radians(defaults.apertureDeg), rays);
-                        for (auto& im : images) im.at(x, y)[3] = 1.0f;
-                        if (!ideal) continue;
-                        for (size_t i = 0; i < cones.size(); ++i) {
-                            const glm::vec3 c =
-                                ideal->albedo / glm::pi<float>() *
-                                glm::vec3(static_cast<double>(cones[i].w) * ideal->radiance(i));
-                            float* px = images[static_cast<size_t>(gi::GiPass::coneRingOf(
-                                                   defaults.coneCount, static_cast<int>(i)))]
-                                            .at(x, y);
-                            for (int k = 0; k < 3; ++k) px[k] += c[k];
-                        }
-                    }
-            };
-            std::thread other(rows, 1, 2);
-            rows(0, 2);
-            other.join();
+            std::vector<int> ringOf(cones.size());
+            for (size_t i = 0; i < cones.size(); ++i)
+                ringOf[i] = gi::GiPass::coneRingOf(defaults.coneCount, static_cast<int>(i));
+            const std::vector<cpu::ImageF> images = cpu::renderIdealConeIndirectParts(
+                rt, cam, kPixels, kPixels, cones, ringOf, glm::radians(defaults.apertureDeg), rays);
+            const int rings = static_cast<int>(images.size());
             cpu::ImageF all = images[0];
             for (int r = 0; r < rings; ++r) {
                 cpu::writeHdr(std::string(argv[3]) + "-ring" + std::to_string(r) + ".hdr",
