@@ -117,14 +117,16 @@ if [ "$(grep -cE '^[0-9]+ ' <<<"$ideal")" -ne 24 ] || ! grep -q '^ideal indirect
 else
     echo "ok   render --probe-ideal: the cones beside the ideal ones"
 fi
-# --probe-steps N prints cone N's march, a row per step.
-steps=$("$svogi" render "$scene" --size 32x32 --resolution 32 --probe 16,28 --probe-steps 5 --out "$out/probe.png" --log-level warn --quiet) ||
+# --probe-steps N prints cone N's march, a row per step (the diffuse cones marched: --cone-rays 0).
+steps=$("$svogi" render "$scene" --size 32x32 --resolution 32 --cone-rays 0 --probe 16,28 --probe-steps 5 --out "$out/probe.png" --log-level warn --quiet) ||
     { echo "FAIL render --probe-steps"; fail=1; }
 if ! grep -q '^cone 5, step by step' <<<"$steps" || ! grep -q '^walls at (per quadrant)' <<<"$steps"; then
     echo "FAIL render --probe-steps: $steps"; fail=1
 else
     echo "ok   render --probe-steps: cone 5's march"
 fi
+expect_error "--probe-steps of a cone cast as rays" "the diffuse cones are cast as rays, not marched" render "$scene" --size 32x32 --probe 16,28 --probe-steps 5 --out "$out/x.png" --log-level warn
+expect_error "--cone-rays past its range" "'33' is not 0..32" render "$scene" --size 32x32 --cone-rays 33 --out "$out/x.png" --log-level warn
 expect_error "--probe-steps without --probe" "goes with --probe" render "$scene" --size 32x32 --probe-steps 1 --out "$out/x.png" --log-level warn
 expect_error "--cone-ring with GI off" "needs GI on" render "$scene" --size 32x32 --gi off --cone-ring 1 --out "$out/x.png" --log-level warn
 expect_error "--cone-ring past the set's rings" "a set of 6 cones has rings 0..1" render "$scene" --size 32x32 --cones 6 --cone-ring 2 --out "$out/x.png" --log-level warn

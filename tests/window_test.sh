@@ -9,8 +9,9 @@ xvfb-run -a -s "-screen 0 800x600x24" "$svogi" view "$root/assets/scenes/cornell
     { echo "FAIL svogi view exited with $?"; cat "$out/window.log"; exit 1; }
 [ -s "$out/window.png" ] || { echo "FAIL no screenshot"; exit 1; }
 # Xvfb's GL is llvmpipe: the window takes the software preset (half-resolution trace, 128^3, narrow
-# footprint, 4 cones, the trace spread over 4 frames) unless told otherwise, and says so.
-for choice in "half-resolution trace" "128^3 octree" "narrow footprint" "4 cones" "spread over 4 frames"; do
+# footprint, 4 cones, the trace spread over 4 frames, the cones marched) unless told otherwise, and says so.
+for choice in "half-resolution trace" "128^3 octree" "narrow footprint" "4 cones" "spread over 4 frames" \
+    "cones marched"; do
     grep -q "software renderer:.*$choice" "$out/window.log" ||
         { echo "FAIL view did not pick the $choice"; cat "$out/window.log"; exit 1; }
 done

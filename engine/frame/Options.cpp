@@ -79,6 +79,10 @@ std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive) {
         r.gi().settings.levelBlend = kSoftwarePreset.levelBlend;
         chose.push_back("the nearest level per sample (--level-blend)");
     }
+    if (preset && !o.given.count("cone-rays") && r.gi().settings.coneRays != kSoftwarePreset.coneRays) {
+        r.gi().settings.coneRays = kSoftwarePreset.coneRays;
+        chose.push_back("the cones marched (--cone-rays)");
+    }
     if (preset && !o.given.count("spread") && r.gi().settings.spreadFrames < kSoftwarePreset.spreadFrames) {
         r.gi().settings.spreadFrames = kSoftwarePreset.spreadFrames;
         chose.push_back("trace spread over " + std::to_string(kSoftwarePreset.spreadFrames) +

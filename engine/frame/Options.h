@@ -63,8 +63,9 @@ struct SoftwarePreset {
     float apertureDeg;  // with its cone count: four cones of the default 45 degrees leave gaps between them
     int spreadFrames;
     bool levelBlend;
+    int coneRays;  // 0: the cones marched, whose narrow footprint and nearest level are what this preset buys
 };
-inline constexpr SoftwarePreset kSoftwarePreset{7, gi::Footprint::Narrow, 4, 60.0f, 4, false};
+inline constexpr SoftwarePreset kSoftwarePreset{7, gi::Footprint::Narrow, 4, 60.0f, 4, false, 0};
 
 // "AZIMUTH,ELEVATION,LUX", each in SunSettings' range; throws std::invalid_argument naming --sun.
 glm::vec3 parseSun(const std::string& text);
@@ -72,8 +73,8 @@ glm::vec3 parseSun(const std::string& text);
 // Gives each pass its settings and the sun its override. `interactive` on a software renderer (`svogi view`
 // on llvmpipe) also picks a cheaper frame where the user did not set the option: the trace at half
 // resolution (--trace auto), a 128^3 octree, the narrow footprint, 4 cones of 60 degrees, the nearest level
-// per sample and the trace spread over 4 frames (kSoftwarePreset). Returns a line that says what it chose, or
-// an empty string.
+// per sample, the trace spread over 4 frames and the cones marched (kSoftwarePreset). Returns a line that
+// says what it chose, or an empty string.
 std::string applyOptions(const FrameOptions& o, Renderer& r, bool interactive);
 
 }  // namespace svogi::frame

@@ -77,15 +77,15 @@ GiPass::GiPass(gl::ProgramRegistry& programs)
 
 gl::Program& GiPass::traceProgram(int steps, TraceRecords records, const GiSettings& s) {
     TraceVariant& v = trace_[static_cast<int>(records)];
-    const TraceDefines wanted{steps, s.entrySide, s.levelBlend, s.quadrantWalls};
+    const TraceDefines wanted{steps, s.entrySide, s.levelBlend, s.quadrantWalls, s.coneRays};
     if (!v.program || v.defines != wanted) {
-        // The entry-side test, the level blend and the quadrant walls compiled in or out: llvmpipe would run
-        // both sides of a branch on a uniform for every node.
-        std::vector<std::string> defines{
-            "SVOGI_DESCENT_STEPS=" + std::to_string(steps),
-            std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
-            std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0"),
-            std::string("SVOGI_QUADRANT_WALLS=") + (s.quadrantWalls ? "1" : "0")};
+        // The entry-side test, the level blend, the quadrant walls and the rays per cone compiled in or out:
+        // llvmpipe would run both sides of a branch on a uniform for every node.
+        std::vector<std::string> defines{"SVOGI_DESCENT_STEPS=" + std::to_string(steps),
+                                         std::string("SVOGI_ENTRY_SIDE=") + (s.entrySide ? "1" : "0"),
+                                         std::string("SVOGI_LEVEL_BLEND=") + (s.levelBlend ? "1" : "0"),
+                                         std::string("SVOGI_QUADRANT_WALLS=") + (s.quadrantWalls ? "1" : "0"),
+                                         "SVOGI_CONE_RAYS=" + std::to_string(s.coneRays)};
         if (records == TraceRecords::Costs) defines.push_back("SVOGI_COUNT=1");
         if (records == TraceRecords::Probe) defines.push_back("SVOGI_PROBE=1");
         auto program = std::make_unique<gl::Program>(

@@ -28,6 +28,7 @@ struct GiSettings {
     bool enabled = true;
     int coneCount = 12;  // 12 x 45 degrees: docs/quality.md, "Twelve cones"
     float apertureDeg = 45.0f;
+    int coneRays = 16;  // since 2026-12-25 (0: each cone marched): docs/quality.md, "The cones as rays"
     float maxDistance = 0.0f;
     float stepFactor = 0.5f;
     float startOffset = 1.5f;
@@ -80,6 +81,16 @@ struct GiSettings {
                                     .min = 10,
                                     .max = 120,
                                     .cli = "aperture"}),
+            field<&S::coneRays>(
+                {.key = "cone_rays",
+                 .label = "rays per cone",
+                 .help = "cast each diffuse cone as this many rays over its solid angle, each to the first "
+                         "surface it meets and lit by the octree at its share of the cone's width (the "
+                         "specular cone is still marched)",
+                 .min = 0,
+                 .max = gpu::kMaxConeRays,
+                 .cli = "cone-rays",
+                 .zeroMeans = "march each cone through the filtered octree"}),
             field<&S::maxDistance>({.key = "max_distance",
                                     .label = "max distance",
                                     .help = "how far cones march",
@@ -398,6 +409,7 @@ class GiPass {
         bool entrySide = false;
         bool levelBlend = false;
         bool quadrantWalls = false;
+        int coneRays = 0;
         bool operator==(const TraceDefines&) const = default;
     };
     struct TraceVariant {

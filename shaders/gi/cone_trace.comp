@@ -3,8 +3,9 @@
 // roughness, and ambient occlusion from the opacity the diffuse cones gather near the surface.
 #include "../common/frame.glsl"
 #include "../common/brdf.glsl"
-#if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND) || !defined(SVOGI_QUADRANT_WALLS)
-#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE, SVOGI_LEVEL_BLEND and SVOGI_QUADRANT_WALLS (GiPass::traceProgram)"
+#if !defined(SVOGI_ENTRY_SIDE) || !defined(SVOGI_LEVEL_BLEND) || !defined(SVOGI_QUADRANT_WALLS) || \
+    !defined(SVOGI_CONE_RAYS)
+#error "cone_trace.comp is compiled with SVOGI_ENTRY_SIDE, SVOGI_LEVEL_BLEND, SVOGI_QUADRANT_WALLS and SVOGI_CONE_RAYS (GiPass::traceProgram)"
 #endif
 #ifdef SVOGI_PROBE
 // Before sample.glsl, whose march records the probed cone's steps into it.
@@ -103,7 +104,11 @@ void main() {
 #ifdef SVOGI_PROBE
         gProbeSteps = probed && i == cone.probeCone;
 #endif
+#if SVOGI_CONE_RAYS > 0
+        ConeResult r = traceConeRays(p, origin, dir, n, cone.aperture, march);
+#else
         ConeResult r = traceCone(p, origin, dir, n, cone.aperture, march);
+#endif
         gathered += c.w * r.radiance;  // weights sum to pi: cosine-weighted irradiance
         occlusion += c.w * r.aoOcclusion;
 #ifdef SVOGI_PROBE

@@ -479,10 +479,11 @@ bool neverEntersGrid(ivec3 c, int n, vec3 dir) {
            any(bvec3(uvec3(greaterThanEqual(c, ivec3(n))) & uvec3(greaterThanEqual(dir, vec3(0.0)))));
 }
 
-// Distance along a ray to the first surface that stops it, marched through the nodes one level above the
-// leaves (nearest node per step); maxDist when it meets none. Empty space is skipped: when the descent ends in
-// an empty node above `level`, the march jumps to its first step past that node's far side (the same steps as
-// without skipping, minus the empty ones); outside the cube and moving away from it, nothing is left to meet.
+// Distance along a ray to the first surface that stops it (its transmittance under `threshold`), marched
+// through the nodes of `level` (nearest node per step); maxDist when it meets none. Empty space is skipped:
+// when the descent ends in an empty node above `level`, the march jumps to its first step past that node's
+// far side (the same steps as without skipping, minus the empty ones); outside the cube and moving away from
+// it, nothing is left to meet.
 // At most kAxisMaxSteps steps, then no wall: with the default cones a pixel marches 52 of these rays (13
 // cones, 4 quadrants), and at 2048^3, where nothing is skipped, they could spend llvmpipe's loop budget
 // (65,535 iterations an invocation, DEVELOPERS.md), which then ends every later loop. Up to 512^3 no ray
@@ -490,8 +491,7 @@ bool neverEntersGrid(ivec3 c, int n, vec3 dir) {
 // reach: sqrt(3) x the resolution's count, 887 at 512^3 and 4 % more for a quadrant's tilted ray, less every
 // empty node skipped); at 1024^3 only one that crosses more than half the cube without skipping.
 const int kAxisMaxSteps = 1024;
-float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
-    uint level = octree.levels > 0u ? octree.levels - 1u : 0u;
+float firstHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, uint level, float threshold) {
     float size = octree.side / float(1u << level);
     float stride = 0.5 * size;
     float transmit = 1.0;
@@ -516,10 +516,15 @@ float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, flo
             k = max(k, ceil((tExit - startDist) / stride) - 1.0);
             continue;
         }
-        transmit *= 1.0 - interiorSample(node, dir).opacity;  // level < L
-        if (transmit < wallTransmittance) return t;
+        transmit *= 1.0 - nodeSample(node, dir, level).opacity;
+        if (transmit < threshold) return t;
     }
     return maxDist;
+}
+// The wall a cone's axis (or a quadrant's ray) meets: through the nodes one level above the leaves.
+float axisHitDistance(vec3 origin, vec3 dir, float startDist, float maxDist, float wallTransmittance) {
+    uint level = octree.levels > 0u ? octree.levels - 1u : 0u;
+    return firstHitDistance(origin, dir, startDist, maxDist, level, wallTransmittance);
 }
 
 // How far the near-field probe reaches along a direction `cosTilt` off the normal: `base` along the normal,
@@ -571,6 +576,45 @@ struct ConeMarch {
     bool wallFill;            // a walled cone takes what its march left open from the wall it stopped at
 };
 
+// The near field of a cone: until it is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular
+// cones), along the normal; further as the cone tilts (nearProbeReach). A surface met within the untilted
+// reach fills the whole cone (`whole`); one met further fills nearBase / tHit of it, and the march (or the
+// rays) gathers the rest. Where the axis' probe meets nothing, a tilted cone probes once more along its side
+// nearest the surface (a quarter of its aperture further off the normal), where the offset apex misses most:
+// the wall a few voxels above a strip light sees the strip's top 68-90 degrees off its normal
+// (docs/quality.md). Returns the opacity it gave the cone, `color` its light premultiplied by it.
+float coneNearField(vec3 surface, vec3 dir, vec3 surfaceNormal, float aperture, out vec3 color, out bool whole) {
+    float leaf = octree.side / float(octree.resolution);
+    float nearBase = min(0.75 * leaf / tan(0.5 * aperture), 1.5 * leaf);
+    vec3 near;
+    float tHit;
+    float alpha = 0.0;
+    color = vec3(0.0);
+    whole = false;
+    float cosAxis = dot(dir, surfaceNormal);
+    if (nearFieldHit(surface, dir, surfaceNormal, 0.25 * leaf, nearProbeReach(nearBase, cosAxis), near, tHit)) {
+        if (tHit <= nearBase) {
+            SVOGI_PROBE_SET(x, 1.0);
+            SVOGI_PROBE_ALPHA(1.0);
+            color = near;
+            whole = true;
+            return 1.0;
+        }
+        alpha = nearBase / tHit;
+        color = alpha * near;
+    } else if (cosAxis < 0.985) {
+        vec3 side = outerProbeDirection(dir, surfaceNormal, 0.25 * aperture);
+        if (nearFieldHit(surface, side, surfaceNormal, 1.75 * leaf, nearProbeReach(nearBase, dot(side, surfaceNormal)),
+                         near, tHit)) {
+            alpha = min(1.0, nearBase / tHit);
+            color = alpha * near;
+        }
+    }
+    SVOGI_PROBE_SET(x, alpha);
+    SVOGI_PROBE_ALPHA(alpha);
+    return alpha;
+}
+
 // March a cone front to back from `origin` (off the surface point `surface`). The level follows the cone's
 // diameter; opacity is corrected for the step.
 ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, ConeMarch m) {
@@ -578,38 +622,13 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     float leaf = octree.side / float(octree.resolution);
     float L = float(octree.levels);
     float tanHalf = tan(0.5 * aperture);
-    // The near field: until the cone is 1.5 voxels wide, and no further than 1.5 voxels (narrow specular
-    // cones), along the normal; further as the cone tilts (nearProbeReach). A surface met within the untilted
-    // reach fills the whole cone; one met further fills nearBase / tHit of it, and the march gathers the rest.
-    // Where the axis' probe meets nothing, a tilted cone probes once more along its side nearest the surface
-    // (a quarter of its aperture further off the normal), where the offset apex misses most: the wall a few
-    // voxels above a strip light sees the strip's top 68-90 degrees off its normal (docs/quality.md).
-    vec3 near;
-    float nearBase = min(0.75 * leaf / tanHalf, 1.5 * leaf);
-    float tHit;
     vec3 color = vec3(0.0);
     float alpha = 0.0, aoAlpha = 0.0;
     SVOGI_PROBE_SET(xyzw, vec4(0.0));
     if (m.nearField) {
-        float cosAxis = dot(dir, surfaceNormal);
-        if (nearFieldHit(surface, dir, surfaceNormal, 0.25 * leaf, nearProbeReach(nearBase, cosAxis), near, tHit)) {
-            if (tHit <= nearBase) {
-                SVOGI_PROBE_SET(x, 1.0);
-                SVOGI_PROBE_ALPHA(1.0);
-                return ConeResult(near, 1.0);
-            }
-            alpha = nearBase / tHit;
-            color = alpha * near;
-        } else if (cosAxis < 0.985) {
-            vec3 side = outerProbeDirection(dir, surfaceNormal, 0.25 * aperture);
-            if (nearFieldHit(surface, side, surfaceNormal, 1.75 * leaf, nearProbeReach(nearBase, dot(side, surfaceNormal)),
-                             near, tHit)) {
-                alpha = min(1.0, nearBase / tHit);
-                color = alpha * near;
-            }
-        }
-        SVOGI_PROBE_SET(x, alpha);
-        SVOGI_PROBE_ALPHA(alpha);
+        bool whole;
+        alpha = coneNearField(surface, dir, surfaceNormal, aperture, color, whole);
+        if (whole) return ConeResult(color, 1.0);
         // Nothing left for the march to gather (the same result as marching it).
         if (alpha >= 0.99) return ConeResult(color, startDist < aoDist ? alpha : 0.0);
     }
@@ -758,6 +777,61 @@ ConeResult traceCone(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, fl
     SVOGI_PROBE_ALPHA(alpha);
     return ConeResult(color, aoAlpha);
 }
+
+// Diffuse cones cast as rays (GiSettings::coneRays, SVOGI_CONE_RAYS > 0; 0: each cone marched as above). A
+// cone's light is the mean of SVOGI_CONE_RAYS rays spread evenly over its solid angle (a spiral: equal steps
+// of cos(theta) and the golden angle in phi). Each ray ends at the first leaf it meets (it starts off the
+// surface, as the cones do, and does not meet its own). What it meets is read from the octree at the level
+// of the ray's share of the cone's cross-section (nodes of 1 / sqrt(rays) of the cone's diameter there), so
+// that the rays' light is filtered, not point-sampled. The march's sample reaches two to five cone widths
+// across and composites what lies at other depths within it (the bright patch beside the dark wall a cone
+// stops at), which the rays' own visibility does not: docs/quality.md, "The cones as rays". The near field
+// is the march's. A ray that meets nothing within the cone's reach adds nothing; AO is the share of rays
+// that meet something within the AO distance.
+#ifndef SVOGI_CONE_RAYS
+#define SVOGI_CONE_RAYS 0
+#endif
+#if SVOGI_CONE_RAYS > 0
+ConeResult traceConeRays(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal, float aperture, ConeMarch m) {
+    vec3 color = vec3(0.0);
+    float alpha = 0.0;
+    SVOGI_PROBE_SET(xyzw, vec4(0.0));
+    if (m.nearField) {
+        bool whole;
+        alpha = coneNearField(surface, dir, surfaceNormal, aperture, color, whole);
+        if (whole) return ConeResult(color, 1.0);
+        if (alpha >= 0.99) return ConeResult(color, m.startDistance < m.aoDistance ? alpha : 0.0);
+    }
+    const int kRays = SVOGI_CONE_RAYS;
+    float leaf = octree.side / float(octree.resolution);
+    float cosHalf = cos(0.5 * aperture);
+    // A ray's node size per unit of distance: the cone's diameter over sqrt(rays).
+    float share = 2.0 * tan(0.5 * aperture) / sqrt(float(kRays));
+    vec3 e1, e2;
+    footprintBasis(dir, surfaceNormal, e1, e2);
+    gPlanePoint = surface;
+    gPlaneNormal = surfaceNormal;
+    vec3 light = vec3(0.0);
+    float met = 0.0;
+    for (int k = 0; k < kRays; ++k) {
+        float ct = 1.0 - (float(k) + 0.5) / float(kRays) * (1.0 - cosHalf);
+        float st = sqrt(max(0.0, 1.0 - ct * ct));
+        float phi = 2.39996323 * float(k);
+        vec3 r = normalize(ct * dir + st * (cos(phi) * e1 + sin(phi) * e2));
+        float hit = firstHitDistance(origin, r, m.startDistance, m.maxDistance, octree.levels, 0.5);
+        if (hit >= m.maxDistance) continue;
+        if (hit < m.aoDistance) met += 1.0;
+        float nodeSize = max(leaf, share * hit);
+        gClipBehind = true;
+        Sample s = sampleOctree(origin + r * hit, float(octree.levels) - log2(nodeSize / leaf), origin);
+        gClipBehind = false;
+        if (s.opacity > 0.0) light += s.radiance / s.opacity;
+    }
+    float open = 1.0 - alpha;
+    SVOGI_PROBE_ALPHA(1.0);
+    return ConeResult(color + open * light / float(kRays), alpha + open * met / float(kRays));
+}
+#endif
 
 // Fraction of light that passes from `from` to `to` through the voxels of `level` (nearest node per step).
 // Empty nodes are passed without a look-up: the steps inside them are only counted on (the same sum of

@@ -459,6 +459,10 @@ struct OctreeParams {
 // Leaves hold their outgoing radiance (RGB9E5, kSsboNodeRadiance); interior nodes their directional radiance
 // in the tile record (above).
 SVOGI_CONST(uint, kMaxCones, 16u);
+// Rays per diffuse cone where cones are cast as rays (GiSettings::coneRays): each ray's march counts against
+// llvmpipe's loop budget (65,535 iterations an invocation, DEVELOPERS.md): 12 cones of 16 rays take 2,670
+// steps a pixel on average on Sponza at 256^3 (docs/performance.md, "The cones as rays"), twice that at 32.
+SVOGI_CONST(uint, kMaxConeRays, 32u);
 
 struct InjectParams {
     uint sunShadows;        // 0/1: the sun through its shadow map (0: unshadowed)

@@ -53,13 +53,15 @@ const cpu::ImageF& referenceIndirect(const std::string& file, const std::string&
                                                    kPixels, kPixels, {kReferenceSamples, 1});
 }
 
+// rays: the diffuse cones' rays (GiSettings::coneRays; 0 marches them, -1 keeps the default).
 Comparison compareIndirect(const std::string& file, const std::string& camera, int cones = 0,
-                           float apertureDeg = 0.0f, int levels = 7 /* 128^3 */) {
+                           float apertureDeg = 0.0f, int levels = 7 /* 128^3 */, int rays = -1) {
     const scene::Scene s = scene::loadScene(kScenes / file);
     frame::Renderer r(test::glContext().info(), s);
     r.octree().settings.levels = levels;
     if (cones > 0) r.gi().settings.coneCount = cones;
     if (apertureDeg > 0.0f) r.gi().settings.apertureDeg = apertureDeg;
+    if (rays >= 0) r.gi().settings.coneRays = rays;
     auto out = test::renderView(r, *s.findCamera(camera), kPixels, kPixels, "indirect-diffuse");
     const cpu::ImageF& ref = referenceIndirect(file, camera);
     return {cpu::relativeMeanAbsoluteError(out.hdr, ref), std::move(out.hdr), ref};
@@ -120,6 +122,30 @@ TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
                 cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1));
     EXPECT_LE(c.mae, kMaeTarget);
     EXPECT_NEAR(cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1), 1.0, 0.15) << "indirect energy";
+}
+
+// The diffuse cones marched (--cone-rays 0, the default until 2026-12-25, last): the setting keeps the
+// targets it met (cornell-sun 0.234, cornell-emissive 0.2158; cast as 16 rays each: 0.187 and 0.2227).
+TEST_F(IndirectAccuracy, TheMarchedConesStayNearTheReference) {
+    for (const char* file : {"cornell-sun.gltf", "cornell-emissive.gltf"}) {
+        const auto c = compareIndirect(file, "front", 0, 0.0f, 7, 0);
+        const double energy = cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1);
+        std::printf("%s, the cones marched: relative MAE %.4f, energy %.2f\n", file, c.mae, energy);
+        EXPECT_LE(c.mae, kMaeTarget) << file;
+        EXPECT_NEAR(energy, 1.0, kEnergyBound) << file;
+    }
+}
+
+// The most rays the setting allows (gpu::kMaxConeRays) on sixteen 40-degree cones: 512 rays a pixel, each
+// marched to its first surface, within llvmpipe's loop budget (SixteenNarrowConesAreTracedToTheEnd, above),
+// which would leave the later cones' rays dark.
+TEST_F(IndirectAccuracy, TheMostRaysPerConeAreTracedToTheEnd) {
+    const auto c = compareIndirect("cornell-emissive.gltf", "front", 16, 40.0f, 7, gpu::kMaxConeRays);
+    const double energy = cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1);
+    std::printf("cornell-emissive, 16 x 40 degree cones of %u rays: relative MAE %.3f, energy %.2f\n",
+                gpu::kMaxConeRays, c.mae, energy);
+    EXPECT_LE(c.mae, kMaeTarget);
+    EXPECT_NEAR(energy, 1.0, 0.15) << "indirect energy";
 }
 
 // A 512^3 tree has three levels below its top map, one more than every other test's: the trace compiled for

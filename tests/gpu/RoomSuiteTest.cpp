@@ -37,7 +37,9 @@ struct HandfulBound {
 // cones and the probe's leaves opaque from every side (0.451), which its bound no longer separates from
 // today's 0.411 (0.445 before the wall fill); Shaders.ALeafIsAsOpaqueAsTheRay- CrossesItsSurface catches that
 // change. Room 11, whose floor panel stands in the nodes that straddle the floor, failed with the
-// all-or-nothing clip (0.404).
+// all-or-nothing clip (0.404). The diffuse cones cast as 16 rays each (the default since 2026-12-25, last;
+// docs/quality.md, "The cones as rays"), the nine rooms in this order: 0.143, 0.250, 0.257, 0.242, 0.287,
+// 0.163, 0.226, 0.232, 0.180, each within the march's bound.
 constexpr HandfulBound kHandful[] = {
     {6,
      0.24},  // tuning: sun, ceiling opening, wall strip, 0.193 -> 0.183 -> 0.182 (0.204; 0.196, 0.208, 0.221)
@@ -148,11 +150,18 @@ void printRow(const RoomResult& r) {
     std::fflush(stdout);
 }
 
-// Room `seed` with the default settings against the settings `without` one change: the defaults' relative MAE
+// The diffuse cones marched (GiSettings::coneRays 0), not cast as rays: the march's own features are what
+// these tests switch, and its figures what their comments quote.
+gi::GiSettings marched(gi::GiSettings s = {}) {
+    s.coneRays = 0;
+    return s;
+}
+
+// Room `seed` with the default march against the march `without` one change: the defaults' relative MAE
 // lower by more than `mae`, their energy higher by more than `energy`.
-void expectTheDefaultGains(std::uint32_t seed, const gi::GiSettings& without, double mae, double energy) {
-    const RoomResult before = measureRoom(seed, voxel::LeafModel::Blended, without);
-    const RoomResult now = measureRoom(seed);
+void expectTheMarchGains(std::uint32_t seed, const gi::GiSettings& without, double mae, double energy) {
+    const RoomResult before = measureRoom(seed, voxel::LeafModel::Blended, marched(without));
+    const RoomResult now = measureRoom(seed, voxel::LeafModel::Blended, marched());
     printRow(before);
     printRow(now);
     EXPECT_LT(now.mae, before.mae - mae);
@@ -255,8 +264,9 @@ TEST_F(RoomSuite, NoWallMarginMeetsTheLeakTarget) {
 // lit by their mean normal, as before the faces' mean irradiance (the default since 2026-12-24, which takes
 // out most of the same light: the next test), so that this one sees the leaf model alone.
 TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
-    const RoomResult blended = measureRoom(14, voxel::LeafModel::Blended, {.facesMeanIrradiance = false});
-    const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar);
+    const RoomResult blended =
+        measureRoom(14, voxel::LeafModel::Blended, marched({.facesMeanIrradiance = false}));
+    const RoomResult planar = measureRoom(14, voxel::LeafModel::Planar, marched());
     printRow(blended);
     printRow(planar);
     EXPECT_LT(planar.mae, blended.mae - 0.05);
@@ -271,8 +281,8 @@ TEST_F(RoomSuite, PlanarLeavesLetLessSunlightThroughWalls) {
 // fill off (docs/quality.md, "The faces' mean irradiance and the wall fill").
 TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
     const RoomResult normal =
-        measureRoom(7, voxel::LeafModel::Blended, {.wallFill = false, .facesMeanIrradiance = false});
-    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, {.wallFill = false});
+        measureRoom(7, voxel::LeafModel::Blended, marched({.wallFill = false, .facesMeanIrradiance = false}));
+    const RoomResult faces = measureRoom(7, voxel::LeafModel::Blended, marched({.wallFill = false}));
     printRow(normal);
     printRow(faces);
     EXPECT_LT(faces.mae, normal.mae - 0.05);
@@ -289,7 +299,7 @@ TEST_F(RoomSuite, TheFacesMeanIrradianceKeepsASunlitRoofsEdgesDark) {
 // (IndirectAccuracy.SealedRoomDoesNotLeak: 1.65 % against 1.5 %; cornell-emissive 0.278 against 0.25, .hdr
 // figures of a shader copy).
 TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
-    expectTheDefaultGains(12, {.wallFill = false}, 0.02, 0.02);
+    expectTheMarchGains(12, {.wallFill = false}, 0.02, 0.02);
 }
 
 // The quadrant walls (--quadrant-walls, on by default since 2026-12-25): each quarter of a cone's
@@ -300,7 +310,7 @@ TEST_F(RoomSuite, TheWallFillGathersWhatTheMarchLeftOpen) {
 // with one wall, 0.273 (0.95) with the quadrants'. It fails when the quadrants share the axis' wall (0.286,
 // 0.93) or take one wall fill sample at the cone's axis (0.284, 0.97): shader copies, measured.
 TEST_F(RoomSuite, TheQuadrantWallsSoftenTheOutlinesOfBlocks) {
-    expectTheDefaultGains(5, {.quadrantWalls = false}, 0.015, 0.03);
+    expectTheMarchGains(5, {.quadrantWalls = false}, 0.015, 0.03);
 }
 
 // Cones march as far as the cube's diagonal (--max-distance 0), which no chord of the cube exceeds. They
@@ -311,7 +321,7 @@ TEST_F(RoomSuite, TheQuadrantWallsSoftenTheOutlinesOfBlocks) {
 TEST_F(RoomSuite, TheConesReachAcrossTheCube) {
     const scene::Scene room = scene::loadScene(test::writeSuiteRoom(8, roomsDir()).gltf);
     const float side = octree::Grid::around(room.bounds, kLevels).side;
-    expectTheDefaultGains(8, {.maxDistance = side}, 0.008, 0.015);
+    expectTheMarchGains(8, {.maxDistance = side}, 0.008, 0.015);
 }
 
 // The same surfaces in more triangles give the same light: a leaf's coverage is the sum of its fragments'
@@ -342,13 +352,31 @@ TEST_F(RoomSuite, MoreTrianglesForTheSameSurfacesLeaveTheLightAlone) {
 // the mipmap's near-layer bits or the tracer's use of them are wrong.
 TEST_F(RoomSuite, TheEntrySideTestKeepsTheSunlitOutsideOut) {
     for (const auto& [seed, gain] : {std::pair{14u, 0.3}, {7u, 0.035}}) {
-        const RoomResult without = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = false});
-        const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, {.entrySide = true});
+        const RoomResult without =
+            measureRoom(seed, voxel::LeafModel::Blended, marched({.entrySide = false}));
+        const RoomResult with = measureRoom(seed, voxel::LeafModel::Blended, marched({.entrySide = true}));
         printRow(without);
         printRow(with);
         EXPECT_LT(with.mae, without.mae - gain) << with.name;
         EXPECT_LT(with.energy, without.energy - 0.08) << with.name;
         EXPECT_GT(with.energy, 0.9) << with.name;
+    }
+}
+
+// The diffuse cones cast as rays (--cone-rays, 16 by default since 2026-12-25, last): each ray ends at the
+// first surface it meets and reads it at its share of the cone's width, where the march's sample mixes what
+// lies at other depths within two to five cone widths (docs/quality.md, "The cones as rays"). Tuning room-14,
+// sun through a small back-wall opening beside a block: 0.408 (energy 1.20) marched, 0.292 (1.14) as rays;
+// room-16, a strip low on the left wall, whose floor the march's samples, lifted off it, barely see: 0.405
+// (0.86) and 0.286 (1.04).
+TEST_F(RoomSuite, TheConesCastAsRaysSeeWhatTheyMeet) {
+    for (const auto& [seed, gain] : {std::pair{14u, 0.1}, {16u, 0.08}}) {
+        const RoomResult march = measureRoom(seed, voxel::LeafModel::Blended, marched());
+        const RoomResult rays = measureRoom(seed);
+        printRow(march);
+        printRow(rays);
+        EXPECT_LT(rays.mae, march.mae - gain) << rays.name;
+        EXPECT_NEAR(rays.energy, 1.0, 0.2) << rays.name;
     }
 }
 

@@ -148,9 +148,10 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     EXPECT_EQ(r.gi().settings.spreadFrames, frame::kSoftwarePreset.spreadFrames);
     EXPECT_EQ(r.gi().settings.levelBlend, frame::kSoftwarePreset.levelBlend);
     EXPECT_FALSE(r.gi().settings.levelBlend);
+    EXPECT_EQ(r.gi().settings.coneRays, frame::kSoftwarePreset.coneRays);
     EXPECT_EQ(r.gi().settings.sampling, gi::TraceSampling::Half);
-    for (const char* option :
-         {"--trace", "--resolution", "--footprint", "--cones", "--aperture", "--level-blend", "--spread"})
+    for (const char* option : {"--trace", "--resolution", "--footprint", "--cones", "--aperture",
+                               "--level-blend", "--spread", "--cone-rays"})
         EXPECT_NE(line.find(option), std::string::npos) << line;
 
     // An aperture the user gave is kept when the preset lowers the cone count.
@@ -166,7 +167,7 @@ TEST(Settings, TheSoftwarePresetLeavesWhatTheUserSet) {
     o.gi.coneCount = 6;
     o.gi.spreadFrames = 1;
     o.trace = frame::TraceResolution::Full;
-    o.given = {"resolution", "footprint", "cones", "trace", "spread", "level-blend"};
+    o.given = {"resolution", "footprint", "cones", "trace", "spread", "level-blend", "cone-rays"};
     line = frame::applyOptions(o, r, true);
     EXPECT_TRUE(r.gi().settings.levelBlend);
     EXPECT_EQ(r.octree().settings.levels, 8);

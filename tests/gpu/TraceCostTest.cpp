@@ -22,9 +22,11 @@ scene::Scene cornellSun() {
 }
 // 64^3, every pixel traced: a probe records a pixel of the full trace, and the adaptive trace would pick
 // another set of pixels for each ring.
+// The diffuse cones marched (GiSettings::coneRays 0): the probe's walls and steps are the march's.
 void traceEveryPixel(frame::Renderer& r) {
     r.octree().settings.levels = 6;
     r.gi().settings.sampling = gi::TraceSampling::Full;
+    r.gi().settings.coneRays = 0;
 }
 
 Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true, bool quadrantWalls = false) {
@@ -40,6 +42,8 @@ Traced trace(gi::Footprint footprint, bool counting, bool levelBlend = true, boo
     // And with one wall per cone: the quadrant walls, the default since 2026-12-25, march four rays to their
     // walls where this marched one (337 diffuse steps per traced pixel here, against 171).
     r.gi().settings.quadrantWalls = quadrantWalls;
+    // And marched: cast as rays (the default since 2026-12-25, last), the cones take other steps.
+    r.gi().settings.coneRays = 0;
     // Every pixel traced: the adaptive default (2026-12-25, later) traces another set of pixels in each
     // variant, whose counts per traced pixel would not compare.
     r.gi().settings.sampling = gi::TraceSampling::Full;
