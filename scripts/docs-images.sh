@@ -30,13 +30,13 @@ $show "$img/quality-sealed-room-inside-indirect-x30.png" 30 "$out/inside.hdr"
 "$svogi" render "$scenes" --camera outside --size 256x256 --resolution 128 --out "$img/quality-sealed-room-outside.png" \
   --log-level warn >/dev/null
 # The quadrant walls (docs/quality.md): tuning room-05 with one wall per cone, without the stop, with the quadrant
-# walls (the default), then its cached reference and ideal cones image.
+# walls (the march's default), the cones marched, then its cached reference and ideal cones image.
 "$build_dir/tests/svogi_suite" write "$out/rooms" >/dev/null
 room=()
 for opts in "--quadrant-walls off" "--stop-at-wall off" ""; do
   # shellcheck disable=SC2086 # each entry is a list of options
   "$svogi" render "$out/rooms/room-05.gltf" --camera front --size 128x128 --resolution 128 --view indirect-diffuse \
-    $opts --out "$out/room-05-${#room[@]}.hdr" --log-level warn >/dev/null
+    --cone-rays 0 $opts --out "$out/room-05-${#room[@]}.hdr" --log-level warn >/dev/null
   room+=("$out/room-05-${#room[@]}.hdr")
 done
 $show "$img/quality-room-05-quadrant-walls.png" 2 "${room[@]}" tests/suite/references/room-05-indirect.hdr \
