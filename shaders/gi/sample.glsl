@@ -812,7 +812,7 @@ ConeResult traceConeRays(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal
     gPlanePoint = surface;
     gPlaneNormal = surfaceNormal;
     vec3 light = vec3(0.0);
-    float met = 0.0;
+    float met = 0.0, ended = 0.0;  // rays that met a surface within the AO distance, and at all
     for (int k = 0; k < kRays; ++k) {
         float ct = 1.0 - (float(k) + 0.5) / float(kRays) * (1.0 - cosHalf);
         float st = sqrt(max(0.0, 1.0 - ct * ct));
@@ -820,6 +820,7 @@ ConeResult traceConeRays(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal
         vec3 r = normalize(ct * dir + st * (cos(phi) * e1 + sin(phi) * e2));
         float hit = firstHitDistance(origin, r, m.startDistance, m.maxDistance, octree.levels, 0.5);
         if (hit >= m.maxDistance) continue;
+        ended += 1.0;
         if (hit < m.aoDistance) met += 1.0;
         float nodeSize = max(leaf, share * hit);
         gClipBehind = true;
@@ -828,7 +829,7 @@ ConeResult traceConeRays(vec3 surface, vec3 origin, vec3 dir, vec3 surfaceNormal
         if (s.opacity > 0.0) light += s.radiance / s.opacity;
     }
     float open = 1.0 - alpha;
-    SVOGI_PROBE_ALPHA(1.0);
+    SVOGI_PROBE_ALPHA(alpha + open * ended / float(kRays));  // the probe's opacity: the share that met a surface
     return ConeResult(color + open * light / float(kRays), alpha + open * met / float(kRays));
 }
 #endif
