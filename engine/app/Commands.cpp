@@ -359,10 +359,11 @@ int runRender(const RenderOptions& o) {
                                                      : std::string(" (--specular off)")));
         // Cast as rays, a diffuse cone has no march to record; the specular cone is still marched.
         if (o.probeSteps >= 0 && o.probeSteps < cones && gi.coneRays > 0)
-            throw std::invalid_argument("--probe-steps " + std::to_string(o.probeSteps) +
-                                        ": the diffuse cones are cast as rays, not marched (--cone-rays 0 "
-                                        "marches them; " +
-                                        std::to_string(cones) + " is the specular cone's march)");
+            throw std::invalid_argument(
+                "--probe-steps " + std::to_string(o.probeSteps) +
+                ": the diffuse cones are cast as rays, not marched (--cone-rays 0 marches them" +
+                (gi.specular ? "; " + std::to_string(cones) + " is the specular cone's march)"
+                             : std::string(")")));
         // The trace's pixels are GL's, y up.
         renderer.gi().setProbe(glm::ivec2(probe->x, o.common.height - 1 - probe->y),
                                o.probeSteps >= 0 ? std::optional<int>(o.probeSteps) : std::nullopt);

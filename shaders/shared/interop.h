@@ -461,7 +461,8 @@ struct OctreeParams {
 SVOGI_CONST(uint, kMaxCones, 16u);
 // Rays per diffuse cone where cones are cast as rays (GiSettings::coneRays): each ray's march counts against
 // llvmpipe's loop budget (65,535 iterations an invocation, DEVELOPERS.md): 12 cones of 16 rays take 2,670
-// steps a pixel on average on Sponza at 256^3 (docs/performance.md, "The cones as rays"), twice that at 32.
+// steps a pixel on average on Sponza at 256^3 (docs/performance.md, "The cones as rays"); 32, not counted,
+// about twice as many.
 SVOGI_CONST(uint, kMaxConeRays, 32u);
 
 struct InjectParams {

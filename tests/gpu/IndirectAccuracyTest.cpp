@@ -125,7 +125,7 @@ TEST_F(IndirectAccuracy, SixteenNarrowConesAreTracedToTheEnd) {
 }
 
 // The diffuse cones marched (--cone-rays 0, the default until 2026-12-25, last): the setting keeps the
-// targets it met (cornell-sun 0.234, cornell-emissive 0.2158; cast as 16 rays each: 0.187 and 0.2227).
+// targets it met (cornell-sun 0.231, cornell-emissive 0.2132; cast as 16 rays each: 0.187 and 0.2227).
 TEST_F(IndirectAccuracy, TheMarchedConesStayNearTheReference) {
     for (const char* file : {"cornell-sun.gltf", "cornell-emissive.gltf"}) {
         const auto c = compareIndirect(file, "front", 0, 0.0f, 7, 0);
@@ -138,7 +138,8 @@ TEST_F(IndirectAccuracy, TheMarchedConesStayNearTheReference) {
 
 // The most rays the setting allows (gpu::kMaxConeRays) on sixteen 40-degree cones: 512 rays a pixel, each
 // marched to its first surface, within llvmpipe's loop budget (SixteenNarrowConesAreTracedToTheEnd, above),
-// which would leave the later cones' rays dark.
+// which would leave the later cones' rays dark: a shader copy whose rays all end after 6,000 steps in all, as
+// a spent budget ends them, fails it (MAE 0.328, energy 0.75; 0.215 and 0.91 traced to the end).
 TEST_F(IndirectAccuracy, TheMostRaysPerConeAreTracedToTheEnd) {
     const auto c = compareIndirect("cornell-emissive.gltf", "front", 16, 40.0f, 7, gpu::kMaxConeRays);
     const double energy = cpu::meanValue(c.gpu, 1) / cpu::meanValue(c.ref, 1);

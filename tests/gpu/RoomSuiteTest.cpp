@@ -38,8 +38,8 @@ struct HandfulBound {
 // today's 0.411 (0.445 before the wall fill); Shaders.ALeafIsAsOpaqueAsTheRay- CrossesItsSurface catches that
 // change. Room 11, whose floor panel stands in the nodes that straddle the floor, failed with the
 // all-or-nothing clip (0.404). The diffuse cones cast as 16 rays each (the default since 2026-12-25, last;
-// docs/quality.md, "The cones as rays"), the nine rooms in this order: 0.143, 0.250, 0.257, 0.242, 0.287,
-// 0.163, 0.226, 0.232, 0.180, each within the march's bound.
+// docs/quality.md, "The cones as rays"), the nine rooms in this order: 0.142, 0.248, 0.255, 0.241, 0.286,
+// 0.159, 0.224, 0.231, 0.177 (docs/suite/sweep-2026-12-25-cone-rays.json), each within the march's bound.
 constexpr HandfulBound kHandful[] = {
     {6,
      0.24},  // tuning: sun, ceiling opening, wall strip, 0.193 -> 0.183 -> 0.182 (0.204; 0.196, 0.208, 0.221)

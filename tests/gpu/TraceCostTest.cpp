@@ -20,9 +20,9 @@ struct Traced {
 scene::Scene cornellSun() {
     return scene::loadScene(std::string(SVOGI_SOURCE_DIR) + "/assets/scenes/cornell-sun.gltf");
 }
-// 64^3, every pixel traced: a probe records a pixel of the full trace, and the adaptive trace would pick
-// another set of pixels for each ring.
-// The diffuse cones marched (GiSettings::coneRays 0): the probe's walls and steps are the march's.
+// 64^3, every pixel traced (a probe records a pixel of the full trace, and the adaptive trace would pick
+// another set of pixels for each ring), the diffuse cones marched (GiSettings::coneRays 0: the probe's walls
+// and steps are the march's).
 void traceEveryPixel(frame::Renderer& r) {
     r.octree().settings.levels = 6;
     r.gi().settings.sampling = gi::TraceSampling::Full;
